@@ -1,0 +1,26 @@
+cmake_minimum_required(VERSION 3.25)
+project(sams VERSION 0.1.0 LANGUAGES CXX)
+
+# Production flags (DEVELOPERS.md): -O2, no FMA contraction, no -march=native, no -ffast-math.
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+add_compile_options(-ffp-contract=off)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(SAMS_COVERAGE "Instrument core/ for gcov line and branch coverage" OFF)
+if(SAMS_COVERAGE)
+  add_compile_options(--coverage -O0)
+  add_link_options(--coverage)
+endif()
+
+enable_testing()
+
+add_subdirectory(core)
+add_subdirectory(cli)
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,291 @@
+// SPDX-License-Identifier: MIT
+// Step 3*: the laser-scan form of the zone, paper §5.5, as a sweep over the sector rays.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <span>
+
+#include "sams/detail/common.hpp"
+#include "sams/types.hpp"
+
+namespace sams::detail {
+
+/// Monotone stand-in for the angle of (x, y) in [0, 4) ("diamond angle"): 0 at +x, 1 at +y,
+/// 2 at -x, 3 at -y. Comparing these needs one division instead of an atan2.
+template <class W>
+W pseudo_angle(const W& x, const W& y) {
+  const W zero(0);
+  if (x == zero && y == zero) {
+    return zero;
+  }
+  if (y >= zero) {
+    return x >= zero ? y / (x + y) : W(1) - x / (y - x);
+  }
+  return x < zero ? W(2) - y / (-x - y) : W(3) + x / (x - y);
+}
+
+/// Fills the sector boundary rays once per configuration: direction of phi_j = phi_0 + j Delta
+/// and its pseudo-angle, unwrapped so that it grows with j (the field of view may be the whole
+/// circle, whose two ends are the same direction).
+template <class S>
+void prepare_scan_rays(PreparedScannerT<S>* scanner) {
+  using W = WideOf<S>;
+  using std::cos;
+  using std::floor;
+  using std::sin;
+  const ScannerConfigT<S>& c = scanner->config;
+  const W phi0 = static_cast<W>(c.fov_min);
+  const W phi1 = static_cast<W>(c.fov_max);
+  const W delta = (phi1 - phi0) / W(c.sectors);
+  const W four_over_pi_half = W(2) / static_cast<W>(ScalarTraits<S>::pi());  // 2 / pi
+  for (std::int32_t j = 0; j <= c.sectors; ++j) {
+    const W phi = j == c.sectors ? phi1 : phi0 + W(j) * delta;
+    ScanRayT<W>& ray = scanner->rays[static_cast<std::size_t>(j)];
+    ray.ux = cos(phi);
+    ray.uy = sin(phi);
+    const W raw = pseudo_angle(ray.ux, ray.uy);
+    // 2 phi / pi follows the pseudo-angle to within 0.3, so this picks the right turn count.
+    const W turns = floor((phi * four_over_pi_half - raw) / W(4) + W(1) / W(2));
+    ray.pseudo = raw + W(4) * turns;
+    if (j > 0) {
+      ray.pseudo = max_of(ray.pseudo, scanner->rays[static_cast<std::size_t>(j - 1)].pseudo);
+    }
+  }
+  const S theta = c.theta;
+  scanner->cos_theta = cos(static_cast<W>(theta));
+  scanner->sin_theta = sin(static_cast<W>(theta));
+}
+
+/// One hull vertex in the scanner frame with what the sweep needs of it.
+template <class W>
+struct SamplingVertexT {
+  W x{};
+  W y{};
+  W nx{};          ///< outward unit normal of the edge from this vertex to the next
+  W ny{};
+  W norm{};        ///< distance from the scanner
+  W peak{};        ///< pseudo-angle of the vertex direction (where its arc is farthest)
+  W arc_start{};   ///< pseudo-angle of P_i + q n_{i-1}, where the arc around P_i begins
+  W edge_start{};  ///< pseudo-angle of P_i + q n_i, where the offset edge begins
+};
+
+template <class W>
+W support_bound(std::span<const SamplingVertexT<W>> v, const W& ux, const W& uy, const W& q) {
+  W best = v[0].x * ux + v[0].y * uy;
+  for (const SamplingVertexT<W>& p : v) {
+    best = max_of(best, p.x * ux + p.y * uy);
+  }
+  return best + q;
+}
+
+/// Far intersection of the ray t u, t >= 0, with the disk of radius q around p; a disk inside the
+/// zone, so this never exceeds the zone's extent. Falls back to the support bound when the ray
+/// misses (rounding at a feature change).
+template <class W>
+W disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p, const W& ux,
+              const W& uy, const W& q) {
+  using std::sqrt;
+  const W along = p.x * ux + p.y * uy;
+  const W across = ux * p.y - uy * p.x;
+  const W disc = q * q - across * across;
+  if (disc < W(0)) {
+    return support_bound(v, ux, uy, q);
+  }
+  return along + sqrt(disc);
+}
+
+/// Intersection of the ray with the offset edge line n.x = n.p + q. That line supports the zone,
+/// so the value is never below the extent, whatever feature the ray really leaves through.
+template <class W>
+W edge_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p, const W& ux,
+              const W& uy, const W& q) {
+  const W facing = p.nx * ux + p.ny * uy;
+  if (!(facing > W(0))) {
+    return support_bound(v, ux, uy, q);
+  }
+  return (p.nx * p.x + p.ny * p.y + q) / facing;
+}
+
+/// Smallest integer d with d * unit >= extent. The extent is raised by 2^-20 relative first: the
+/// Wide evaluation of a grazing ray loses up to rho/q * 2^-52 < 2^-40 relative, and the allowed
+/// excess is 0.2 % + 1 unit.
+template <class S>
+Status store_sector(const WideOf<S>& extent, const S& unit, std::int32_t sector, std::int32_t* out,
+                    Diagnostic* d) {
+  using W = WideOf<S>;
+  using std::ceil;
+  const W raised = max_of(W(0), extent) * (W(1) + W(1) / W(1048576));
+  const W units = ceil(raised / static_cast<W>(unit));
+  if (units > W(std::numeric_limits<std::int32_t>::max())) {
+    return reject(d, Status::scan_overflow, "scan", sector, nullptr, to_double(units),
+                  static_cast<double>(std::numeric_limits<std::int32_t>::max()));
+  }
+  *out = static_cast<std::int32_t>(units);
+  return Status::safe;
+}
+
+/// Raises `best` to |P| + q when the direction of P lies in the sector [p0, p1] (pseudo-angles):
+/// the point P + q P/|P| is in the zone and in the sector, so this never exceeds the extent, and
+/// every local maximum of the distance on an arc is such a point. The peak is unwrapped next to
+/// the sector's middle; a sector spans at most one turn (4).
+template <class W>
+void peak_in_sector(const SamplingVertexT<W>& p, const W& p0, const W& p1, const W& q, W* best) {
+  using std::floor;
+  if (!(p.norm > W(0))) {
+    return;
+  }
+  const W middle = (p0 + p1) / W(2);
+  const W peak = p.peak + W(4) * floor((middle - p.peak) / W(4) + W(1) / W(2));
+  if (peak >= p0 && peak <= p1) {
+    *best = max_of(*best, p.norm + q);
+  }
+}
+
+/// Step 3*. `hull` is conv(W) in C0, counter-clockwise (convex_hull's output); q the buffer radius.
+/// For each sector, the largest distance of A(hull; q) inside the sector is attained on a sector
+/// boundary ray or at the far point |P_i| + q of a vertex arc whose direction lies in the sector,
+/// because along an offset edge the distance has no interior maximum. The sweep walks the zone's
+/// boundary features (arc, edge, arc, ...) in angular order together with the rays: O(N + hull).
+/// The scanner lies in conv(R), inside conv(W), so it is at depth >= q inside the zone and every
+/// ray leaves the zone exactly once.
+template <class S>
+Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hull, const S& q_in,
+                std::span<SamplingVertexT<WideOf<S>>> work, std::span<std::int32_t> out,
+                Diagnostic* d) {
+  using W = WideOf<S>;
+  using std::floor;
+  using std::sqrt;
+  const ScannerConfigT<S>& c = scanner.config;
+  const std::int32_t sectors = c.sectors;
+  const auto ng = static_cast<std::int32_t>(hull.size());
+  if (static_cast<std::int32_t>(out.size()) < sectors) {
+    return reject(d, Status::capacity_exceeded, "scan", -1, nullptr, static_cast<double>(out.size()),
+                  sectors);
+  }
+  if (ng == 0) {
+    return reject(d, Status::shape_empty, "hull", -1, nullptr, 0.0, 1.0);
+  }
+  if (static_cast<std::int32_t>(work.size()) < ng) {
+    return reject(d, Status::capacity_exceeded, "sampling_work", -1, nullptr,
+                  static_cast<double>(work.size()), ng);
+  }
+  const W q = static_cast<W>(q_in);
+  const W sx = static_cast<W>(c.x);
+  const W sy = static_cast<W>(c.y);
+  const std::span<SamplingVertexT<W>> v = work.first(static_cast<std::size_t>(ng));
+  W farthest(0);
+  for (std::int32_t i = 0; i < ng; ++i) {
+    const W dx = static_cast<W>(hull[static_cast<std::size_t>(i)].x) - sx;
+    const W dy = static_cast<W>(hull[static_cast<std::size_t>(i)].y) - sy;
+    SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
+    p.x = scanner.cos_theta * dx + scanner.sin_theta * dy;
+    p.y = scanner.cos_theta * dy - scanner.sin_theta * dx;
+    p.norm = sqrt(p.x * p.x + p.y * p.y);
+    p.peak = pseudo_angle(p.x, p.y);
+    farthest = max_of(farthest, p.norm);
+  }
+  const std::span<const SamplingVertexT<W>> cv(v.data(), v.size());
+  const auto& rays = scanner.rays;
+  // q == 0 only for a zone of subnormal size: every sector is bounded by the farthest vertex.
+  if (!(q > W(0))) {
+    for (std::int32_t j = 0; j < sectors; ++j) {
+      if (const Status st = store_sector(farthest, c.unit, j, &out[static_cast<std::size_t>(j)], d);
+          st != Status::safe) {
+        return st;
+      }
+    }
+    return accept(d);
+  }
+  if (ng == 1) {  // the zone is one disk
+    const SamplingVertexT<W>& p = v[0];
+    W previous = disk_extent(cv, p, rays[0].ux, rays[0].uy, q);
+    for (std::int32_t j = 0; j < sectors; ++j) {
+      const ScanRayT<W>& r0 = rays[static_cast<std::size_t>(j)];
+      const ScanRayT<W>& r1 = rays[static_cast<std::size_t>(j + 1)];
+      const W next = disk_extent(cv, p, r1.ux, r1.uy, q);
+      W best = max_of(previous, next);
+      peak_in_sector(p, r0.pseudo, r1.pseudo, q, &best);
+      if (const Status st = store_sector(best, c.unit, j, &out[static_cast<std::size_t>(j)], d);
+          st != Status::safe) {
+        return st;
+      }
+      previous = next;
+    }
+    return accept(d);
+  }
+  // Outward normals and the pseudo-angles where each arc and each offset edge begin.
+  for (std::int32_t i = 0; i < ng; ++i) {
+    SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
+    const SamplingVertexT<W>& next = v[static_cast<std::size_t>((i + 1) % ng)];
+    const W ex = next.x - p.x;
+    const W ey = next.y - p.y;
+    const W length = sqrt(ex * ex + ey * ey);
+    p.nx = ey / length;
+    p.ny = -ex / length;
+  }
+  for (std::int32_t i = 0; i < ng; ++i) {
+    SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
+    const SamplingVertexT<W>& prev = v[static_cast<std::size_t>((i + ng - 1) % ng)];
+    p.arc_start = pseudo_angle(p.x + q * prev.nx, p.y + q * prev.ny);
+    p.edge_start = pseudo_angle(p.x + q * p.nx, p.y + q * p.ny);
+  }
+  // Features f = 2i (arc at P_i) and 2i+1 (edge P_i P_{i+1}) in angular order, the walk starting at
+  // the one with the smallest pseudo-angle; feature_at(k) unwraps the k-th one after it.
+  const std::int32_t nf = 2 * ng;
+  const auto start_of = [&v](std::int32_t f) -> const W& {
+    const SamplingVertexT<W>& p = v[static_cast<std::size_t>(f / 2)];
+    return f % 2 == 0 ? p.arc_start : p.edge_start;
+  };
+  std::int32_t first = 0;
+  for (std::int32_t f = 1; f < nf; ++f) {
+    if (start_of(f) < start_of(first)) {
+      first = f;
+    }
+  }
+  const auto unwrapped_start = [&](std::int32_t k) {
+    return start_of((first + k) % nf) + W(4) * W(k / nf);
+  };
+  const W offset = W(-4) * floor((rays[0].pseudo - start_of(first)) / W(4));
+  const std::int32_t k_limit = 3 * nf;  // the rays span at most one turn; this bounds the walk
+  std::int32_t k = 0;
+  const auto extent = [&](const ScanRayT<W>& r) {
+    const std::int32_t f = (first + k) % nf;
+    const SamplingVertexT<W>& p = v[static_cast<std::size_t>(f / 2)];
+    return f % 2 == 0 ? disk_extent(cv, p, r.ux, r.uy, q) : edge_extent(cv, p, r.ux, r.uy, q);
+  };
+  // The far point of the arc of the current feature, if that is an arc.
+  const auto peak_in = [&](const W& p0, const W& p1, W* best) {
+    const std::int32_t f = (first + k) % nf;
+    if (f % 2 == 0) {
+      peak_in_sector(v[static_cast<std::size_t>(f / 2)], p0, p1, q, best);
+    }
+  };
+  while (k < k_limit && unwrapped_start(k + 1) <= rays[0].pseudo + offset) {
+    ++k;
+  }
+  W previous = extent(rays[0]);
+  for (std::int32_t j = 0; j < sectors; ++j) {
+    const ScanRayT<W>& r0 = rays[static_cast<std::size_t>(j)];
+    const ScanRayT<W>& r1 = rays[static_cast<std::size_t>(j + 1)];
+    const W p0 = r0.pseudo + offset;
+    const W p1 = r1.pseudo + offset;
+    W best = previous;
+    peak_in(p0, p1, &best);
+    while (k < k_limit && unwrapped_start(k + 1) <= p1) {
+      ++k;
+      peak_in(p0, p1, &best);
+    }
+    const W next = extent(r1);
+    best = max_of(best, next);
+    if (const Status st = store_sector(best, c.unit, j, &out[static_cast<std::size_t>(j)], d);
+        st != Status::safe) {
+      return st;
+    }
+    previous = next;
+  }
+  return accept(d);
+}
+
+}  // namespace sams::detail

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+// The input domain of SPEC §3, each limit with the reason it exists.
+#pragma once
+
+#include <cstdint>
+
+namespace sams {
+
+/// Footprint points; bounds the zone size K = n + 4 n (L + 1) and the stack arrays of the core.
+inline constexpr std::int32_t kMaxShapePoints = 64;
+/// |x|, |y| of a footprint point in metres: vehicles, not buildings.
+inline constexpr float kMaxCoordinate = 100.0f;
+/// Braking measurements per table.
+inline constexpr std::int32_t kMaxMeasurements = 16;
+/// Highest table speed v_m in m/s.
+inline constexpr float kMaxTableSpeed = 30.0f;
+/// Largest measured braking distance s_j in metres.
+inline constexpr float kMaxBrakingDistance = 1000.0f;
+/// Largest s_j / v_j in seconds (extends SPEC §3): a tiny v_1 with a normal s_1 would make the
+/// characteristic time s_1 / v_1 overflow float. By convexity s_j / v_j grows with j, so the bound
+/// on every entry bounds every characteristic time inside the table; 1000 s is far beyond any
+/// braking vehicle (30 m/s at 0.015 m/s^2).
+inline constexpr float kMaxCharacteristicTime = 1000.0f;
+/// Latency in seconds.
+inline constexpr float kMaxLatency = 10.0f;
+/// Arc segments L: at least 5 (the paper's L > 4); at most 64 to bound K.
+inline constexpr std::int32_t kMinArcSegments = 5;
+inline constexpr std::int32_t kMaxArcSegments = 64;
+inline constexpr std::int32_t kDefaultArcSegments = 8;
+/// |v| in m/s and |w| in rad/s of the velocity box.
+inline constexpr float kMaxSpeed = 30.0f;
+inline constexpr float kMaxTurnRate = 20.0f;
+/// u = sqrt(v^2 + D^2 w^2) may exceed v_m by at most this factor: beyond it the table says nothing.
+inline constexpr float kMaxExtrapolation = 1.5f;
+/// Scanner: distance unit in metres, and number of sectors.
+inline constexpr float kMinScanUnit = 1e-6f;
+inline constexpr float kMaxScanUnit = 1.0f;
+inline constexpr std::int32_t kMaxSectors = 4096;
+
+/// Sizes of the caller-provided buffers.
+[[nodiscard]] constexpr std::int32_t zone_point_count(std::int32_t n, std::int32_t arc_segments) {
+  return n + 4 * n * (arc_segments + 1);
+}
+inline constexpr std::int32_t kMaxZonePoints = zone_point_count(kMaxShapePoints, kMaxArcSegments);
+/// Andrew's monotone chain pushes every point at most once per chain, so the hull of K points
+/// needs at most 2 K slots while it is built (the result has at most K vertices).
+[[nodiscard]] constexpr std::int32_t hull_capacity(std::int32_t point_count) { return 2 * point_count; }
+
+}  // namespace sams

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// Step 3*: the laser-scan form of a zone.
+#pragma once
+
+#include <span>
+
+#include "sams/detail/sampling_impl.hpp"
+#include "sams/status.hpp"
+#include "sams/types.hpp"
+
+namespace sams {
+
+template <class S>
+using SamplingVertexOf = detail::SamplingVertexT<WideOf<S>>;
+
+/// For each sector j of the prepared scanner, the smallest d_j with d_j unit >= the largest
+/// distance from the scanner of A(hull; q) inside the sector (SC-1); the excess over the exact
+/// extent is below 2^-20 relative + 1 unit. `hull` is conv(W) in C0, counter-clockwise, with the
+/// scanner inside it. Fails with capacity_exceeded (out < N or work < hull), shape_empty or
+/// scan_overflow (a d_j beyond Int32).
+template <class S>
+[[nodiscard]] Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hull,
+                              const S& q, std::span<SamplingVertexOf<S>> work,
+                              std::span<std::int32_t> out, Diagnostic* d = nullptr) {
+  return detail::sampling(scanner, hull, q, work, out, d);
+}
+
+extern template Status sampling<float>(const PreparedScannerT<float>&, std::span<const Vec2>,
+                                       const float&, std::span<SamplingVertexOf<float>>,
+                                       std::span<std::int32_t>, Diagnostic*);
+
+}  // namespace sams

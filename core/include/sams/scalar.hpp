@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+// What the algorithm needs to know about its number type (CGAL style: written once over Scalar).
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+namespace sams {
+
+/// Traits of a scalar type S. `Wide` is the type of the two ill-conditioned parts, the orientation
+/// predicate of the hull and the radial extent of step 3*: near a grazing ray the extent amplifies
+/// rounding by up to rho / q ~ 3000, which float cannot absorb within NUM-1, while double can.
+/// Steps 1* and 2* run in S itself.
+template <class S>
+struct ScalarTraits {
+  using Wide = S;
+  static S epsilon() { return std::numeric_limits<S>::epsilon(); }
+  static S pi() {
+    using std::acos;
+    return acos(S(-1));
+  }
+};
+
+template <>
+struct ScalarTraits<float> {
+  using Wide = double;
+  static constexpr float epsilon() { return std::numeric_limits<float>::epsilon(); }
+  /// The float nearest pi (3.14159274, above pi): a configuration that writes pi must be accepted.
+  static constexpr float pi() { return 3.14159265358979323846f; }
+};
+
+template <>
+struct ScalarTraits<double> {
+  using Wide = double;
+  static constexpr double epsilon() { return std::numeric_limits<double>::epsilon(); }
+  static constexpr double pi() { return 3.14159265358979323846; }
+};
+
+template <class S>
+using WideOf = typename ScalarTraits<S>::Wide;
+
+/// Moves x away from zero by k units of S's epsilon, relative to |x|: the outward rounding that
+/// makes a computed bound an enclosure. Zero stays zero (it is always exact here).
+template <class S>
+S widen_outward(const S& x, int k) {
+  using std::abs;
+  const S step = abs(x) * (S(k) * ScalarTraits<S>::epsilon());
+  return x < S(0) ? x - step : x + step;
+}
+
+template <class S>
+S widen_up(const S& x, int k) {
+  using std::abs;
+  return x + abs(x) * (S(k) * ScalarTraits<S>::epsilon());
+}
+
+template <class S>
+S widen_down(const S& x, int k) {
+  using std::abs;
+  return x - abs(x) * (S(k) * ScalarTraits<S>::epsilon());
+}
+
+}  // namespace sams

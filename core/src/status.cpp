@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+#include "sams/status.hpp"
+
+#include <cstdio>
+
+namespace sams {
+
+const char* status_name(Status status) noexcept {
+  switch (status) {
+    case Status::safe: return "safe";
+    case Status::value_not_finite: return "value_not_finite";
+    case Status::shape_empty: return "shape_empty";
+    case Status::shape_too_large: return "shape_too_large";
+    case Status::shape_coordinate_out_of_range: return "shape_coordinate_out_of_range";
+    case Status::braking_table_empty: return "braking_table_empty";
+    case Status::braking_table_too_large: return "braking_table_too_large";
+    case Status::braking_speed_not_positive: return "braking_speed_not_positive";
+    case Status::braking_speeds_not_increasing: return "braking_speeds_not_increasing";
+    case Status::braking_speed_too_high: return "braking_speed_too_high";
+    case Status::braking_distance_out_of_range: return "braking_distance_out_of_range";
+    case Status::braking_time_too_long: return "braking_time_too_long";
+    case Status::braking_table_not_convex: return "braking_table_not_convex";
+    case Status::latency_out_of_range: return "latency_out_of_range";
+    case Status::arc_segments_out_of_range: return "arc_segments_out_of_range";
+    case Status::velocity_interval_reversed: return "velocity_interval_reversed";
+    case Status::speed_out_of_range: return "speed_out_of_range";
+    case Status::turn_rate_out_of_range: return "turn_rate_out_of_range";
+    case Status::speed_beyond_braking_table: return "speed_beyond_braking_table";
+    case Status::arc_segments_too_few: return "arc_segments_too_few";
+    case Status::scanner_unit_out_of_range: return "scanner_unit_out_of_range";
+    case Status::scanner_sectors_out_of_range: return "scanner_sectors_out_of_range";
+    case Status::scanner_fov_out_of_range: return "scanner_fov_out_of_range";
+    case Status::scanner_fov_reversed: return "scanner_fov_reversed";
+    case Status::scanner_outside_shape: return "scanner_outside_shape";
+    case Status::scan_overflow: return "scan_overflow";
+    case Status::capacity_exceeded: return "capacity_exceeded";
+  }
+  return "unknown_status";
+}
+
+namespace {
+
+// What the rule demands, completed by the limit: "<where> = <value> <rule> <limit>".
+const char* rule_text(Status status) noexcept {
+  switch (status) {
+    case Status::safe: return "is accepted";
+    case Status::value_not_finite: return "is not a finite number";
+    case Status::shape_empty: return "has no points; at least";
+    case Status::shape_too_large: return "points is more than the maximum";
+    case Status::shape_coordinate_out_of_range: return "is beyond the coordinate limit of +/-";
+    case Status::braking_table_empty: return "has no measurements; at least";
+    case Status::braking_table_too_large: return "measurements is more than the maximum";
+    case Status::braking_speed_not_positive: return "must be greater than";
+    case Status::braking_speeds_not_increasing: return "must be greater than the previous speed";
+    case Status::braking_speed_too_high: return "is above the highest table speed";
+    case Status::braking_distance_out_of_range: return "must be in (0, 1000] m, limit";
+    case Status::braking_time_too_long: return "s is above the characteristic-time limit";
+    case Status::braking_table_not_convex:
+      return "is below the previous slope (the table must be convex, assumption A3b), which is";
+    case Status::latency_out_of_range: return "s must be in [0, 10] s, limit";
+    case Status::arc_segments_out_of_range: return "must be in [5, 64], limit";
+    case Status::velocity_interval_reversed: return "is below the lower end";
+    case Status::speed_out_of_range: return "m/s is beyond the speed limit of +/-";
+    case Status::turn_rate_out_of_range: return "rad/s is beyond the turn-rate limit of +/-";
+    case Status::speed_beyond_braking_table:
+      return "m/s (equivalent straight speed) is beyond 1.5 v_m of the braking table =";
+    case Status::arc_segments_too_few:
+      return "rad needs more arc segments: |alpha| must stay below L pi/2 =";
+    case Status::scanner_unit_out_of_range: return "m must be in [1e-6, 1] m, limit";
+    case Status::scanner_sectors_out_of_range: return "must be in [1, 4096], limit";
+    case Status::scanner_fov_out_of_range: return "rad is outside [-pi, pi], limit";
+    case Status::scanner_fov_reversed: return "rad must be greater than fov[0] =";
+    case Status::scanner_outside_shape:
+      return "is outside the convex hull of the shape (x = value, y = limit):";
+    case Status::scan_overflow: return "units does not fit Int32, limit";
+    case Status::capacity_exceeded: return "is the capacity given, but it needs";
+  }
+  return "is invalid";
+}
+
+}  // namespace
+
+std::size_t describe(const Diagnostic& d, char* buffer, std::size_t capacity) noexcept {
+  char where[96];
+  if (d.index >= 0 && d.member != nullptr) {
+    std::snprintf(where, sizeof where, "%s[%d].%s", d.field, static_cast<int>(d.index), d.member);
+  } else if (d.index >= 0) {
+    std::snprintf(where, sizeof where, "%s[%d]", d.field != nullptr ? d.field : "input",
+                  static_cast<int>(d.index));
+  } else if (d.member != nullptr) {
+    std::snprintf(where, sizeof where, "%s.%s", d.field != nullptr ? d.field : "input", d.member);
+  } else {
+    std::snprintf(where, sizeof where, "%s", d.field != nullptr ? d.field : "input");
+  }
+  const int written =
+      std::snprintf(buffer, capacity, "%s: %s = %.9g %s %.9g.", status_name(d.status), where, d.value,
+                    rule_text(d.status), d.limit);
+  return written < 0 ? 0 : static_cast<std::size_t>(written);
+}
+
+}  // namespace sams

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+// The built-in demo vehicle (SPEC §5 example), shared by the CLI, the benchmarks and the tests,
+// so that a figure measured in one place means the same vehicle everywhere.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "sams/types.hpp"
+
+namespace sams::scenes {
+
+/// The demo vehicle of scenes/demo.json.
+struct DemoVehicle {
+  std::vector<Vec2> shape{{0.45f, 0.3f}, {-0.25f, 0.3f}, {-0.25f, -0.3f}, {0.45f, -0.3f}};
+  std::vector<BrakingMeasurement> braking{{1.25f, 0.30f}, {2.5f, 1.05f}};
+  float latency = 0.1f;
+  std::int32_t arc_segments = 8;
+  ScannerConfig scanner{0.4f, 0.0f, 0.0f, -2.35619449f, 2.35619449f, 540, 0.001f};
+
+  VehicleConfig config() const {
+    VehicleConfig c;
+    c.shape = shape;
+    c.braking = braking;
+    c.latency = latency;
+    c.arc_segments = arc_segments;
+    c.has_scanner = true;
+    c.scanner = scanner;
+    return c;
+  }
+};
+
+/// The demo vehicle with its footprint replaced by a regular n-gon of the same circumradius
+/// (D = |(0.45, 0.3)|) centred at the origin, the scanner at the centre: the benchmark scene
+/// for cycle time against n (paper Fig. 25).
+inline DemoVehicle demo_with_regular_polygon(std::int32_t n) {
+  DemoVehicle v;
+  v.shape.clear();
+  const double radius = std::hypot(0.45, 0.3);
+  for (std::int32_t i = 0; i < n; ++i) {
+    const double a = 2.0 * 3.14159265358979323846 * (i + 0.5) / n;
+    v.shape.push_back({static_cast<float>(radius * std::cos(a)), static_cast<float>(radius * std::sin(a))});
+  }
+  v.scanner.x = 0.0f;
+  v.scanner.y = 0.0f;
+  return v;
+}
+
+/// The demo's bench velocity box: 2 m/s and 0.5 rad/s with +/-2 % on each wheel of a differential
+/// drive with 0.5 m track (paper §6.5), i.e. a curve at speed.
+inline VelocityBox demo_velocity_box() { return VelocityBox{1.96f, 2.04f, 0.42f, 0.58f}; }
+
+}  // namespace sams::scenes
