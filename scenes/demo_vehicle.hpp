@@ -48,7 +48,7 @@ inline DemoVehicle demo_with_regular_polygon(std::int32_t n) {
 }
 
 /// The demo's bench velocity box: 2 m/s and 0.5 rad/s with +/-2 % on each wheel of a differential
-/// drive with 0.5 m track (paper §6.5), i.e. a curve at speed.
-inline VelocityBox demo_velocity_box() { return VelocityBox{1.96f, 2.04f, 0.42f, 0.58f}; }
+/// drive with track b = 0.5 m (paper §6.5): v (1 +/- e) and w +/- 2 e v / b, a curve at speed.
+inline VelocityBox demo_velocity_box() { return VelocityBox{1.96f, 2.04f, 0.34f, 0.66f}; }
 
 }  // namespace sams::scenes
