@@ -69,6 +69,8 @@ struct SamplingVertexT {
   W peak{};        ///< pseudo-angle of the vertex direction (where its arc is farthest)
   W arc_start{};   ///< pseudo-angle of P_i + q n_{i-1}, where the arc around P_i begins
   W edge_start{};  ///< pseudo-angle of P_i + q n_i, where the offset edge begins
+  W support{};     ///< n_i . P_i + q: the offset edge line is n_i . x = support
+  W peak_offset{}; ///< peak - arc_start, unwrapped within the arc; > 4 when there is no peak
 };
 
 template <class W>
@@ -101,28 +103,31 @@ W disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p
 template <class W>
 W edge_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p, const W& ux,
               const W& uy, const W& q) {
+  // p.support = n . P + q, precomputed per vertex.
   const W facing = p.nx * ux + p.ny * uy;
   if (!(facing > W(0))) {
     return support_bound(v, ux, uy, q);
   }
-  return (p.nx * p.x + p.ny * p.y + q) / facing;
+  return p.support / facing;
 }
 
-/// Smallest integer d with d * unit >= extent. The extent is raised by 2^-20 relative first: the
-/// Wide evaluation of a grazing ray loses up to rho/q * 2^-52 < 2^-40 relative, and the allowed
-/// excess is 0.2 % + 1 unit.
-template <class S>
-Status store_sector(const WideOf<S>& extent, const S& unit, std::int32_t sector, std::int32_t* out,
+/// Smallest integer d with d * unit >= extent, as d = ceil(extent * scale) where scale is
+/// (1 + 2^-20) / unit: the extent is raised by 2^-20 relative because the Wide evaluation of a
+/// grazing ray loses up to rho/q * 2^-52 < 2^-40 relative; the allowed excess is 0.2 % + 1 unit.
+/// The ceiling is taken by truncation and one step up (no libm call on the hot path).
+template <class W>
+Status store_sector(const W& extent, const W& scale, std::int32_t sector, std::int32_t* out,
                     Diagnostic* d) {
-  using W = WideOf<S>;
-  using std::ceil;
-  const W raised = max_of(W(0), extent) * (W(1) + W(1) / W(1048576));
-  const W units = ceil(raised / static_cast<W>(unit));
-  if (units > W(std::numeric_limits<std::int32_t>::max())) {
+  const W units = max_of(W(0), extent) * scale;
+  if (!(units <= W(std::numeric_limits<std::int32_t>::max()))) {
     return reject(d, Status::scan_overflow, "scan", sector, nullptr, to_double(units),
                   static_cast<double>(std::numeric_limits<std::int32_t>::max()));
   }
-  *out = static_cast<std::int32_t>(units);
+  std::int32_t whole = static_cast<std::int32_t>(units);
+  if (W(whole) < units) {
+    ++whole;
+  }
+  *out = whole;
   return Status::safe;
 }
 
@@ -188,10 +193,11 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
   }
   const std::span<const SamplingVertexT<W>> cv(v.data(), v.size());
   const auto& rays = scanner.rays;
+  const W scale = (W(1) + W(1) / W(1048576)) / static_cast<W>(c.unit);
   // q == 0 only for a zone of subnormal size: every sector is bounded by the farthest vertex.
   if (!(q > W(0))) {
     for (std::int32_t j = 0; j < sectors; ++j) {
-      if (const Status st = store_sector(farthest, c.unit, j, &out[static_cast<std::size_t>(j)], d);
+      if (const Status st = store_sector(farthest, scale, j, &out[static_cast<std::size_t>(j)], d);
           st != Status::safe) {
         return st;
       }
@@ -207,7 +213,7 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
       const W next = disk_extent(cv, p, r1.ux, r1.uy, q);
       W best = max_of(previous, next);
       peak_in_sector(p, r0.pseudo, r1.pseudo, q, &best);
-      if (const Status st = store_sector(best, c.unit, j, &out[static_cast<std::size_t>(j)], d);
+      if (const Status st = store_sector(best, scale, j, &out[static_cast<std::size_t>(j)], d);
           st != Status::safe) {
         return st;
       }
@@ -215,28 +221,40 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
     }
     return accept(d);
   }
-  // Outward normals and the pseudo-angles where each arc and each offset edge begin.
+  // Outward normals, offset edge lines, and the pseudo-angles where each arc and each offset
+  // edge begin.
   for (std::int32_t i = 0; i < ng; ++i) {
     SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
-    const SamplingVertexT<W>& next = v[static_cast<std::size_t>((i + 1) % ng)];
+    const SamplingVertexT<W>& next = v[static_cast<std::size_t>(i + 1 < ng ? i + 1 : 0)];
     const W ex = next.x - p.x;
     const W ey = next.y - p.y;
     const W length = sqrt(ex * ex + ey * ey);
     p.nx = ey / length;
     p.ny = -ex / length;
+    p.support = p.nx * p.x + p.ny * p.y + q;
   }
   for (std::int32_t i = 0; i < ng; ++i) {
     SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
-    const SamplingVertexT<W>& prev = v[static_cast<std::size_t>((i + ng - 1) % ng)];
+    const SamplingVertexT<W>& prev = v[static_cast<std::size_t>(i > 0 ? i - 1 : ng - 1)];
     p.arc_start = pseudo_angle(p.x + q * prev.nx, p.y + q * prev.ny);
     p.edge_start = pseudo_angle(p.x + q * p.nx, p.y + q * p.ny);
+    // The peak unwrapped next to the middle of the arc's span; a true peak lies inside the span.
+    W span = p.edge_start - p.arc_start;
+    if (span < W(0)) {
+      span += W(4);
+    }
+    const W middle = p.arc_start + span / W(2);
+    W rel = p.peak - middle;
+    rel -= W(4) * floor(rel / W(4) + W(1) / W(2));
+    p.peak_offset = p.norm > W(0) ? span / W(2) + rel : W(8);
   }
-  // Features f = 2i (arc at P_i) and 2i+1 (edge P_i P_{i+1}) in angular order, the walk starting at
-  // the one with the smallest pseudo-angle; feature_at(k) unwraps the k-th one after it.
+  // Features f = 2i (arc around P_i) and 2i+1 (offset edge P_i P_{i+1}) in angular order. The
+  // walk starts at the feature with the smallest pseudo-angle, so one turn of features from there
+  // increases within [start, start + 4); `turn` adds 4 each time the walk comes round again.
   const std::int32_t nf = 2 * ng;
   const auto start_of = [&v](std::int32_t f) -> const W& {
-    const SamplingVertexT<W>& p = v[static_cast<std::size_t>(f / 2)];
-    return f % 2 == 0 ? p.arc_start : p.edge_start;
+    const SamplingVertexT<W>& p = v[static_cast<std::size_t>(f >> 1)];
+    return (f & 1) == 0 ? p.arc_start : p.edge_start;
   };
   std::int32_t first = 0;
   for (std::int32_t f = 1; f < nf; ++f) {
@@ -244,46 +262,59 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
       first = f;
     }
   }
-  const auto unwrapped_start = [&](std::int32_t k) {
-    return start_of((first + k) % nf) + W(4) * W(k / nf);
-  };
+  // Ray pseudo-angles are shifted by whole turns so that ray 0 falls in [start, start + 4).
   const W offset = W(-4) * floor((rays[0].pseudo - start_of(first)) / W(4));
-  const std::int32_t k_limit = 3 * nf;  // the rays span at most one turn; this bounds the walk
-  std::int32_t k = 0;
-  const auto extent = [&](const ScanRayT<W>& r) {
-    const std::int32_t f = (first + k) % nf;
-    const SamplingVertexT<W>& p = v[static_cast<std::size_t>(f / 2)];
-    return f % 2 == 0 ? disk_extent(cv, p, r.ux, r.uy, q) : edge_extent(cv, p, r.ux, r.uy, q);
+  std::int32_t f = first;
+  W turn(0);
+  W current_start = start_of(first);
+  std::int32_t next = first + 1 < nf ? first + 1 : 0;
+  W next_start = start_of(next) + (next == first ? W(4) : W(0));
+  std::int32_t steps_left = 3 * nf;  // the rays span one turn; this bounds the walk regardless
+  const auto step = [&]() {
+    f = next;
+    if (f == first) {
+      turn += W(4);
+    }
+    current_start = next_start;
+    next = f + 1 < nf ? f + 1 : 0;
+    next_start = start_of(next) + turn + (next == first ? W(4) : W(0));
+    --steps_left;
   };
-  // The far point of the arc of the current feature, if that is an arc.
-  const auto peak_in = [&](const W& p0, const W& p1, W* best) {
-    const std::int32_t f = (first + k) % nf;
-    if (f % 2 == 0) {
-      peak_in_sector(v[static_cast<std::size_t>(f / 2)], p0, p1, q, best);
+  const auto extent = [&](const ScanRayT<W>& r) {
+    const SamplingVertexT<W>& p = v[static_cast<std::size_t>(f >> 1)];
+    return (f & 1) == 0 ? disk_extent(cv, p, r.ux, r.uy, q) : edge_extent(cv, p, r.ux, r.uy, q);
+  };
+  // The far point |P_i| + q of the current feature, if it is an arc whose peak is in [p0, p1].
+  const auto peak = [&](const W& p0, const W& p1, W* best) {
+    if ((f & 1) == 0) {
+      const SamplingVertexT<W>& p = v[static_cast<std::size_t>(f >> 1)];
+      const W at = current_start + p.peak_offset;
+      if (at >= p0 && at <= p1) {
+        *best = max_of(*best, p.norm + q);
+      }
     }
   };
-  while (k < k_limit && unwrapped_start(k + 1) <= rays[0].pseudo + offset) {
-    ++k;
+  while (steps_left > 0 && next_start <= rays[0].pseudo + offset) {
+    step();
   }
   W previous = extent(rays[0]);
   for (std::int32_t j = 0; j < sectors; ++j) {
-    const ScanRayT<W>& r0 = rays[static_cast<std::size_t>(j)];
+    const W p0 = rays[static_cast<std::size_t>(j)].pseudo + offset;
     const ScanRayT<W>& r1 = rays[static_cast<std::size_t>(j + 1)];
-    const W p0 = r0.pseudo + offset;
     const W p1 = r1.pseudo + offset;
     W best = previous;
-    peak_in(p0, p1, &best);
-    while (k < k_limit && unwrapped_start(k + 1) <= p1) {
-      ++k;
-      peak_in(p0, p1, &best);
+    peak(p0, p1, &best);
+    while (steps_left > 0 && next_start <= p1) {
+      step();
+      peak(p0, p1, &best);
     }
-    const W next = extent(r1);
-    best = max_of(best, next);
-    if (const Status st = store_sector(best, c.unit, j, &out[static_cast<std::size_t>(j)], d);
+    const W after = extent(r1);
+    best = max_of(best, after);
+    if (const Status st = store_sector(best, scale, j, &out[static_cast<std::size_t>(j)], d);
         st != Status::safe) {
       return st;
     }
-    previous = next;
+    previous = after;
   }
   return accept(d);
 }
