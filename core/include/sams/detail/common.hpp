@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <limits>
 
 #include "sams/status.hpp"
 
@@ -18,6 +20,35 @@ template <class S>
 bool is_finite(const S& x) {
   using std::isfinite;
   return isfinite(x);
+}
+
+// For float and double the checks read the bits: an ordered comparison or a conversion of a
+// signalling NaN raises FE_INVALID (a trap in the OVF-1 harness), and isfinite may compile to one.
+inline bool is_finite(const float& x) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  return (bits & 0x7f800000u) != 0x7f800000u;
+}
+
+inline bool is_finite(const double& x) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  return (bits & 0x7ff0000000000000ull) != 0x7ff0000000000000ull;
+}
+
+/// A float value for a diagnostic; NaN and inf are rebuilt rather than converted, for the
+/// same reason.
+inline double to_double(const float& x) {
+  if (is_finite(x)) {
+    return static_cast<double>(x);
+  }
+  std::uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  if ((bits & 0x007fffffu) != 0) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return (bits & 0x80000000u) != 0 ? -std::numeric_limits<double>::infinity()
+                                   : std::numeric_limits<double>::infinity();
 }
 
 /// Records where an input failed and returns its status (so a check reads `return reject(...)`).

@@ -308,7 +308,12 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
       step();
       peak(p0, p1, &best);
     }
-    const W after = extent(r1);
+    W after = extent(r1);
+    if (steps_left == 0) {
+      // The walk went round more often than a convex zone allows (rounding at degenerate
+      // features): fall back to the bound that needs no order, the farthest vertex plus q.
+      after = farthest + q;
+    }
     best = max_of(best, after);
     if (const Status st = store_sector(best, scale, j, &out[static_cast<std::size_t>(j)], d);
         st != Status::safe) {

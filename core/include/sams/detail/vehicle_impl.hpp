@@ -84,7 +84,8 @@ Status check_braking_table(std::span<const BrakingMeasurementT<S>> table, Diagno
       return reject(d, Status::braking_distance_out_of_range, "braking", index, "s", to_double(s),
                     s > S(0) ? double{kMaxBrakingDistance} : 0.0);
     }
-    if (s > S(kMaxCharacteristicTime) * v) {
+    // In Wide the product is exact (24 + 10 bits), so the limit is s/v <= 1000 exactly.
+    if (static_cast<W>(s) > W(kMaxCharacteristicTime) * static_cast<W>(v)) {
       return reject(d, Status::braking_time_too_long, "braking", index, "s/v",
                     to_double(s) / to_double(v), kMaxCharacteristicTime);
     }
