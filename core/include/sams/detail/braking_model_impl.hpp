@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <type_traits>
 
 #include "sams/detail/common.hpp"
 #include "sams/types.hpp"
@@ -11,37 +13,75 @@
 namespace sams::detail {
 
 /// tau(u) = s_hat(u) / u for u >= 0 (SPEC §2): constant s_1 / v_1 below v_1 (no division by u),
-/// linear interpolation of the table, cubic extrapolation s_m u^2 / v_m^3 above v_m.
+/// linear interpolation of the table, cubic extrapolation s_m u^2 / v_m^3 above v_m; evaluated in
+/// the number type T of u (S itself, or Wide for the enclosures of step 1*).
 /// The interpolation uses the fraction f = (u - v_{j-1}) / (v_j - v_{j-1}) in [0, 1] instead of
 /// the slope: the slope of two close measurements can overflow float, the fraction cannot.
-template <class S>
-S characteristic_time(const VehicleT<S>& vehicle, const S& u) {
+template <class S, class T>
+T characteristic_time_as(const VehicleT<S>& vehicle, const T& u) {
   const auto& table = vehicle.braking;
   const std::int32_t m = vehicle.braking_count;
-  if (u <= table[0].v) {
-    return table[0].s / table[0].v;
+  const T v1 = static_cast<T>(table[0].v);
+  if (u <= v1) {
+    return static_cast<T>(table[0].s) / v1;
   }
   for (std::int32_t j = 1; j < m; ++j) {
-    const auto& lo = table[static_cast<std::size_t>(j - 1)];
-    const auto& hi = table[static_cast<std::size_t>(j)];
-    if (u <= hi.v) {
-      S f = (u - lo.v) / (hi.v - lo.v);
-      f = max_of(S(0), min_of(S(1), f));
-      const S s_hat = lo.s + (hi.s - lo.s) * f;
+    const T lo_v = static_cast<T>(table[static_cast<std::size_t>(j - 1)].v);
+    const T hi_v = static_cast<T>(table[static_cast<std::size_t>(j)].v);
+    if (u <= hi_v) {
+      const T lo_s = static_cast<T>(table[static_cast<std::size_t>(j - 1)].s);
+      const T hi_s = static_cast<T>(table[static_cast<std::size_t>(j)].s);
+      T f = (u - lo_v) / (hi_v - lo_v);
+      f = max_of(T(0), min_of(T(1), f));
+      const T s_hat = lo_s + (hi_s - lo_s) * f;
       return s_hat / u;
     }
   }
-  const auto& last = table[static_cast<std::size_t>(m - 1)];
-  const S ratio = u / last.v;  // <= 1.5 in the domain; written so that v_m^3 cannot underflow
-  return (last.s / last.v) * (ratio * ratio);
+  const T last_v = static_cast<T>(table[static_cast<std::size_t>(m - 1)].v);
+  const T last_s = static_cast<T>(table[static_cast<std::size_t>(m - 1)].s);
+  const T ratio = u / last_v;  // <= 1.5 in the domain; written so that v_m^3 cannot underflow
+  return (last_s / last_v) * (ratio * ratio);
 }
 
-/// Equivalent straight speed u = sqrt(v^2 + D^2 w^2), paper eq. (10).
 template <class S>
-S equivalent_speed(const VehicleT<S>& vehicle, const S& v, const S& w) {
+S characteristic_time(const VehicleT<S>& vehicle, const S& u) {
+  return characteristic_time_as(vehicle, u);
+}
+
+/// Equivalent straight speed u = sqrt(v^2 + D^2 w^2), paper eq. (10), in the type T.
+template <class S, class T>
+T equivalent_speed_as(const VehicleT<S>& vehicle, const S& v, const S& w) {
   using std::sqrt;
-  const S dw = vehicle.max_radius * w;
-  return sqrt(v * v + dw * dw);
+  const T tv = static_cast<T>(v);
+  const T dw = static_cast<T>(vehicle.max_radius) * static_cast<T>(w);
+  return sqrt(tv * tv + dw * dw);
+}
+
+/// x rounded to S towards -inf (down) or +inf (up); the identity when S is already Wide.
+template <class S>
+S round_down(const WideOf<S>& x) {
+  if constexpr (std::is_same_v<S, WideOf<S>>) {
+    return x;
+  } else {
+    S r = static_cast<S>(x);
+    if (static_cast<WideOf<S>>(r) > x) {
+      r = std::nextafter(r, -std::numeric_limits<S>::infinity());
+    }
+    return r;
+  }
+}
+
+template <class S>
+S round_up(const WideOf<S>& x) {
+  if constexpr (std::is_same_v<S, WideOf<S>>) {
+    return x;
+  } else {
+    S r = static_cast<S>(x);
+    if (static_cast<WideOf<S>>(r) < x) {
+      r = std::nextafter(r, std::numeric_limits<S>::infinity());
+    }
+    return r;
+  }
 }
 
 template <class S>
@@ -75,14 +115,16 @@ Status braking_model(const VehicleT<S>& vehicle, const S& v, const S& w, Braking
   if (const Status st = check_velocity(v, w, "velocity", -1, d); st != Status::safe) {
     return st;
   }
-  const S u = equivalent_speed(vehicle, v, w);
-  if (u > speed_limit(vehicle)) {
+  using W = WideOf<S>;
+  const W u = equivalent_speed_as<S, W>(vehicle, v, w);
+  const W limit = static_cast<W>(speed_limit(vehicle));
+  if (u > limit) {
     return reject(d, Status::speed_beyond_braking_table, "velocity", -1, "u", to_double(u),
-                  to_double(speed_limit(vehicle)));
+                  to_double(limit));
   }
-  const S time = detail::characteristic_time(vehicle, u) + vehicle.latency;
-  out->s = time * v;
-  out->alpha = time * w;
+  const W time = characteristic_time_as(vehicle, u) + static_cast<W>(vehicle.latency);
+  out->s = static_cast<S>(time * static_cast<W>(v));
+  out->alpha = static_cast<S>(time * static_cast<W>(w));
   return accept(d);
 }
 
@@ -100,15 +142,16 @@ std::int32_t interval_candidates(const S& lo, const S& hi, S (&out)[3]) {
   return count;
 }
 
-/// Step 1*. Each candidate is evaluated as an enclosure: u is bracketed by its rounding error
-/// (<= 4 ulp: two products, a sum, a square root and D's own error), tau is monotone in u for a
-/// convex table, so tau(u_lo) and tau(u_hi), each widened by its own rounding (<= 3 ulp), bracket
-/// the exact tau; the products with v and w are widened once more. The box therefore contains
-/// BM(v, w) evaluated exactly (BM-2), not only as float would round it; the widening is 16 ulp at
-/// most, far below NUM-1's 0.1 %.
+/// Step 1*. Each candidate is evaluated in Wide precision as an enclosure and the bounds are
+/// rounded outward to S: u is bracketed by its rounding error (a few ulp of Wide), tau is
+/// monotone in u for a convex table, so tau(u_lo) and tau(u_hi), each widened by its own rounding,
+/// bracket the exact tau; the products with v and w are widened once more. The box therefore
+/// contains BM(v, w) evaluated exactly (BM-2). Wide matters for float: subnormal speeds lose all
+/// relative precision in float products (a fuzz finding, corpus/regressions/braking/), not in double.
 template <class S>
 Status braking_model_interval(const VehicleT<S>& vehicle, const VelocityBoxT<S>& box,
                               BrakingBoxT<S>* out, Diagnostic* d) {
+  using W = WideOf<S>;
   if (const Status st = check_velocity(box.v_min, box.w_min, "velocity", 0, d); st != Status::safe) {
     return st;
   }
@@ -127,41 +170,51 @@ Status braking_model_interval(const VehicleT<S>& vehicle, const VelocityBoxT<S>&
   S ws[3];
   const std::int32_t nv = interval_candidates(box.v_min, box.v_max, vs);
   const std::int32_t nw = interval_candidates(box.w_min, box.w_max, ws);
-  const S limit = speed_limit(vehicle);
+  const W limit = static_cast<W>(speed_limit(vehicle));
+  const W latency = static_cast<W>(vehicle.latency);
+  W s_min(0);
+  W s_max(0);
+  W a_min(0);
+  W a_max(0);
   bool first = true;
   for (std::int32_t i = 0; i < nv; ++i) {
     for (std::int32_t j = 0; j < nw; ++j) {
-      const S& v = vs[i];
-      const S& w = ws[j];
-      const S u = equivalent_speed(vehicle, v, w);
+      const W v = static_cast<W>(vs[i]);
+      const W w = static_cast<W>(ws[j]);
+      const W u = equivalent_speed_as<S, W>(vehicle, vs[i], ws[j]);
       if (u > limit) {
-        return reject(d, Status::speed_beyond_braking_table, "velocity", -1, "u",
-                      to_double(u), to_double(limit));
+        return reject(d, Status::speed_beyond_braking_table, "velocity", -1, "u", to_double(u),
+                      to_double(limit));
       }
-      const S tau_lo = widen_down(detail::characteristic_time(vehicle, widen_down(u, 4)), 3);
-      const S tau_hi = widen_up(detail::characteristic_time(vehicle, widen_up(u, 4)), 3);
-      const S time_lo = widen_down(tau_lo + vehicle.latency, 1);
-      const S time_hi = widen_up(tau_hi + vehicle.latency, 1);
+      const W tau_lo = widen_down(characteristic_time_as(vehicle, widen_down(u, 4)), 4);
+      const W tau_hi = widen_up(characteristic_time_as(vehicle, widen_up(u, 4)), 4);
+      const W time_lo = widen_down(tau_lo + latency, 1);
+      const W time_hi = widen_up(tau_hi + latency, 1);
       // v * time is monotone in time; which end is lower depends on the sign of v.
-      const S s_a = v * time_lo;
-      const S s_b = v * time_hi;
-      const S a_a = w * time_lo;
-      const S a_b = w * time_hi;
-      const S s_lo = widen_down(min_of(s_a, s_b), 1);
-      const S s_hi = widen_up(max_of(s_a, s_b), 1);
-      const S a_lo = widen_down(min_of(a_a, a_b), 1);
-      const S a_hi = widen_up(max_of(a_a, a_b), 1);
+      const W s_a = v * time_lo;
+      const W s_b = v * time_hi;
+      const W a_a = w * time_lo;
+      const W a_b = w * time_hi;
+      const W s_lo = widen_down(min_of(s_a, s_b), 1);
+      const W s_hi = widen_up(max_of(s_a, s_b), 1);
+      const W a_lo = widen_down(min_of(a_a, a_b), 1);
+      const W a_hi = widen_up(max_of(a_a, a_b), 1);
       if (first) {
-        *out = BrakingBoxT<S>{s_lo, s_hi, a_lo, a_hi};
+        s_min = s_lo;
+        s_max = s_hi;
+        a_min = a_lo;
+        a_max = a_hi;
         first = false;
       } else {
-        out->s_min = min_of(out->s_min, s_lo);
-        out->s_max = max_of(out->s_max, s_hi);
-        out->alpha_min = min_of(out->alpha_min, a_lo);
-        out->alpha_max = max_of(out->alpha_max, a_hi);
+        s_min = min_of(s_min, s_lo);
+        s_max = max_of(s_max, s_hi);
+        a_min = min_of(a_min, a_lo);
+        a_max = max_of(a_max, a_hi);
       }
     }
   }
+  *out = BrakingBoxT<S>{round_down<S>(s_min), round_up<S>(s_max), round_down<S>(a_min),
+                        round_up<S>(a_max)};
   return accept(d);
 }
 

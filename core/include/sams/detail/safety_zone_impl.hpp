@@ -175,7 +175,9 @@ Status safety_zone_interval(const VehicleT<S>& vehicle, const BrakingBoxT<S>& bo
   for (std::int32_t i = 0; i < needed; ++i) {
     largest = max_of(largest, max_of(abs(w[i].x), abs(w[i].y)));
   }
-  const S q_num = largest / S(1000);
+  // 0.1 % of the largest coordinate (paper §4.6), and at least 1 um (extends SPEC §2): for a
+  // zone of sub-micrometre size float's absolute rounding (subnormals) exceeds 0.1 %.
+  const S q_num = max_of(largest / S(1000), S(1) / S(1000000));
   radius->q_a = q_a;
   radius->q_b = q_b;
   radius->q_num = q_num;
