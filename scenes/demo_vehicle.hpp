@@ -42,8 +42,9 @@ inline DemoVehicle demo_with_regular_polygon(std::int32_t n) {
     const double a = 2.0 * 3.14159265358979323846 * (i + 0.5) / n;
     v.shape.push_back({static_cast<float>(radius * std::cos(a)), static_cast<float>(radius * std::sin(a))});
   }
-  v.scanner.x = 0.0f;
-  v.scanner.y = 0.0f;
+  // The centre is inside the polygon for n >= 3; a point or a segment carries it on a vertex.
+  v.scanner.x = n >= 3 ? 0.0f : v.shape[0].x;
+  v.scanner.y = n >= 3 ? 0.0f : v.shape[0].y;
   return v;
 }
 

@@ -70,8 +70,7 @@ const char* rule_text(Status status) noexcept {
     case Status::scanner_sectors_out_of_range: return "must be in [1, 4096], limit";
     case Status::scanner_fov_out_of_range: return "rad is outside [-pi, pi], limit";
     case Status::scanner_fov_reversed: return "rad must be greater than fov[0] =";
-    case Status::scanner_outside_shape:
-      return "is outside the convex hull of the shape (x = value, y = limit):";
+    case Status::scanner_outside_shape: return "is outside the convex hull of the shape";
     case Status::scan_overflow: return "units does not fit Int32, limit";
     case Status::capacity_exceeded: return "is the capacity given, but it needs";
   }
@@ -92,9 +91,14 @@ std::size_t describe(const Diagnostic& d, char* buffer, std::size_t capacity) no
   } else {
     std::snprintf(where, sizeof where, "%s", d.field != nullptr ? d.field : "input");
   }
+  // Values are printed so that they round-trip as float (9 digits); limits are float constants
+  // or values derived from the input, for which 7 digits say enough.
   const int written =
-      std::snprintf(buffer, capacity, "%s: %s = %.9g %s %.9g.", status_name(d.status), where, d.value,
-                    rule_text(d.status), d.limit);
+      d.status == Status::scanner_outside_shape
+          ? std::snprintf(buffer, capacity, "%s: %s = (%.9g, %.9g) is outside the convex hull of the shape.",
+                          status_name(d.status), where, d.value, d.limit)
+          : std::snprintf(buffer, capacity, "%s: %s = %.9g %s %.7g.", status_name(d.status), where, d.value,
+                          rule_text(d.status), d.limit);
   return written < 0 ? 0 : static_cast<std::size_t>(written);
 }
 

@@ -107,7 +107,8 @@ template <class S>
 struct VehicleT {
   std::array<Vec2T<S>, kMaxShapePoints> shape{};
   std::int32_t shape_count = 0;
-  S max_radius{};  ///< D = max_i |R_i|.
+  S max_radius{};  ///< D = max_i |R_i|, rounded up (q_B needs an upper bound).
+  WideOf<S> max_radius_wide{};  ///< D in Wide, within an ulp of Wide: step 1* brackets u with it.
   std::array<BrakingMeasurementT<S>, kMaxMeasurements> braking{};
   std::int32_t braking_count = 0;
   S latency{};

@@ -53,7 +53,14 @@ template <class S, class T>
 T equivalent_speed_as(const VehicleT<S>& vehicle, const S& v, const S& w) {
   using std::sqrt;
   const T tv = static_cast<T>(v);
-  const T dw = static_cast<T>(vehicle.max_radius) * static_cast<T>(w);
+  // D in the precision of the evaluation: the Wide value for an enclosure, float D otherwise.
+  T radius;
+  if constexpr (std::is_same_v<T, WideOf<S>>) {
+    radius = vehicle.max_radius_wide;
+  } else {
+    radius = static_cast<T>(vehicle.max_radius);
+  }
+  const T dw = radius * static_cast<T>(w);
   return sqrt(tv * tv + dw * dw);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "sams/detail/braking_model_impl.hpp"
 #include "sams/detail/common.hpp"
 #include "sams/detail/convex_hull_impl.hpp"
 #include "sams/detail/sampling_impl.hpp"
@@ -203,13 +204,17 @@ Status prepare_vehicle(const VehicleConfigT<S>& config, VehicleT<S>* vehicle, Di
     return st;
   }
   vehicle->shape_count = static_cast<std::int32_t>(config.shape.size());
-  S largest(0);
+  using W = WideOf<S>;
+  W largest(0);
   for (std::size_t i = 0; i < config.shape.size(); ++i) {
     const Vec2T<S>& p = config.shape[i];
     vehicle->shape[i] = p;
-    largest = max_of(largest, p.x * p.x + p.y * p.y);
+    const W x = static_cast<W>(p.x);
+    const W y = static_cast<W>(p.y);
+    largest = max_of(largest, x * x + y * y);  // exact squares of float in double, one rounding
   }
-  vehicle->max_radius = widen_up(sqrt(largest), 2);  // an upper bound of D, as u and q_B need
+  vehicle->max_radius_wide = sqrt(largest);
+  vehicle->max_radius = round_up<S>(widen_up(vehicle->max_radius_wide, 2));
   vehicle->braking_count = static_cast<std::int32_t>(config.braking.size());
   for (std::size_t j = 0; j < config.braking.size(); ++j) {
     vehicle->braking[j] = config.braking[j];

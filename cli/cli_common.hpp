@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+// What every subcommand shares: option parsing, the error report, float formatting.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "config_json.hpp"
+
+namespace sams::cli {
+
+/// Exit statuses (SPEC §5): 0 success, 1 a check failed, 2 bad input, 3 internal error.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitCheckFailed = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInternal = 3;
+
+namespace status {
+inline constexpr const char* kCommandMissing = "command_missing";
+inline constexpr const char* kCommandUnknown = "command_unknown";
+inline constexpr const char* kOptionUnknown = "option_unknown";
+inline constexpr const char* kOptionMissing = "option_missing";
+inline constexpr const char* kOptionRepeated = "option_repeated";
+inline constexpr const char* kOptionValueMissing = "option_value_missing";
+inline constexpr const char* kOutputUnwritable = "output_unwritable";
+inline constexpr const char* kOutputNotFinite = "output_not_finite";
+inline constexpr const char* kInternalError = "internal_error";
+}  // namespace status
+
+/// A subcommand: `run` gets the arguments after its name and returns the exit status.
+struct Command {
+  std::string_view name;
+  std::string_view summary;
+  int (*run)(std::span<const std::string_view> args);
+};
+
+/// One "--name VALUE" option (VALUE may also be attached as --name=VALUE and may start with '-',
+/// so that --w -0.1:0.1 works).
+struct OptionSpec {
+  std::string_view name;  ///< without the leading "--"
+  std::string_view value_name;
+  std::string_view help;
+  bool required = false;
+};
+
+struct ParsedOptions {
+  bool help = false;
+  std::map<std::string, std::string, std::less<>> values;
+
+  [[nodiscard]] const std::string* get(std::string_view name) const {
+    const auto it = values.find(name);
+    return it == values.end() ? nullptr : &it->second;
+  }
+};
+
+/// Parses `args` against `specs`; -h/--help anywhere sets `help` and skips the other checks.
+[[nodiscard]] std::optional<Failure> parse_options(std::string_view command, std::span<const std::string_view> args,
+                                                   std::span<const OptionSpec> specs, ParsedOptions* out);
+
+/// Prints "usage: sams COMMAND OPTIONS" and the option table to stdout.
+void print_usage(std::string_view command, std::string_view summary, std::span<const OptionSpec> specs);
+
+/// Parses a decimal integer in [lo, hi] given to `option`.
+[[nodiscard]] std::optional<Failure> parse_int(std::string_view text, std::string_view option, long long lo,
+                                               long long hi, long long* out);
+
+/// Prints {"status": ..., "message": ...} on stdout and the message as one line on stderr;
+/// returns kExitBadInput (or `exit_status`).
+int report(const Failure& failure, int exit_status = kExitBadInput);
+
+/// Shortest text that reads back as the same float32: "%.9g" (never nan/inf: callers check).
+[[nodiscard]] std::string format_float(float v);
+
+/// A JSON string literal (UTF-8 errors replaced).
+[[nodiscard]] std::string json_string(std::string_view s);
+
+}  // namespace sams::cli

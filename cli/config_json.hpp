@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+// The vehicle file of SPEC §5 and the CLI's "LO:HI" intervals, read into owned storage.
+// Only syntax, types and representability are checked here; the domain (SPEC §3) is the core's
+// job (sams::prepare_vehicle, sams::compute_zone), so that there is one place that decides it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sams/status.hpp"
+#include "sams/types.hpp"
+
+namespace sams::cli {
+
+/// Status names of failures found before the core runs (the JSON `status`; see cli/README.md).
+namespace status {
+inline constexpr const char* kFileUnreadable = "config_file_unreadable";
+inline constexpr const char* kFileTooLarge = "config_file_too_large";
+inline constexpr const char* kJsonSyntax = "config_json_syntax";
+inline constexpr const char* kFieldMissing = "config_field_missing";
+inline constexpr const char* kFieldUnknown = "config_field_unknown";
+inline constexpr const char* kFieldDuplicate = "config_field_duplicate";
+inline constexpr const char* kFieldWrongType = "config_field_wrong_type";
+inline constexpr const char* kFieldWrongLength = "config_field_wrong_length";
+inline constexpr const char* kValueNotFloat32 = "config_value_not_float32";
+inline constexpr const char* kValueNotInteger = "config_value_not_integer";
+inline constexpr const char* kValueNotInt32 = "config_value_not_int32";
+inline constexpr const char* kArgumentInvalid = "argument_invalid";
+inline constexpr const char* kArgumentNotFloat32 = "argument_not_float32";
+}  // namespace status
+
+/// A rejected input: the JSON `status` and one sentence (field, index, value) for stderr.
+struct Failure {
+  std::string status;
+  std::string message;
+};
+
+/// The status and sentence of a core rejection (sams::status_name, sams::describe).
+[[nodiscard]] Failure core_failure(const Diagnostic& diagnostic);
+
+/// A parsed vehicle file. view() points into this object: keep it alive while the view is used.
+struct VehicleFile {
+  std::vector<Vec2> shape;
+  std::vector<BrakingMeasurement> braking;
+  float latency = 0.0f;
+  std::int32_t arc_segments = kDefaultArcSegments;
+  bool has_scanner = false;
+  ScannerConfig scanner{};
+
+  [[nodiscard]] VehicleConfig view() const;
+};
+
+/// Largest vehicle file read (a full-size configuration is a few kB).
+inline constexpr std::size_t kMaxFileBytes = 16u << 20;
+
+/// Reads and parses `path`; `origin` in messages is the path as given.
+[[nodiscard]] std::optional<Failure> load_vehicle_file(const std::string& path, VehicleFile* out);
+
+/// Parses JSON text; `origin` names it in messages (a file name).
+[[nodiscard]] std::optional<Failure> parse_vehicle_json(std::string_view text, const std::string& origin,
+                                                        VehicleFile* out);
+
+/// Parses "LO:HI" (two decimal numbers, finite, representable as float32). LO > HI is accepted
+/// here: the core rejects it as velocity_interval_reversed. `option` names it in messages.
+[[nodiscard]] std::optional<Failure> parse_interval(std::string_view text, const std::string& option,
+                                                    float* lo, float* hi);
+
+}  // namespace sams::cli
