@@ -87,10 +87,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   };
   const VelocityBox& b = in.box;
   constexpr int kGrid = 6;
+  // (1 - t) lo + t hi hits both ends exactly; lo + (hi - lo) t does not when |lo| >> |hi|.
+  const auto lerp = [](LD lo, LD hi, int k) { return lo * (kGrid - k) / kGrid + hi * k / kGrid; };
   for (int i = 0; i <= kGrid; ++i) {
     for (int j = 0; j <= kGrid; ++j) {
-      check(b.v_min + (static_cast<LD>(b.v_max) - b.v_min) * i / kGrid,
-            b.w_min + (static_cast<LD>(b.w_max) - b.w_min) * j / kGrid);
+      check(lerp(b.v_min, b.v_max, i), lerp(b.w_min, b.w_max, j));
     }
   }
   if (b.v_min < 0 && b.v_max > 0) {

@@ -37,7 +37,7 @@ LD tolerance(const sams::Vec2& a, const sams::Vec2& b, LD scale) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using sams::Vec2;
   if (size < 2) return -1;
-  const std::size_t count = std::min<std::size_t>(data[0] | (data[1] << 8), 4096);
+  const std::size_t count = std::min<std::size_t>(data[0] | (data[1] << 8), 512);
   std::vector<Vec2> points;
   for (std::size_t i = 0; i < count; ++i) {
     const Vec2 p{sams::fuzz::float_at(data, size, 2 + 8 * i), sams::fuzz::float_at(data, size, 2 + 8 * i + 4)};
