@@ -37,6 +37,10 @@ inline constexpr float kMinScanUnit = 1e-6f;
 inline constexpr float kMaxScanUnit = 1.0f;
 inline constexpr std::int32_t kMaxSectors = 4096;
 
+/// Floor of the numerical margin q_num in metres (extends SPEC §2): 0.1 % of a zone smaller
+/// than ~1e-35 m is subnormal, where float rounds in absolute steps larger than the margin.
+inline constexpr float kMinNumericalMargin = 1e-30f;
+
 /// Sizes of the caller-provided buffers.
 [[nodiscard]] constexpr std::int32_t zone_point_count(std::int32_t n, std::int32_t arc_segments) {
   return n + 4 * n * (arc_segments + 1);

@@ -11,7 +11,7 @@
 namespace sams {
 
 template <class S>
-using SamplingVertexOf = detail::SamplingVertexT<WideOf<S>>;
+using SamplingVertexOf = SamplingVertexT<WideOf<S>>;
 
 /// For each sector j of the prepared scanner, the smallest d_j with d_j unit >= the largest
 /// distance from the scanner of A(hull; q) inside the sector (SC-1); the excess over the exact

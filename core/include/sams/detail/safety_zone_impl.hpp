@@ -175,9 +175,10 @@ Status safety_zone_interval(const VehicleT<S>& vehicle, const BrakingBoxT<S>& bo
   for (std::int32_t i = 0; i < needed; ++i) {
     largest = max_of(largest, max_of(abs(w[i].x), abs(w[i].y)));
   }
-  // 0.1 % of the largest coordinate (paper §4.6), and at least 1 um (extends SPEC §2): for a
-  // zone of sub-micrometre size float's absolute rounding (subnormals) exceeds 0.1 %.
-  const S q_num = max_of(largest / S(1000), S(1) / S(1000000));
+  // 0.1 % of the largest coordinate (paper §4.6), and at least kMinNumericalMargin (extends
+  // SPEC §2): below M ~ 1e-35 m the 0.1 % is subnormal and cannot absorb float's absolute
+  // rounding (a fuzz finding); the floor changes no zone larger than that.
+  const S q_num = max_of(largest / S(1000), S(kMinNumericalMargin));
   radius->q_a = q_a;
   radius->q_b = q_b;
   radius->q_num = q_num;

@@ -10,6 +10,25 @@
 #include "sams/detail/common.hpp"
 #include "sams/types.hpp"
 
+namespace sams {
+
+/// One hull vertex in the scanner frame with what the sweep needs of it.
+template <class W>
+struct SamplingVertexT {
+  W x{};
+  W y{};
+  W nx{};          ///< outward unit normal of the edge from this vertex to the next
+  W ny{};
+  W norm{};        ///< distance from the scanner
+  W peak{};        ///< pseudo-angle of the vertex direction (where its arc is farthest)
+  W arc_start{};   ///< pseudo-angle of P_i + q n_{i-1}, where the arc around P_i begins
+  W edge_start{};  ///< pseudo-angle of P_i + q n_i, where the offset edge begins
+  W support{};     ///< n_i . P_i + q: the offset edge line is n_i . x = support
+  W peak_offset{}; ///< peak - arc_start, unwrapped within the arc; > 4 when there is no peak
+};
+
+}  // namespace sams
+
 namespace sams::detail {
 
 /// Monotone stand-in for the angle of (x, y) in [0, 4) ("diamond angle"): 0 at +x, 1 at +y,
@@ -58,20 +77,6 @@ void prepare_scan_rays(PreparedScannerT<S>* scanner) {
   scanner->sin_theta = sin(static_cast<W>(theta));
 }
 
-/// One hull vertex in the scanner frame with what the sweep needs of it.
-template <class W>
-struct SamplingVertexT {
-  W x{};
-  W y{};
-  W nx{};          ///< outward unit normal of the edge from this vertex to the next
-  W ny{};
-  W norm{};        ///< distance from the scanner
-  W peak{};        ///< pseudo-angle of the vertex direction (where its arc is farthest)
-  W arc_start{};   ///< pseudo-angle of P_i + q n_{i-1}, where the arc around P_i begins
-  W edge_start{};  ///< pseudo-angle of P_i + q n_i, where the offset edge begins
-  W support{};     ///< n_i . P_i + q: the offset edge line is n_i . x = support
-  W peak_offset{}; ///< peak - arc_start, unwrapped within the arc; > 4 when there is no peak
-};
 
 template <class W>
 W support_bound(std::span<const SamplingVertexT<W>> v, const W& ux, const W& uy, const W& q) {

@@ -1,0 +1,279 @@
+// SPDX-License-Identifier: MIT
+// sams::convex_hull: counter-clockwise vertices from the lexicographically smallest, duplicates and
+// collinear points dropped, caller buffers never overrun.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "sams/convex_hull.hpp"
+#include "test_util.hpp"
+
+namespace sams::test {
+namespace {
+
+constexpr Vec2 kSentinel{-12345.0f, 6789.0f};
+
+bool is_sentinel(const Vec2& p) { return p.x == kSentinel.x && p.y == kSentinel.y; }
+
+struct HullRun {
+  Status status;
+  std::vector<Vec2> hull;  // the vertices written, hull_count of them
+};
+
+/// Runs convex_hull with exactly the documented buffer sizes inside vectors that are larger by
+/// `guard` sentinel elements, and checks the sentinels past each span survive.
+HullRun run_hull(const std::vector<Vec2>& points, std::size_t guard = 8) {
+  const std::size_t n = points.size();
+  std::vector<Vec2> scratch(n + guard, kSentinel);
+  std::vector<Vec2> hull(static_cast<std::size_t>(hull_capacity(static_cast<std::int32_t>(n))) + guard, kSentinel);
+  std::int32_t count = -1;
+  const Status st = convex_hull<float>(points, std::span<Vec2>(scratch.data(), n),
+                                       std::span<Vec2>(hull.data(), hull.size() - guard), &count);
+  for (std::size_t i = n; i < scratch.size(); ++i) EXPECT_TRUE(is_sentinel(scratch[i])) << "scratch[" << i << "]";
+  for (std::size_t i = hull.size() - guard; i < hull.size(); ++i) EXPECT_TRUE(is_sentinel(hull[i])) << "hull[" << i << "]";
+  HullRun r{st, {}};
+  if (st == Status::safe) {
+    EXPECT_GE(count, 1);
+    r.hull.assign(hull.begin(), hull.begin() + count);
+  } else {
+    EXPECT_EQ(count, 0);
+  }
+  return r;
+}
+
+void expect_vertices(const std::vector<Vec2>& got, const std::vector<Vec2>& expected) {
+  ASSERT_EQ(got.size(), expected.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].x, expected[i].x) << "vertex " << i;
+    EXPECT_EQ(got[i].y, expected[i].y) << "vertex " << i;
+  }
+}
+
+TEST(ConvexHull, SquareWithInteriorCollinearAndDuplicatePoints) {
+  // Square [0, 2]^2 plus interior points, edge midpoints (collinear with hull edges), and repeats
+  // of corners. Hull: the four corners, counter-clockwise from the lexicographically smallest
+  // (0, 0): (0,0) -> (2,0) -> (2,2) -> (0,2). Hull vertices are input points: compared exactly.
+  const std::vector<Vec2> points{{1, 1}, {2, 2}, {1, 0}, {0.5f, 1.5f}, {0, 2}, {2, 1}, {2, 0},
+                                 {2, 2}, {0, 1}, {1, 2}, {0, 0}, {0, 0}, {1.5f, 0.25f}, {2, 2}};
+  const HullRun r = run_hull(points);
+  ASSERT_EQ(r.status, Status::safe);
+  expect_vertices(r.hull, {{0, 0}, {2, 0}, {2, 2}, {0, 2}});
+}
+
+TEST(ConvexHull, AllIdenticalPointsGiveOneVertex) {
+  const std::vector<Vec2> points(7, Vec2{3.0f, -1.0f});
+  const HullRun r = run_hull(points);
+  ASSERT_EQ(r.status, Status::safe);
+  expect_vertices(r.hull, {{3.0f, -1.0f}});
+}
+
+TEST(ConvexHull, SinglePoint) {
+  const HullRun r = run_hull({{0.25f, 0.5f}});
+  ASSERT_EQ(r.status, Status::safe);
+  expect_vertices(r.hull, {{0.25f, 0.5f}});
+}
+
+TEST(ConvexHull, TwoDistinctPointsGiveTwoVertices) {
+  // {(1,1), (-1,2)} with a repeat: a segment; lexicographically smallest first.
+  const HullRun r = run_hull({{1, 1}, {-1, 2}, {1, 1}});
+  ASSERT_EQ(r.status, Status::safe);
+  expect_vertices(r.hull, {{-1, 2}, {1, 1}});
+}
+
+TEST(ConvexHull, CollinearPointsGiveTheirEndPoints) {
+  // Points on the line y = x (exact in float): the hull is the segment (0,0)-(3,3).
+  const HullRun r = run_hull({{2, 2}, {0, 0}, {3, 3}, {1, 1}, {0.5f, 0.5f}});
+  ASSERT_EQ(r.status, Status::safe);
+  expect_vertices(r.hull, {{0, 0}, {3, 3}});
+  // A vertical line: same x, ordered by y.
+  const HullRun v = run_hull({{1, 5}, {1, -2}, {1, 0}});
+  ASSERT_EQ(v.status, Status::safe);
+  expect_vertices(v.hull, {{1, -2}, {1, 5}});
+}
+
+TEST(ConvexHull, PointOnADiagonalEdgeIsDropped) {
+  // Triangle (0,0), (4,0), (4,4); (2,2) lies exactly on the edge (4,4)-(0,0); (3,1) inside.
+  const HullRun r = run_hull({{2, 2}, {4, 4}, {3, 1}, {0, 0}, {4, 0}});
+  ASSERT_EQ(r.status, Status::safe);
+  expect_vertices(r.hull, {{0, 0}, {4, 0}, {4, 4}});
+}
+
+TEST(ConvexHull, CounterClockwiseAndContainsEveryPoint) {
+  // 100 points on a circle of radius 1 (all hull vertices: the sagitta between neighbours,
+  // 1 - cos(pi/100) = 5e-4, is far above float rounding) plus 50 interior points.
+  std::vector<Vec2> points;
+  for (int i = 0; i < 100; ++i) {
+    const double a = 2 * kPi * (i * 37 % 100) / 100.0;  // shuffled order
+    points.push_back({static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a))});
+  }
+  for (int i = 0; i < 50; ++i) {
+    const double a = 0.7 * i;
+    const double r = 0.9 * (i % 7) / 7.0;
+    points.push_back({static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a))});
+  }
+  const HullRun r = run_hull(points);
+  ASSERT_EQ(r.status, Status::safe);
+  ASSERT_EQ(r.hull.size(), 100u);
+  // Starts at the lexicographically smallest point: (-1, 0) (a = pi, cos exactly -1 in float).
+  for (const Vec2& p : points) {
+    EXPECT_FALSE(p.x < r.hull[0].x || (p.x == r.hull[0].x && p.y < r.hull[0].y));
+  }
+  // Strictly left turns at every vertex (counter-clockwise, no collinear vertex).
+  const std::size_t n = r.hull.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const P2 a = to_p2(r.hull[i]);
+    const P2 b = to_p2(r.hull[(i + 1) % n]);
+    const P2 c = to_p2(r.hull[(i + 2) % n]);
+    EXPECT_GT((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x), 0.0) << "turn at " << i;
+  }
+  // Every input point inside or on the hull.
+  std::vector<P2> poly;
+  for (const Vec2& p : r.hull) poly.push_back(to_p2(p));
+  for (const Vec2& p : points) EXPECT_LE(distance_to_convex(poly, to_p2(p)), 0.0);
+}
+
+TEST(ConvexHull, EmptyInputIsShapeEmpty) {
+  std::vector<Vec2> scratch(4, kSentinel);
+  std::vector<Vec2> hull(8, kSentinel);
+  std::int32_t count = -1;
+  EXPECT_EQ(convex_hull<float>(std::span<const Vec2>(), scratch, hull, &count), Status::shape_empty);
+  EXPECT_EQ(count, 0);
+  for (const Vec2& p : scratch) EXPECT_TRUE(is_sentinel(p));
+  for (const Vec2& p : hull) EXPECT_TRUE(is_sentinel(p));
+}
+
+TEST(ConvexHull, CapacityExceededWritesNothing) {
+  // Documented sizes: scratch >= n, hull >= hull_capacity(n) = 2n. One element short of either
+  // -> capacity_exceeded, hull_count 0 and every element of both vectors (inside and past the
+  // span) still the sentinel.
+  const std::vector<Vec2> points{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5f, 0.5f}};
+  const std::size_t n = points.size();
+  for (int which = 0; which < 2; ++which) {
+    const std::size_t scratch_size = which == 0 ? n - 1 : n;
+    const std::size_t hull_size = which == 1 ? 2 * n - 1 : 2 * n;
+    std::vector<Vec2> scratch(scratch_size + 4, kSentinel);
+    std::vector<Vec2> hull(hull_size + 4, kSentinel);
+    std::int32_t count = -1;
+    EXPECT_EQ(convex_hull<float>(points, std::span<Vec2>(scratch.data(), scratch_size),
+                                 std::span<Vec2>(hull.data(), hull_size), &count),
+              Status::capacity_exceeded)
+        << (which == 0 ? "scratch" : "hull");
+    EXPECT_EQ(count, 0);
+    for (const Vec2& p : scratch) EXPECT_TRUE(is_sentinel(p));
+    for (const Vec2& p : hull) EXPECT_TRUE(is_sentinel(p));
+  }
+}
+
+TEST(ConvexHull, ExactCapacityNeverWritesPastTheEnd) {
+  // The worst case for the chain's temporary use of the hull buffer: all points on a circle
+  // (every point is pushed once per chain). run_hull checks the guard sentinels.
+  for (int n : {3, 4, 17, 64}) {
+    std::vector<Vec2> points;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * kPi * i / n;
+      points.push_back({static_cast<float>(10 * std::cos(a)), static_cast<float>(10 * std::sin(a))});
+    }
+    const HullRun r = run_hull(points, 16);
+    ASSERT_EQ(r.status, Status::safe);
+    EXPECT_EQ(r.hull.size(), static_cast<std::size_t>(n));
+  }
+}
+
+// ----- randomised comparison with an exact reference ---------------------------------------------
+
+/// splitmix64: a fixed, portable pseudo-random sequence (the cases are the same on every run).
+struct Rng {
+  std::uint64_t state;
+  std::uint64_t next() {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  std::int64_t in(std::int64_t lo, std::int64_t hi) {  // uniform in [lo, hi]
+    return lo + static_cast<std::int64_t>(next() % static_cast<std::uint64_t>(hi - lo + 1));
+  }
+};
+
+/// Exact reference for integer points (|coordinate| <= 2^22, so the cross products fit int64 and
+/// the points are exact in float): Andrew's monotone chain in integers, strict left turns only,
+/// counter-clockwise from the lexicographically smallest point.
+std::vector<std::array<std::int64_t, 2>> exact_hull(std::vector<std::array<std::int64_t, 2>> p) {
+  std::sort(p.begin(), p.end());
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() <= 1) return p;
+  const auto cross = [](const auto& o, const auto& a, const auto& b) {
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+  };
+  std::vector<std::array<std::int64_t, 2>> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+TEST(ConvexHull, MatchesAnExactReferenceOnRandomIntegerPoints) {
+  // Point sets of many shapes: small grids (duplicates and collinear points everywhere), large
+  // coordinates, points on a few lines, and monotone runs in both directions (a zone's arcs, which
+  // the sort may treat specially), each optionally scaled by a power of two (exact in float).
+  Rng rng{12345};
+  int cases = 0;
+  for (int round = 0; round < 600; ++round) {
+    const int kind = round % 6;
+    const int n = static_cast<int>(rng.in(1, round % 50 == 0 ? 1500 : 70));
+    std::vector<std::array<std::int64_t, 2>> pts;
+    for (int i = 0; i < n; ++i) {
+      std::int64_t x = 0;
+      std::int64_t y = 0;
+      switch (kind) {
+        case 0: x = rng.in(-3, 3); y = rng.in(-3, 3); break;                          // tiny grid
+        case 1: x = rng.in(-(1 << 22), 1 << 22); y = rng.in(-(1 << 22), 1 << 22); break;  // large
+        case 2: {  // on one of three lines through the origin
+          const std::int64_t t = rng.in(-50, 50);
+          const int line = static_cast<int>(rng.in(0, 2));
+          x = line == 0 ? t : (line == 1 ? 0 : t);
+          y = line == 0 ? 2 * t : (line == 1 ? t : -t);
+          break;
+        }
+        case 3: x = i; y = (i * 7919) % 13; break;                                      // ascending x
+        case 4: x = n - i; y = (i * 31) % 5 - (i % 2); break;                           // descending x
+        default: {  // arcs: runs of 9 points ascending or descending, repeating values
+          const int run = i / 9;
+          const int j = i % 9;
+          x = (run % 2 == 0 ? j : 8 - j) + run;
+          y = (j * j) % 11 + ((run * 3) % 7);
+          break;
+        }
+      }
+      pts.push_back({x, y});
+    }
+    const int shift = static_cast<int>(rng.in(-30, 0)) * (round % 3 == 0 ? 1 : 0);
+    std::vector<Vec2> points;
+    for (const auto& p : pts) {
+      points.push_back({std::ldexp(static_cast<float>(p[0]), shift), std::ldexp(static_cast<float>(p[1]), shift)});
+    }
+    const auto expected = exact_hull(pts);
+    const HullRun r = run_hull(points, 4);
+    ASSERT_EQ(r.status, Status::safe) << "round " << round;
+    ASSERT_EQ(r.hull.size(), expected.size()) << "round " << round << " kind " << kind << " n " << n;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      EXPECT_EQ(r.hull[i].x, std::ldexp(static_cast<float>(expected[i][0]), shift)) << "round " << round << " v " << i;
+      EXPECT_EQ(r.hull[i].y, std::ldexp(static_cast<float>(expected[i][1]), shift)) << "round " << round << " v " << i;
+    }
+    ++cases;
+  }
+  EXPECT_EQ(cases, 600);
+}
+
+}  // namespace
+}  // namespace sams::test

@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: MIT
+// DET-1: identical inputs give bit-identical outputs, and the outputs of fixed scenes do not
+// drift (golden FNV-1a hashes).
+#include <gtest/gtest.h>
+
+#include <cinttypes>
+#include <cstdio>
+#include <vector>
+
+#include "sams/pipeline.hpp"
+#include "scenes/demo_vehicle.hpp"
+#include "test_util.hpp"
+
+namespace sams::test {
+namespace {
+
+struct Scene {
+  const char* name;
+  VelocityBox box;
+  std::uint64_t golden;  // FNV-1a of the outputs, see output_hash
+};
+
+// Golden hashes of the demo vehicle (scenes/demo_vehicle.hpp) on four boxes. They pin the exact
+// float results of this build (g++ 12, -O2 -ffp-contract=off, glibc's libm on x86-64). To
+// regenerate after an intended change of the core: run
+//   build-tests/bin/test_determinism --gtest_filter='*Golden*'
+// and copy the "actual" values printed on mismatch here (after checking why they changed).
+// Recorded from the core of commit c7fdc2b (step 1* in double with D in double), after the SC-1
+// checks of test_sampling passed on the same four boxes.
+const Scene kScenes[] = {
+    {"straight", {1.96f, 2.04f, -0.04f, 0.04f}, 0x2908ce11594b85afull},
+    {"curve", scenes::demo_velocity_box(), 0x82a3990772a1f9b5ull},
+    {"spin", {-0.02f, 0.02f, 0.9f, 1.1f}, 0xdbe96d402afb7280ull},
+    {"reverse", {-1.0f, -0.9f, -0.1f, 0.1f}, 0x9ed5c70275379ce3ull},
+};
+
+struct Output {
+  Status status;
+  Zone zone;
+  std::vector<Vec2> points;
+  std::vector<Vec2> hull;
+  std::vector<std::int32_t> scan;
+};
+
+Output run(const Vehicle& vehicle, const VelocityBox& box) {
+  OwnedBuffers buf(vehicle);
+  Output out{};
+  out.status = compute_zone(vehicle, box, buf.buffers(), &out.zone);
+  out.points.assign(buf.points.begin(), buf.points.begin() + out.zone.point_count);
+  out.hull.assign(buf.hull.begin(), buf.hull.begin() + out.zone.hull_count);
+  out.scan.assign(buf.scan.begin(), buf.scan.begin() + out.zone.scan_count);
+  return out;
+}
+
+/// FNV-1a over the bytes of W (x, y per point), q, the braking box (s_min, s_max, alpha_min,
+/// alpha_max) and the scan (Int32 per sector), in that order. Field by field, so padding never
+/// enters.
+std::uint64_t output_hash(const Output& o) {
+  Fnv1a h;
+  for (const Vec2& p : o.points) {
+    h.add(&p.x, 4);
+    h.add(&p.y, 4);
+  }
+  h.add(&o.zone.radius.q, 4);
+  h.add(&o.zone.box.s_min, 4);
+  h.add(&o.zone.box.s_max, 4);
+  h.add(&o.zone.box.alpha_min, 4);
+  h.add(&o.zone.box.alpha_max, 4);
+  for (const std::int32_t d : o.scan) h.add(&d, 4);
+  return h.h;
+}
+
+class Determinism : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const scenes::DemoVehicle demo;
+    Diagnostic d;
+    vehicle_ = std::make_unique<Vehicle>();
+    ASSERT_EQ(prepare_vehicle(demo.config(), vehicle_.get(), &d), Status::safe) << describe_string(d);
+  }
+  std::unique_ptr<Vehicle> vehicle_;
+};
+
+TEST_F(Determinism, TwoRunsAreBitIdentical) {
+  for (const Scene& scene : kScenes) {
+    const Output a = run(*vehicle_, scene.box);
+    // A second, separately prepared vehicle and fresh buffers: no hidden state may leak.
+    const scenes::DemoVehicle demo;
+    auto other = std::make_unique<Vehicle>();
+    ASSERT_EQ(prepare_vehicle(demo.config(), other.get()), Status::safe);
+    const Output b = run(*other, scene.box);
+    const Output c = run(*vehicle_, scene.box);
+    ASSERT_EQ(a.status, Status::safe) << scene.name;
+    for (const Output* x : {&b, &c}) {
+      ASSERT_EQ(x->status, a.status) << scene.name;
+      ASSERT_EQ(x->points.size(), a.points.size()) << scene.name;
+      ASSERT_EQ(x->hull.size(), a.hull.size()) << scene.name;
+      ASSERT_EQ(x->scan.size(), a.scan.size()) << scene.name;
+      for (std::size_t k = 0; k < a.points.size(); ++k) {
+        ASSERT_EQ(bits_of(x->points[k].x), bits_of(a.points[k].x)) << scene.name << " W " << k;
+        ASSERT_EQ(bits_of(x->points[k].y), bits_of(a.points[k].y)) << scene.name << " W " << k;
+      }
+      for (std::size_t k = 0; k < a.hull.size(); ++k) {
+        ASSERT_EQ(bits_of(x->hull[k].x), bits_of(a.hull[k].x)) << scene.name << " hull " << k;
+        ASSERT_EQ(bits_of(x->hull[k].y), bits_of(a.hull[k].y)) << scene.name << " hull " << k;
+      }
+      EXPECT_EQ(bits_of(x->zone.radius.q), bits_of(a.zone.radius.q)) << scene.name;
+      EXPECT_EQ(bits_of(x->zone.box.s_min), bits_of(a.zone.box.s_min)) << scene.name;
+      EXPECT_EQ(bits_of(x->zone.box.s_max), bits_of(a.zone.box.s_max)) << scene.name;
+      EXPECT_EQ(bits_of(x->zone.box.alpha_min), bits_of(a.zone.box.alpha_min)) << scene.name;
+      EXPECT_EQ(bits_of(x->zone.box.alpha_max), bits_of(a.zone.box.alpha_max)) << scene.name;
+      EXPECT_EQ(x->scan, a.scan) << scene.name;
+      EXPECT_EQ(output_hash(*x), output_hash(a)) << scene.name;
+    }
+  }
+}
+
+TEST_F(Determinism, GoldenHashes) {
+  for (const Scene& scene : kScenes) {
+    const Output o = run(*vehicle_, scene.box);
+    ASSERT_EQ(o.status, Status::safe) << scene.name;
+    const std::uint64_t actual = output_hash(o);
+    char text[32];
+    std::snprintf(text, sizeof text, "0x%016" PRIx64 "ull", actual);
+    EXPECT_EQ(actual, scene.golden) << scene.name << ": actual " << text;
+  }
+}
+
+TEST(DeterminismHash, HashSeesEveryOutput) {
+  // The hash must change when any hashed output changes by one bit (so the golden test can fail).
+  Output o{};
+  o.status = Status::safe;
+  o.points = {{1.0f, 2.0f}};
+  o.scan = {5};
+  const std::uint64_t base = output_hash(o);
+  Output p = o;
+  p.points[0].y = std::nextafter(2.0f, 3.0f);
+  EXPECT_NE(output_hash(p), base);
+  p = o;
+  p.zone.radius.q = 1e-30f;
+  EXPECT_NE(output_hash(p), base);
+  p = o;
+  p.zone.box.alpha_max = -0.0f;  // the sign bit alone
+  EXPECT_NE(output_hash(p), base);
+  p = o;
+  p.scan[0] = 6;
+  EXPECT_NE(output_hash(p), base);
+}
+
+}  // namespace
+}  // namespace sams::test

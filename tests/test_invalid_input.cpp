@@ -1,0 +1,885 @@
+// SPDX-License-Identifier: MIT
+// IN-1: every input outside SPEC §3 gets its specific status (never "safe"), the Diagnostic names
+// the field / index / member, describe() says so in a sentence, and no buffer is written past its
+// capacity. One test per sams::Status; each domain limit is probed one float ulp inside (must be
+// accepted) and one ulp outside (must be rejected), with std::nextafter.
+#include <gtest/gtest.h>
+
+#include <cfenv>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "sams/pipeline.hpp"
+#include "scenes/demo_vehicle.hpp"
+#include "test_util.hpp"
+
+namespace sams::test {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kDenorm = std::numeric_limits<float>::denorm_min();
+constexpr float kPiF = 3.14159265358979323846f;
+
+float up(float x) { return std::nextafter(x, kInf); }
+float down(float x) { return std::nextafter(x, -kInf); }
+
+/// The demo vehicle with its scanner (SPEC §5 example).
+VehicleSpec demo_spec() {
+  const scenes::DemoVehicle demo;
+  VehicleSpec v;
+  v.shape = demo.shape;
+  v.braking = demo.braking;
+  v.latency = demo.latency;
+  v.arc_segments = demo.arc_segments;
+  v.has_scanner = true;
+  v.scanner = demo.scanner;
+  return v;
+}
+
+VehicleSpec no_scanner(VehicleSpec v) {
+  v.has_scanner = false;
+  return v;
+}
+
+/// Diagnostic names exactly field / index / member, and describe() is one sentence that names
+/// the status and the field (and index) and ends with a full stop.
+void expect_diagnostic(const Diagnostic& d, Status status, const char* field, std::int32_t index,
+                       const char* member) {
+  EXPECT_EQ(d.status, status) << status_name(d.status);
+  ASSERT_NE(d.field, nullptr);
+  EXPECT_STREQ(d.field, field);
+  EXPECT_EQ(d.index, index);
+  if (member == nullptr) {
+    EXPECT_EQ(d.member, nullptr) << d.member;
+  } else {
+    ASSERT_NE(d.member, nullptr);
+    EXPECT_STREQ(d.member, member);
+  }
+  const std::string text = describe_string(d);
+  EXPECT_NE(text.find(field), std::string::npos) << text;
+  EXPECT_NE(text.find(status_name(status)), std::string::npos) << text;
+  if (index >= 0) {
+    EXPECT_NE(text.find("[" + std::to_string(index) + "]"), std::string::npos) << text;
+  }
+  if (member != nullptr) {
+    EXPECT_NE(text.find(member), std::string::npos) << text;
+  }
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '.') << text;
+}
+
+/// validate_vehicle and prepare_vehicle both reject; prepare leaves the vehicle untouched.
+void expect_config_rejected(const VehicleSpec& spec, Status status, const char* field, std::int32_t index,
+                            const char* member = nullptr) {
+  Diagnostic d;
+  EXPECT_EQ(validate_vehicle(spec.config(), &d), status) << status_name(status);
+  expect_diagnostic(d, status, field, index, member);
+  auto vehicle = std::make_unique<Vehicle>();
+  vehicle->shape_count = -7;  // marker: "written only when the result is safe"
+  vehicle->braking_count = -7;
+  Diagnostic d2;
+  EXPECT_EQ(prepare_vehicle(spec.config(), vehicle.get(), &d2), status);
+  expect_diagnostic(d2, status, field, index, member);
+  EXPECT_EQ(vehicle->shape_count, -7);
+  EXPECT_EQ(vehicle->braking_count, -7);
+}
+
+void expect_config_accepted(const VehicleSpec& spec, const char* what) {
+  Diagnostic d;
+  d.status = Status::capacity_exceeded;  // must be reset by accept
+  EXPECT_EQ(validate_vehicle(spec.config(), &d), Status::safe) << what << ": " << describe_string(d);
+  EXPECT_EQ(d.status, Status::safe);
+}
+
+// ----- caller buffers with sentinels -----------------------------------------------------------------
+
+constexpr Vec2 kSentinelPoint{-4242.0f, 4242.0f};
+constexpr std::int32_t kSentinelScan = -99;
+constexpr std::size_t kGuard = 16;
+
+SamplingVertexOf<float> sentinel_vertex() {
+  SamplingVertexOf<float> v;
+  v.x = v.y = v.nx = v.ny = v.norm = v.peak = v.arc_start = v.edge_start = -4242.5;
+  return v;
+}
+
+/// Buffers of chosen sizes, each inside a vector with kGuard extra sentinel elements.
+struct GuardedBuffers {
+  std::vector<Vec2> points, scratch, hull;
+  std::vector<SamplingVertexOf<float>> sampling;
+  std::vector<std::int32_t> scan;
+  std::size_t n_points, n_scratch, n_hull, n_sampling, n_scan;
+
+  GuardedBuffers(std::size_t p, std::size_t s, std::size_t h, std::size_t w, std::size_t n)
+      : points(p + kGuard, kSentinelPoint), scratch(s + kGuard, kSentinelPoint), hull(h + kGuard, kSentinelPoint),
+        sampling(w + kGuard, sentinel_vertex()), scan(n + kGuard, kSentinelScan),
+        n_points(p), n_scratch(s), n_hull(h), n_sampling(w), n_scan(n) {}
+
+  static GuardedBuffers exact(const Vehicle& v) {
+    const auto k = static_cast<std::size_t>(zone_point_count(v.shape_count, v.arc_segments));
+    const auto n = static_cast<std::size_t>(v.has_scanner ? v.scanner.config.sectors : 0);
+    return GuardedBuffers(k, k, 2 * k, k, n);
+  }
+
+  ZoneBuffers buffers() {
+    return {std::span(points.data(), n_points), std::span(scratch.data(), n_scratch),
+            std::span(hull.data(), n_hull), std::span(sampling.data(), n_sampling),
+            std::span(scan.data(), n_scan)};
+  }
+
+  static bool same(const Vec2& a, const Vec2& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+  static bool same(const SamplingVertexOf<float>& a, const SamplingVertexOf<float>& b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+  }
+
+  /// Every element from `from(size)` on is still the sentinel.
+  template <class T, class F>
+  static bool intact(const std::vector<T>& v, std::size_t from, const T& sentinel, F eq) {
+    for (std::size_t i = from; i < v.size(); ++i) {
+      if (!eq(v[i], sentinel)) return false;
+    }
+    return true;
+  }
+  /// whole = false: only the guard elements past each span; true: every element.
+  bool sentinels_intact(bool whole) const {
+    const bool all = whole;
+    const auto eq2 = [](const Vec2& a, const Vec2& b) { return same(a, b); };
+    const auto eqv = [](const SamplingVertexOf<float>& a, const SamplingVertexOf<float>& b) { return same(a, b); };
+    const auto eqi = [](std::int32_t a, std::int32_t b) { return a == b; };
+    return intact(points, all ? 0 : n_points, kSentinelPoint, eq2) &&
+           intact(scratch, all ? 0 : n_scratch, kSentinelPoint, eq2) &&
+           intact(hull, all ? 0 : n_hull, kSentinelPoint, eq2) &&
+           intact(sampling, all ? 0 : n_sampling, sentinel_vertex(), eqv) &&
+           intact(scan, all ? 0 : n_scan, kSentinelScan, eqi);
+  }
+  bool guards_intact() const { return sentinels_intact(false); }
+  bool untouched() const { return sentinels_intact(true); }
+};
+
+bool zone_is_empty(const Zone& z) {
+  return z.point_count == 0 && z.hull_count == 0 && z.scan_count == 0 && z.radius.q == 0.0f &&
+         z.box.s_min == 0.0f && z.box.s_max == 0.0f && z.box.alpha_min == 0.0f && z.box.alpha_max == 0.0f;
+}
+
+Zone garbage_zone() {
+  Zone z;
+  z.point_count = 77;
+  z.hull_count = 77;
+  z.scan_count = 77;
+  z.radius.q = 7.0f;
+  z.box = {1, 2, 3, 4};
+  return z;
+}
+
+/// compute_zone rejects the velocity box: status, diagnostic, empty zone, guards intact.
+void expect_cycle_rejected(const Vehicle& vehicle, const VelocityBox& box, Status status, const char* field,
+                           std::int32_t index, const char* member = nullptr) {
+  GuardedBuffers buf = GuardedBuffers::exact(vehicle);
+  Zone zone = garbage_zone();
+  Diagnostic d;
+  EXPECT_EQ(compute_zone(vehicle, box, buf.buffers(), &zone, &d), status) << status_name(status);
+  expect_diagnostic(d, status, field, index, member);
+  EXPECT_TRUE(zone_is_empty(zone)) << "a rejected cycle must leave an empty zone";
+  EXPECT_TRUE(buf.guards_intact()) << "written past a buffer's capacity";
+}
+
+void expect_cycle_safe(const Vehicle& vehicle, const VelocityBox& box, const char* what) {
+  GuardedBuffers buf = GuardedBuffers::exact(vehicle);
+  Zone zone;
+  Diagnostic d;
+  EXPECT_EQ(compute_zone(vehicle, box, buf.buffers(), &zone, &d), Status::safe) << what << ": " << describe_string(d);
+  EXPECT_TRUE(buf.guards_intact()) << what << ": written past a buffer's capacity";
+}
+
+// ----- statuses of the configuration -------------------------------------------------------------------
+
+TEST(InvalidInput, ValueNotFinite) {
+  const VehicleSpec base = demo_spec();
+  {
+    VehicleSpec s = base;
+    s.shape[1].y = kNaN;
+    expect_config_rejected(s, Status::value_not_finite, "shape", 1, "y");
+  }
+  {
+    VehicleSpec s = base;
+    s.shape[3].x = kInf;
+    expect_config_rejected(s, Status::value_not_finite, "shape", 3, "x");
+  }
+  {
+    VehicleSpec s = base;
+    s.shape[0].x = -kInf;
+    expect_config_rejected(s, Status::value_not_finite, "shape", 0, "x");
+  }
+  {
+    VehicleSpec s = base;
+    s.braking[0].v = kNaN;
+    expect_config_rejected(s, Status::value_not_finite, "braking", 0, "v");
+  }
+  {
+    VehicleSpec s = base;
+    s.braking[1].s = kInf;
+    expect_config_rejected(s, Status::value_not_finite, "braking", 1, "s");
+  }
+  {
+    VehicleSpec s = base;
+    s.latency = kNaN;
+    expect_config_rejected(s, Status::value_not_finite, "latency", -1);
+  }
+  {
+    VehicleSpec s = base;
+    s.latency = kInf;
+    expect_config_rejected(s, Status::value_not_finite, "latency", -1);
+  }
+  {
+    VehicleSpec s = base;
+    s.scanner.x = kInf;
+    expect_config_rejected(s, Status::value_not_finite, "scanner.pose", 0);
+  }
+  {
+    VehicleSpec s = base;
+    s.scanner.y = kNaN;
+    expect_config_rejected(s, Status::value_not_finite, "scanner.pose", 1);
+  }
+  {
+    VehicleSpec s = base;
+    s.scanner.theta = kNaN;
+    expect_config_rejected(s, Status::value_not_finite, "scanner.pose", 2);
+  }
+  {
+    VehicleSpec s = base;
+    s.scanner.fov_min = -kInf;
+    expect_config_rejected(s, Status::value_not_finite, "scanner.fov", 0);
+  }
+  {
+    VehicleSpec s = base;
+    s.scanner.fov_max = kInf;
+    expect_config_rejected(s, Status::value_not_finite, "scanner.fov", 1);
+  }
+  {
+    VehicleSpec s = base;
+    s.scanner.unit = kNaN;
+    expect_config_rejected(s, Status::value_not_finite, "scanner.unit", -1);
+  }
+  {
+    // Without a scanner its fields are not read: a NaN there is not an error.
+    VehicleSpec s = no_scanner(base);
+    s.scanner.unit = kNaN;
+    expect_config_accepted(s, "unused scanner");
+  }
+  {
+    // Subnormal numbers are finite: a subnormal coordinate and latency are in the domain.
+    VehicleSpec s = no_scanner(base);
+    s.shape[0].y = kDenorm;
+    s.latency = kDenorm;
+    expect_config_accepted(s, "subnormal shape and latency");
+  }
+}
+
+TEST(InvalidInput, ValueNotFiniteInTheCycle) {
+  auto vehicle = prepare(demo_spec());
+  ASSERT_NE(vehicle, nullptr);
+  expect_cycle_rejected(*vehicle, {kNaN, 1.0f, 0.0f, 0.1f}, Status::value_not_finite, "velocity", 0, "v");
+  expect_cycle_rejected(*vehicle, {0.0f, 1.0f, kNaN, 0.1f}, Status::value_not_finite, "velocity", 0, "w");
+  expect_cycle_rejected(*vehicle, {0.0f, -kInf, 0.0f, 0.1f}, Status::value_not_finite, "velocity", 1, "v");
+  expect_cycle_rejected(*vehicle, {0.0f, 1.0f, 0.0f, kInf}, Status::value_not_finite, "velocity", 1, "w");
+  // NaN compares false with everything: it must not slip through as "not reversed".
+  expect_cycle_rejected(*vehicle, {0.0f, kNaN, 0.0f, 0.0f}, Status::value_not_finite, "velocity", 1, "v");
+  // Subnormal speeds are finite and inside: accepted (0 is then a strict interior candidate).
+  expect_cycle_safe(*vehicle, {-kDenorm, kDenorm, -kDenorm, kDenorm}, "subnormal box");
+
+  BrakingConfig c;
+  Diagnostic d;
+  EXPECT_EQ(braking_model(*vehicle, kInf, 0.0f, &c, &d), Status::value_not_finite);
+  expect_diagnostic(d, Status::value_not_finite, "velocity", -1, "v");
+  EXPECT_EQ(braking_model(*vehicle, 0.0f, kNaN, &c, &d), Status::value_not_finite);
+  expect_diagnostic(d, Status::value_not_finite, "velocity", -1, "w");
+
+  std::vector<Vec2> out(64);
+  std::int32_t count = -1;
+  EXPECT_EQ(safety_zone(*vehicle, BrakingConfig{kNaN, 0.0f}, std::span(out), &count, &d), Status::value_not_finite);
+  expect_diagnostic(d, Status::value_not_finite, "s", -1, nullptr);
+  EXPECT_EQ(count, 0);
+  EXPECT_EQ(safety_zone(*vehicle, BrakingConfig{0.0f, -kInf}, std::span(out), &count, &d), Status::value_not_finite);
+  expect_diagnostic(d, Status::value_not_finite, "alpha", -1, nullptr);
+
+  std::vector<Vec2> w(static_cast<std::size_t>(zone_point_count(4, 8)));
+  BufferRadius radius;
+  EXPECT_EQ(safety_zone_interval(*vehicle, BrakingBox{0.0f, kNaN, 0.0f, 0.0f}, std::span(w), &count, &radius, &d),
+            Status::value_not_finite);
+  expect_diagnostic(d, Status::value_not_finite, "s_max", -1, nullptr);
+  EXPECT_EQ(safety_zone_interval(*vehicle, BrakingBox{0.0f, 0.0f, kInf, kInf}, std::span(w), &count, &radius, &d),
+            Status::value_not_finite);
+  expect_diagnostic(d, Status::value_not_finite, "alpha_min", -1, nullptr);
+}
+
+TEST(InvalidInput, ShapeEmpty) {
+  VehicleSpec s = no_scanner(demo_spec());
+  s.shape.clear();
+  expect_config_rejected(s, Status::shape_empty, "shape", -1);
+  // One point is the smallest valid footprint.
+  s.shape = {{0.1f, 0.2f}};
+  expect_config_accepted(s, "one point");
+}
+
+TEST(InvalidInput, ShapeTooLarge) {
+  VehicleSpec s = no_scanner(demo_spec());
+  s.shape.clear();
+  for (int i = 0; i < 64; ++i) {
+    const double a = 2 * kPi * i / 64;
+    s.shape.push_back({static_cast<float>(0.5 * std::cos(a)), static_cast<float>(0.5 * std::sin(a))});
+  }
+  expect_config_accepted(s, "64 points");
+  s.shape.push_back({0.0f, 0.0f});
+  expect_config_rejected(s, Status::shape_too_large, "shape", -1);
+}
+
+TEST(InvalidInput, ShapeCoordinateOutOfRange) {
+  const VehicleSpec base = no_scanner(demo_spec());
+  {
+    VehicleSpec s = base;
+    s.shape[2].x = up(100.0f);
+    expect_config_rejected(s, Status::shape_coordinate_out_of_range, "shape", 2, "x");
+    s.shape[2].x = 100.0f;
+    expect_config_accepted(s, "x = 100");
+  }
+  {
+    VehicleSpec s = base;
+    s.shape[0].y = down(-100.0f);
+    expect_config_rejected(s, Status::shape_coordinate_out_of_range, "shape", 0, "y");
+    s.shape[0].y = -100.0f;
+    expect_config_accepted(s, "y = -100");
+  }
+}
+
+TEST(InvalidInput, BrakingTableEmpty) {
+  VehicleSpec s = demo_spec();
+  s.braking.clear();
+  expect_config_rejected(s, Status::braking_table_empty, "braking", -1);
+}
+
+TEST(InvalidInput, BrakingTableTooLarge) {
+  VehicleSpec s = demo_spec();
+  s.braking.clear();
+  for (int j = 1; j <= 16; ++j) {  // v_j = j, s_j = 0.1 j^2: slopes 0.1 (2j - 1), increasing
+    s.braking.push_back({static_cast<float>(j), 0.1f * static_cast<float>(j * j)});
+  }
+  expect_config_accepted(s, "16 measurements");
+  s.braking.push_back({17.0f, 0.1f * 289.0f});
+  expect_config_rejected(s, Status::braking_table_too_large, "braking", -1);
+}
+
+TEST(InvalidInput, BrakingSpeedNotPositive) {
+  const VehicleSpec base = demo_spec();
+  for (float v : {0.0f, -0.0f, -1.0f, -kDenorm}) {
+    VehicleSpec s = base;
+    s.braking[0].v = v;
+    expect_config_rejected(s, Status::braking_speed_not_positive, "braking", 0, "v");
+  }
+}
+
+TEST(InvalidInput, BrakingSpeedsNotIncreasing) {
+  const VehicleSpec base = demo_spec();
+  {
+    VehicleSpec s = base;
+    s.braking[1].v = s.braking[0].v;  // equal
+    expect_config_rejected(s, Status::braking_speeds_not_increasing, "braking", 1, "v");
+    s.braking[1].v = down(s.braking[0].v);  // one ulp below
+    expect_config_rejected(s, Status::braking_speeds_not_increasing, "braking", 1, "v");
+    s.braking[1].v = up(s.braking[0].v);  // one ulp above: increasing; slope (1.05 - 0.3) / ulp is huge
+    expect_config_accepted(s, "v_2 = v_1 + 1 ulp");
+  }
+}
+
+TEST(InvalidInput, BrakingSpeedTooHigh) {
+  VehicleSpec s = demo_spec();
+  s.braking[1] = {30.0f, 500.0f};  // slopes 0.24, 499.7 / 28.75 = 17.4: convex
+  expect_config_accepted(s, "v_m = 30");
+  s.braking[1].v = up(30.0f);
+  expect_config_rejected(s, Status::braking_speed_too_high, "braking", 1, "v");
+}
+
+TEST(InvalidInput, BrakingDistanceOutOfRange) {
+  const VehicleSpec base = demo_spec();
+  for (float bad : {0.0f, -0.0f, -0.5f, -kDenorm}) {
+    VehicleSpec s = base;
+    s.braking[0].s = bad;
+    expect_config_rejected(s, Status::braking_distance_out_of_range, "braking", 0, "s");
+  }
+  VehicleSpec s = base;
+  s.braking[1] = {30.0f, up(1000.0f)};
+  expect_config_rejected(s, Status::braking_distance_out_of_range, "braking", 1, "s");
+  s.braking[1].s = 1000.0f;  // (0, 1000]: the limit itself is in; s/v = 33 s
+  expect_config_accepted(s, "s = 1000");
+  s = base;
+  s.braking[0].s = kDenorm;  // tiny but positive: in the domain
+  expect_config_accepted(s, "s_1 subnormal");
+}
+
+TEST(InvalidInput, BrakingTimeTooLong) {
+  VehicleSpec s = demo_spec();
+  s.braking = {{0.5f, 500.0f}};  // s / v = 1000 s: the limit, accepted
+  expect_config_accepted(s, "s/v = 1000");
+  s.braking = {{0.5f, up(500.0f)}};
+  expect_config_rejected(s, Status::braking_time_too_long, "braking", 0, "s/v");
+  // A subnormal speed with a normal distance would make tau = s_1 / v_1 overflow float.
+  s.braking = {{kDenorm, 1.0f}};
+  expect_config_rejected(s, Status::braking_time_too_long, "braking", 0, "s/v");
+}
+
+TEST(InvalidInput, BrakingTableNotConvex) {
+  VehicleSpec s = demo_spec();
+  // (1, 1), (2, 1.5): slope from the origin 1, then 0.5 < 1 -> not convex at index 1, by 0.5.
+  s.braking = {{1.0f, 1.0f}, {2.0f, 1.5f}};
+  expect_config_rejected(s, Status::braking_table_not_convex, "braking", 1, "slope");
+  Diagnostic d;
+  (void)validate_vehicle(s.config(), &d);
+  EXPECT_DOUBLE_EQ(d.value, 0.5);  // the slope found
+  EXPECT_DOUBLE_EQ(d.limit, 1.0);  // the previous slope it must not fall below
+  // Equal slopes (collinear with the origin) are convex: accepted.
+  s.braking = {{1.0f, 1.0f}, {2.0f, 2.0f}};
+  expect_config_accepted(s, "equal slopes");
+  // One ulp lower at the end: slope 1 - 2^-23 < 1.
+  s.braking = {{1.0f, 1.0f}, {2.0f, down(2.0f)}};
+  expect_config_rejected(s, Status::braking_table_not_convex, "braking", 1, "slope");
+  // Three entries, the dent at index 2: slopes 0.5, 1, 0.75.
+  s.braking = {{1.0f, 0.5f}, {2.0f, 1.5f}, {4.0f, 3.0f}};
+  expect_config_rejected(s, Status::braking_table_not_convex, "braking", 2, "slope");
+  (void)validate_vehicle(s.config(), &d);
+  EXPECT_DOUBLE_EQ(d.value, 0.75);
+  EXPECT_DOUBLE_EQ(d.limit, 1.0);
+}
+
+TEST(InvalidInput, LatencyOutOfRange) {
+  VehicleSpec s = demo_spec();
+  for (float ok : {0.0f, -0.0f, kDenorm, 10.0f}) {
+    s.latency = ok;
+    expect_config_accepted(s, "latency in [0, 10]");
+  }
+  for (float bad : {-kDenorm, -1.0f, up(10.0f), 1e30f}) {
+    s.latency = bad;
+    expect_config_rejected(s, Status::latency_out_of_range, "latency", -1);
+  }
+}
+
+TEST(InvalidInput, ArcSegmentsOutOfRange) {
+  VehicleSpec s = demo_spec();
+  for (std::int32_t ok : {5, 64}) {
+    s.arc_segments = ok;
+    expect_config_accepted(s, "L in [5, 64]");
+  }
+  for (std::int32_t bad : {4, 65, 0, -1, std::numeric_limits<std::int32_t>::min()}) {
+    s.arc_segments = bad;
+    expect_config_rejected(s, Status::arc_segments_out_of_range, "arc_segments", -1);
+  }
+}
+
+TEST(InvalidInput, ScannerUnitOutOfRange) {
+  VehicleSpec s = demo_spec();
+  for (float ok : {1e-6f, 1.0f, 0.001f}) {
+    s.scanner.unit = ok;
+    expect_config_accepted(s, "unit in [1e-6, 1]");
+  }
+  for (float bad : {down(1e-6f), up(1.0f), 0.0f, -0.001f, kDenorm}) {
+    s.scanner.unit = bad;
+    expect_config_rejected(s, Status::scanner_unit_out_of_range, "scanner.unit", -1);
+  }
+}
+
+TEST(InvalidInput, ScannerSectorsOutOfRange) {
+  VehicleSpec s = demo_spec();
+  for (std::int32_t ok : {1, 4096}) {
+    s.scanner.sectors = ok;
+    expect_config_accepted(s, "N in [1, 4096]");
+  }
+  for (std::int32_t bad : {0, -1, 4097}) {
+    s.scanner.sectors = bad;
+    expect_config_rejected(s, Status::scanner_sectors_out_of_range, "scanner.sectors", -1);
+  }
+}
+
+TEST(InvalidInput, ScannerFovOutOfRange) {
+  // The limit is the float nearest pi (which a configuration writing pi produces).
+  VehicleSpec s = demo_spec();
+  s.scanner.fov_min = -kPiF;
+  s.scanner.fov_max = kPiF;
+  expect_config_accepted(s, "fov [-pi, pi]");
+  s.scanner.fov_min = down(-kPiF);
+  expect_config_rejected(s, Status::scanner_fov_out_of_range, "scanner.fov", 0);
+  s.scanner.fov_min = -kPiF;
+  s.scanner.fov_max = up(kPiF);
+  expect_config_rejected(s, Status::scanner_fov_out_of_range, "scanner.fov", 1);
+  s.scanner.fov_min = 4.0f;  // above +pi
+  s.scanner.fov_max = 1.0f;
+  expect_config_rejected(s, Status::scanner_fov_out_of_range, "scanner.fov", 0);
+}
+
+TEST(InvalidInput, ScannerFovReversed) {
+  VehicleSpec s = demo_spec();
+  s.scanner.fov_min = 0.5f;
+  s.scanner.fov_max = 0.5f;
+  expect_config_rejected(s, Status::scanner_fov_reversed, "scanner.fov", 1);
+  s.scanner.fov_max = -0.5f;
+  expect_config_rejected(s, Status::scanner_fov_reversed, "scanner.fov", 1);
+  s.scanner.fov_max = up(0.5f);
+  expect_config_accepted(s, "fov one ulp wide");
+}
+
+TEST(InvalidInput, ScannerOutsideShape) {
+  // Demo footprint [-0.25, 0.45] x [-0.3, 0.3].
+  VehicleSpec s = demo_spec();
+  const auto at = [&](float x, float y) {
+    s.scanner.x = x;
+    s.scanner.y = y;
+  };
+  at(0.45f, 0.0f);  // on the front edge
+  expect_config_accepted(s, "on an edge");
+  at(0.45f, 0.3f);  // on a corner
+  expect_config_accepted(s, "on a corner");
+  at(-0.25f, -0.3f);
+  expect_config_accepted(s, "on the opposite corner");
+  at(up(0.45f), 0.0f);
+  expect_config_rejected(s, Status::scanner_outside_shape, "scanner.pose", -1);
+  at(0.45f, up(0.3f));
+  expect_config_rejected(s, Status::scanner_outside_shape, "scanner.pose", -1);
+  at(down(-0.25f), -0.3f);
+  expect_config_rejected(s, Status::scanner_outside_shape, "scanner.pose", -1);
+  // One-point footprint: only the point itself.
+  s.shape = {{0.2f, 0.1f}};
+  at(0.2f, 0.1f);
+  expect_config_accepted(s, "on the only point");
+  at(0.2f, up(0.1f));
+  expect_config_rejected(s, Status::scanner_outside_shape, "scanner.pose", -1);
+  // Two-point footprint: the closed segment.
+  s.shape = {{-0.5f, 0.0f}, {0.5f, 0.0f}};
+  at(0.0f, 0.0f);
+  expect_config_accepted(s, "on the segment");
+  at(0.5f, 0.0f);
+  expect_config_accepted(s, "on the segment's end");
+  at(0.0f, kDenorm);  // a subnormal off the line is off the line
+  expect_config_rejected(s, Status::scanner_outside_shape, "scanner.pose", -1);
+  at(up(0.5f), 0.0f);  // on the line, beyond the end
+  expect_config_rejected(s, Status::scanner_outside_shape, "scanner.pose", -1);
+}
+
+// ----- statuses of the cycle ---------------------------------------------------------------------------
+
+TEST(InvalidInput, VelocityIntervalReversed) {
+  auto vehicle = prepare(demo_spec());
+  ASSERT_NE(vehicle, nullptr);
+  expect_cycle_rejected(*vehicle, {up(1.0f), 1.0f, 0.0f, 0.0f}, Status::velocity_interval_reversed, "velocity", 1,
+                        "v");
+  expect_cycle_rejected(*vehicle, {1.0f, 1.0f, 0.2f, down(0.2f)}, Status::velocity_interval_reversed, "velocity",
+                        1, "w");
+  expect_cycle_safe(*vehicle, {1.0f, 1.0f, 0.2f, 0.2f}, "degenerate box");
+  BrakingBox box;
+  Diagnostic d;
+  EXPECT_EQ(braking_model_interval(*vehicle, VelocityBox{2.0f, 1.0f, 0.0f, 0.0f}, &box, &d),
+            Status::velocity_interval_reversed);
+  // Step 2* on its own rejects a reversed braking box too.
+  std::vector<Vec2> w(static_cast<std::size_t>(zone_point_count(4, 8)));
+  std::int32_t count = -1;
+  BufferRadius radius;
+  EXPECT_EQ(safety_zone_interval(*vehicle, BrakingBox{1.0f, 0.5f, 0.0f, 0.0f}, std::span(w), &count, &radius, &d),
+            Status::velocity_interval_reversed);
+  EXPECT_EQ(safety_zone_interval(*vehicle, BrakingBox{0.5f, 1.0f, 0.1f, 0.0f}, std::span(w), &count, &radius, &d),
+            Status::velocity_interval_reversed);
+}
+
+/// Table v_m = 20 m/s (1.5 v_m = 30 = the speed limit) and L = 16, so the speed and turn-rate
+/// limits can be reached without hitting the table or arc limits first.
+VehicleSpec fast_spec() {
+  VehicleSpec s = no_scanner(demo_spec());
+  s.braking = {{20.0f, 20.0f}};
+  s.arc_segments = 16;
+  return s;
+}
+
+TEST(InvalidInput, SpeedOutOfRange) {
+  auto vehicle = prepare(fast_spec());
+  ASSERT_NE(vehicle, nullptr);
+  // |v| = 30 with w = 0: u = 30 = 1.5 v_m, inside.
+  expect_cycle_safe(*vehicle, {30.0f, 30.0f, 0.0f, 0.0f}, "v = 30");
+  expect_cycle_safe(*vehicle, {-30.0f, -30.0f, 0.0f, 0.0f}, "v = -30");
+  expect_cycle_rejected(*vehicle, {29.0f, up(30.0f), 0.0f, 0.0f}, Status::speed_out_of_range, "velocity", 1, "v");
+  expect_cycle_rejected(*vehicle, {down(-30.0f), 0.0f, 0.0f, 0.0f}, Status::speed_out_of_range, "velocity", 0, "v");
+  BrakingConfig c;
+  Diagnostic d;
+  EXPECT_EQ(braking_model(*vehicle, up(30.0f), 0.0f, &c, &d), Status::speed_out_of_range);
+  expect_diagnostic(d, Status::speed_out_of_range, "velocity", -1, "v");
+}
+
+TEST(InvalidInput, TurnRateOutOfRange) {
+  auto vehicle = prepare(fast_spec());
+  ASSERT_NE(vehicle, nullptr);
+  // |w| = 20: u = D 20 = 0.5408 * 20 = 10.8 <= 30; alpha = 20 (tau + 0.1) = 20 * 1.1 = 22 < 16 pi/2.
+  expect_cycle_safe(*vehicle, {0.0f, 0.0f, 20.0f, 20.0f}, "w = 20");
+  expect_cycle_safe(*vehicle, {0.0f, 0.0f, -20.0f, -20.0f}, "w = -20");
+  expect_cycle_rejected(*vehicle, {0.0f, 0.0f, 0.0f, up(20.0f)}, Status::turn_rate_out_of_range, "velocity", 1, "w");
+  expect_cycle_rejected(*vehicle, {0.0f, 0.0f, down(-20.0f), 0.0f}, Status::turn_rate_out_of_range, "velocity", 0,
+                        "w");
+}
+
+TEST(InvalidInput, SpeedBeyondBrakingTable) {
+  // Demo table v_m = 2.5: 1.5 v_m = 3.75 m/s.
+  auto vehicle = prepare(demo_spec());
+  ASSERT_NE(vehicle, nullptr);
+  expect_cycle_safe(*vehicle, {3.75f, 3.75f, 0.0f, 0.0f}, "u = 3.75");
+  expect_cycle_safe(*vehicle, {-3.75f, 0.0f, 0.0f, 0.0f}, "u = 3.75 reverse");
+  expect_cycle_rejected(*vehicle, {0.0f, up(3.75f), 0.0f, 0.0f}, Status::speed_beyond_braking_table, "velocity", -1,
+                        "u");
+  // Pure rotation: u = D |w| = 0.5408 * 7 = 3.79 > 3.75.
+  expect_cycle_rejected(*vehicle, {0.0f, 0.0f, 7.0f, 7.0f}, Status::speed_beyond_braking_table, "velocity", -1, "u");
+  // Only the corner (3.75, 0.5) of the box is beyond: u = sqrt(3.75^2 + 0.27^2) > 3.75.
+  expect_cycle_rejected(*vehicle, {0.0f, 3.75f, 0.0f, 0.5f}, Status::speed_beyond_braking_table, "velocity", -1,
+                        "u");
+  BrakingConfig c;
+  Diagnostic d;
+  EXPECT_EQ(braking_model(*vehicle, 3.8f, 0.0f, &c, &d), Status::speed_beyond_braking_table);
+  expect_diagnostic(d, Status::speed_beyond_braking_table, "velocity", -1, "u");
+  EXPECT_EQ(braking_model(*vehicle, 3.75f, 0.0f, &c, &d), Status::safe);
+}
+
+TEST(InvalidInput, ArcSegmentsTooFew) {
+  // Table (1, 10): tau = 10 s for u <= 1; latency 0.1; L = 5: |alpha| must stay below
+  // 5 pi/2 = 7.854. w = 0.8: u = 0.54 * 0.8 < 1, alpha = 0.8 * 10.1 = 8.08 -> too few segments.
+  VehicleSpec spec = no_scanner(demo_spec());
+  spec.braking = {{1.0f, 10.0f}};
+  spec.arc_segments = 5;
+  auto vehicle = prepare(spec);
+  ASSERT_NE(vehicle, nullptr);
+  expect_cycle_rejected(*vehicle, {0.0f, 0.0f, 0.0f, 0.8f}, Status::arc_segments_too_few, "alpha", 1);
+  expect_cycle_rejected(*vehicle, {0.0f, 0.0f, -0.8f, 0.0f}, Status::arc_segments_too_few, "alpha", 0);
+  expect_cycle_safe(*vehicle, {0.0f, 0.0f, -0.7f, 0.7f}, "alpha = +-7.07");
+
+  // Step 2 on one configuration: the float limit 5 * (pi_f / 2) is rejected, one ulp below is in.
+  const float limit = 5.0f * (kPiF / 2.0f);
+  std::vector<Vec2> out(static_cast<std::size_t>(4 * 6));
+  std::int32_t count = -1;
+  Diagnostic d;
+  EXPECT_EQ(safety_zone(*vehicle, BrakingConfig{0.0f, limit}, std::span(out), &count, &d), Status::arc_segments_too_few);
+  expect_diagnostic(d, Status::arc_segments_too_few, "alpha", -1, nullptr);
+  EXPECT_EQ(safety_zone(*vehicle, BrakingConfig{0.0f, -limit}, std::span(out), &count, &d), Status::arc_segments_too_few);
+  EXPECT_EQ(safety_zone(*vehicle, BrakingConfig{0.0f, down(limit)}, std::span(out), &count, &d), Status::safe);
+  for (int k = 0; k < count; ++k) {
+    EXPECT_TRUE(std::isfinite(out[k].x) && std::isfinite(out[k].y)) << "point " << k << " near the limit";
+  }
+}
+
+TEST(InvalidInput, ScanOverflow) {
+  // Table (20, 1000), latency 10, v = 30: tau(30) = 50 * 1.5^2 = 112.5 s, s = 30 * 122.5 = 3675 m.
+  // The zone reaches x ~ 3675.45 + q (q_num = 3.675) ahead; with unit 1e-6 m that is 3.68e9 units
+  // > 2^31 - 1. Across the zone it is only ~4 m wide, so only the sectors touching phi = 0
+  // overflow: the first is sector 269 = [phi_0 + 269 Delta, 0] (Delta = 2 * 2.356 / 540); sector
+  // 268 ends at -Delta = -0.0087 rad, where the extent is ~4 / 0.0087 = 455 m = 4.6e8 units.
+  VehicleSpec spec = demo_spec();
+  spec.braking = {{20.0f, 1000.0f}};
+  spec.latency = 10.0f;
+  spec.scanner.unit = 1e-6f;
+  auto vehicle = prepare(spec);
+  ASSERT_NE(vehicle, nullptr);
+  expect_cycle_rejected(*vehicle, {30.0f, 30.0f, 0.0f, 0.0f}, Status::scan_overflow, "scan", 269);
+  // Unit 1e-5: 3.68e8 units fit.
+  spec.scanner.unit = 1e-5f;
+  auto coarse = prepare(spec);
+  ASSERT_NE(coarse, nullptr);
+  expect_cycle_safe(*coarse, {30.0f, 30.0f, 0.0f, 0.0f}, "unit 1e-5");
+}
+
+// ----- capacity ----------------------------------------------------------------------------------------
+
+TEST(InvalidInput, CapacityExceededInComputeZone) {
+  auto vehicle = prepare(demo_spec());
+  ASSERT_NE(vehicle, nullptr);
+  const auto k = static_cast<std::size_t>(zone_point_count(4, 8));  // 4 + 16 * 9 = 148
+  ASSERT_EQ(k, 148u);
+  const std::size_t n = 540;
+  struct Case {
+    const char* field;
+    std::size_t p, s, h, w, scan;
+    std::size_t needed;
+  };
+  const Case cases[] = {
+      {"points", k - 1, k, 2 * k, k, n, k},   {"scratch", k, k - 1, 2 * k, k, n, k},
+      {"hull", k, k, 2 * k - 1, k, n, 2 * k}, {"sampling", k, k, 2 * k, k - 1, n, k},
+      {"scan", k, k, 2 * k, k, n - 1, n},
+  };
+  for (const Case& c : cases) {
+    GuardedBuffers buf(c.p, c.s, c.h, c.w, c.scan);
+    Zone zone = garbage_zone();
+    Diagnostic d;
+    EXPECT_EQ(compute_zone(*vehicle, scenes::demo_velocity_box(), buf.buffers(), &zone, &d),
+              Status::capacity_exceeded)
+        << c.field;
+    expect_diagnostic(d, Status::capacity_exceeded, c.field, -1, nullptr);
+    EXPECT_DOUBLE_EQ(d.value, static_cast<double>(c.needed - 1)) << c.field << ": the capacity given";
+    EXPECT_DOUBLE_EQ(d.limit, static_cast<double>(c.needed)) << c.field << ": the capacity needed";
+    EXPECT_TRUE(zone_is_empty(zone)) << c.field;
+    EXPECT_TRUE(buf.untouched()) << c.field << ": a cycle without room must write nothing";
+  }
+  // Capacity wins over a bad velocity box (all capacities are checked first).
+  GuardedBuffers small(k - 1, k, 2 * k, k, n);
+  Zone zone;
+  EXPECT_EQ(compute_zone(*vehicle, VelocityBox{kNaN, 0, 0, 0}, small.buffers(), &zone), Status::capacity_exceeded);
+  // Exact capacities: safe, and nothing past any end.
+  GuardedBuffers exact(k, k, 2 * k, k, n);
+  EXPECT_EQ(compute_zone(*vehicle, scenes::demo_velocity_box(), exact.buffers(), &zone), Status::safe);
+  EXPECT_TRUE(exact.guards_intact());
+  // Without a scanner the sampling and scan buffers may be empty.
+  auto plain = prepare(no_scanner(demo_spec()));
+  ASSERT_NE(plain, nullptr);
+  GuardedBuffers none(k, k, 2 * k, 0, 0);
+  EXPECT_EQ(compute_zone(*plain, scenes::demo_velocity_box(), none.buffers(), &zone), Status::safe);
+  EXPECT_TRUE(none.guards_intact());
+}
+
+TEST(InvalidInput, CapacityExceededInTheSteps) {
+  auto vehicle = prepare(demo_spec());
+  ASSERT_NE(vehicle, nullptr);
+  Diagnostic d;
+  std::int32_t count = -1;
+  // Step 2: n (L + 1) = 36 points.
+  {
+    std::vector<Vec2> out(36 + kGuard, kSentinelPoint);
+    EXPECT_EQ(safety_zone(*vehicle, BrakingConfig{1.0f, 0.5f}, std::span(out.data(), 35), &count, &d),
+              Status::capacity_exceeded);
+    expect_diagnostic(d, Status::capacity_exceeded, "points", -1, nullptr);
+    EXPECT_EQ(count, 0);
+    for (const Vec2& p : out) EXPECT_TRUE(GuardedBuffers::same(p, kSentinelPoint));
+    EXPECT_EQ(safety_zone(*vehicle, BrakingConfig{1.0f, 0.5f}, std::span(out.data(), 36), &count, &d), Status::safe);
+    EXPECT_EQ(count, 36);
+    for (std::size_t i = 36; i < out.size(); ++i) EXPECT_TRUE(GuardedBuffers::same(out[i], kSentinelPoint));
+  }
+  // Step 2*: K = 148 points.
+  {
+    std::vector<Vec2> out(148 + kGuard, kSentinelPoint);
+    BufferRadius radius;
+    EXPECT_EQ(safety_zone_interval(*vehicle, BrakingBox{0.5f, 1.0f, 0.1f, 0.2f}, std::span(out.data(), 147),
+                                   &count, &radius, &d),
+              Status::capacity_exceeded);
+    expect_diagnostic(d, Status::capacity_exceeded, "points", -1, nullptr);
+    for (const Vec2& p : out) EXPECT_TRUE(GuardedBuffers::same(p, kSentinelPoint));
+    EXPECT_EQ(safety_zone_interval(*vehicle, BrakingBox{0.5f, 1.0f, 0.1f, 0.2f}, std::span(out.data(), 148),
+                                   &count, &radius, &d),
+              Status::safe);
+    for (std::size_t i = 148; i < out.size(); ++i) EXPECT_TRUE(GuardedBuffers::same(out[i], kSentinelPoint));
+  }
+  // Step 3*: scan N = 540, work >= hull size.
+  {
+    const std::vector<Vec2> hull{{0.45f, 0.3f}, {-0.25f, 0.3f}, {-0.25f, -0.3f}, {0.45f, -0.3f}};
+    std::vector<SamplingVertexOf<float>> work(4 + kGuard, sentinel_vertex());
+    std::vector<std::int32_t> scan(540 + kGuard, kSentinelScan);
+    EXPECT_EQ(sams::sampling(vehicle->scanner, std::span<const Vec2>(hull), 0.01f, std::span(work.data(), 4),
+                       std::span(scan.data(), 539), &d),
+              Status::capacity_exceeded);
+    expect_diagnostic(d, Status::capacity_exceeded, "scan", -1, nullptr);
+    EXPECT_EQ(sams::sampling(vehicle->scanner, std::span<const Vec2>(hull), 0.01f, std::span(work.data(), 3),
+                       std::span(scan.data(), 540), &d),
+              Status::capacity_exceeded);
+    expect_diagnostic(d, Status::capacity_exceeded, "sampling_work", -1, nullptr);
+    for (std::int32_t v : scan) EXPECT_EQ(v, kSentinelScan);
+    EXPECT_EQ(sams::sampling(vehicle->scanner, std::span<const Vec2>(hull), 0.01f, std::span(work.data(), 4),
+                       std::span(scan.data(), 540), &d),
+              Status::safe);
+    for (std::size_t i = 540; i < scan.size(); ++i) EXPECT_EQ(scan[i], kSentinelScan);
+    for (std::size_t i = 4; i < work.size(); ++i) EXPECT_TRUE(GuardedBuffers::same(work[i], sentinel_vertex()));
+    // An empty hull is shape_empty.
+    EXPECT_EQ(sams::sampling(vehicle->scanner, std::span<const Vec2>(), 0.01f, std::span(work.data(), 4),
+                       std::span(scan.data(), 540), &d),
+              Status::shape_empty);
+  }
+}
+
+// ----- inputs at the edges of the domain: a status, never a floating-point exception (OVF-1) -----------
+
+TEST(InvalidInput, EdgeInputsRaiseNoFloatingPointException) {
+  // Overflow, invalid operation and division by zero flags are cleared before and read after each
+  // prepare_vehicle and compute_zone (libm's sin/cos raise none of them for finite arguments).
+  struct Scene {
+    const char* name;
+    std::vector<Vec2> shape;
+    std::vector<BrakingMeasurement> braking;
+    float latency;
+    std::int32_t arc_segments;
+    ScannerConfig scanner;
+    VelocityBox box;
+  };
+  const std::vector<Vec2> demo{{0.45f, 0.3f}, {-0.25f, 0.3f}, {-0.25f, -0.3f}, {0.45f, -0.3f}};
+  const std::vector<Vec2> tiny{{kDenorm, kDenorm}, {-kDenorm, kDenorm}, {-kDenorm, -kDenorm}, {kDenorm, -kDenorm}};
+  const std::vector<Vec2> big{{100, 100}, {-100, 100}, {-100, -100}, {100, -100}};
+  const std::vector<BrakingMeasurement> table{{1.25f, 0.3f}, {2.5f, 1.05f}};
+  const ScannerConfig full{0, 0, 0, -kPiF, kPiF, 4096, 1e-6f};
+  const Scene scenes[] = {
+      {"demo curve", demo, table, 0.1f, 8, {0.4f, 0, 0, -2.35619449f, 2.35619449f, 540, 0.001f}, {1.96f, 2.04f, 0.34f, 0.66f}},
+      {"subnormal box", demo, table, 0.1f, 8, full, {-kDenorm, kDenorm, -kDenorm, kDenorm}},
+      {"subnormal footprint", tiny, table, 0.1f, 8, full, {0, 0, 0, 0}},
+      {"subnormal table", demo, {{kDenorm, kDenorm}}, 0.0f, 8, full, {0, 0, 0, 0}},
+      {"largest footprint, slow", big, {{20, 1000}}, 10, 64, {100, 100, 0, -kPiF, kPiF, 4096, 1.0f}, {-0.1f, 0.1f, -0.1f, 0.1f}},
+      {"fastest, longest", demo, {{20, 1000}}, 10, 64, {0.4f, 0, 0, -kPiF, kPiF, 4096, 1e-5f}, {29.9f, 30, -0.01f, 0.01f}},
+      {"overflowing scan", demo, {{20, 1000}}, 10, 64, full, {30, 30, 0, 0}},
+      {"spin near the arc limit", {{0.5f, 0}}, {{1, 10}}, 0, 5, {0.5f, 0, 0, -kPiF, kPiF, 7, 1e-6f}, {0, 0, -0.77f, 0.77f}},
+      {"beyond the table", demo, table, 0.1f, 8, full, {-3.75f, 3.8f, -20, 20}},
+  };
+  for (const Scene& sc : scenes) {
+    VehicleSpec spec;
+    spec.shape = sc.shape;
+    spec.braking = sc.braking;
+    spec.latency = sc.latency;
+    spec.arc_segments = sc.arc_segments;
+    spec.has_scanner = true;
+    spec.scanner = sc.scanner;
+    auto vehicle = std::make_unique<Vehicle>();
+    std::feclearexcept(FE_ALL_EXCEPT);
+    const Status prepared = prepare_vehicle(spec.config(), vehicle.get());
+    const int flags_prepare = std::fetestexcept(FE_OVERFLOW | FE_INVALID | FE_DIVBYZERO);
+    EXPECT_EQ(flags_prepare, 0) << sc.name << ": prepare_vehicle raised FP exceptions";
+    ASSERT_EQ(prepared, Status::safe) << sc.name;
+    GuardedBuffers buf = GuardedBuffers::exact(*vehicle);
+    Zone zone;
+    std::feclearexcept(FE_ALL_EXCEPT);
+    const Status st = compute_zone(*vehicle, sc.box, buf.buffers(), &zone);
+    const int flags = std::fetestexcept(FE_OVERFLOW | FE_INVALID | FE_DIVBYZERO);
+    EXPECT_EQ(flags, 0) << sc.name << " (" << status_name(st) << "): overflow " << ((flags & FE_OVERFLOW) != 0)
+                        << " invalid " << ((flags & FE_INVALID) != 0) << " divbyzero "
+                        << ((flags & FE_DIVBYZERO) != 0);
+    EXPECT_TRUE(buf.guards_intact()) << sc.name;
+  }
+}
+
+// ----- status names and describe() ------------------------------------------------------------------------
+
+TEST(InvalidInput, EveryStatusHasItsOwnName) {
+  std::set<std::string> names;
+  for (int i = 0; i < kStatusCount; ++i) {
+    const std::string name = status_name(static_cast<Status>(i));
+    EXPECT_NE(name, "unknown_status") << i;
+    names.insert(name);
+  }
+  EXPECT_EQ(names.size(), static_cast<std::size_t>(kStatusCount));
+  EXPECT_STREQ(status_name(Status::safe), "safe");
+  EXPECT_STREQ(status_name(Status::speed_beyond_braking_table), "speed_beyond_braking_table");
+  EXPECT_STREQ(status_name(Status::capacity_exceeded), "capacity_exceeded");
+}
+
+TEST(InvalidInput, DescribeTruncatesSafely) {
+  const Diagnostic d{Status::braking_table_not_convex, "braking", 2, "slope", 0.75, 1.0};
+  const std::string full = describe_string(d);
+  EXPECT_NE(full.find("braking[2].slope"), std::string::npos) << full;
+  EXPECT_NE(full.find("0.75"), std::string::npos) << full;
+  char small[12];
+  std::memset(small, 'x', sizeof small);
+  const std::size_t needed = describe(d, small, 8);
+  EXPECT_EQ(needed, full.size());   // the full length is reported
+  EXPECT_EQ(small[7], '\0');        // NUL-terminated within the capacity
+  EXPECT_EQ(small[8], 'x');         // nothing past it
+  char none = 'y';
+  EXPECT_EQ(describe(d, &none, 0), full.size());
+  EXPECT_EQ(none, 'y');
+}
+
+}  // namespace
+}  // namespace sams::test

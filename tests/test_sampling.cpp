@@ -1,0 +1,340 @@
+// SPDX-License-Identifier: MIT
+// Step 3* (laser-scan form), through compute_zone and through sams::sampling: SC-1.
+// For every sector j: d_j * unit >= the exact largest distance of A(hull; q) in the sector
+// (safety), and d_j * unit <= exact * 1.002 + unit (SPEC §2 step 3*: at most 0.2 % + 1 unit).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "sams/pipeline.hpp"
+#include "scenes/demo_vehicle.hpp"
+#include "test_util.hpp"
+
+namespace sams::test {
+namespace {
+
+// The exact extents below are evaluated in double (relative error ~1e-15, times at most
+// rho / q ~ 1e3 near grazing rays): 1e-9 m is far below that bound's margin and far below a unit.
+constexpr double kRefSlack = 1e-9;
+constexpr float kPiF = 3.14159265358979323846f;  // the float nearest pi (accepted as fov limit)
+
+/// Sector maximum of the radial function, in the scanner frame: (phi_a, phi_b) -> metres.
+using SectorMax = std::function<double(double, double)>;
+
+/// `relative_excess` is SPEC's 0.002 by default; sampling.hpp documents a tighter 2^-20.
+void expect_scan(const ScannerConfig& sc, const std::int32_t* scan, const SectorMax& exact_max,
+                 const std::string& what, double relative_excess = 0.002) {
+  const double unit = sc.unit;
+  int failures = 0;
+  for (std::int32_t j = 0; j < sc.sectors && failures < 10; ++j) {
+    const double exact = exact_max(sector_angle(sc, j), sector_angle(sc, j + 1));
+    const double got = scan[j] * unit;
+    const bool ok_low = got >= exact - kRefSlack;
+    const bool ok_high = got <= exact * (1 + relative_excess) + unit;
+    EXPECT_TRUE(ok_low) << what << " sector " << j << ": d*unit = " << got << " < exact " << exact;
+    EXPECT_TRUE(ok_high) << what << " sector " << j << ": d*unit = " << got << " > exact " << exact
+                         << " * (1 + " << relative_excess << ") + unit";
+    failures += (ok_low && ok_high) ? 0 : 1;
+  }
+}
+
+// ----- closed forms -------------------------------------------------------------------------------
+
+/// Square [-a, a]^2 buffered by q, seen from its centre, direction phi in C0. By symmetry r
+/// depends only on psi = the angular distance of phi from the nearest axis, psi in [0, pi/4]:
+/// the ray leaves through the offset side x = a + q (at height (a + q) tan psi <= a), so
+/// r = (a + q) / cos psi; otherwise through the corner arc about (a, a): with along = a (cos psi +
+/// sin psi) and across = a |cos psi - sin psi|, r = along + sqrt(q^2 - across^2).
+double square_radial(double a, double q, double phi) {
+  const double psi = std::abs(std::remainder(phi, kPi / 2));
+  const double b = a + q;
+  if (b * std::tan(psi) <= a) return b / std::cos(psi);
+  const double across = a * (std::cos(psi) - std::sin(psi));
+  return a * (std::cos(psi) + std::sin(psi)) + std::sqrt(q * q - across * across);
+}
+
+/// r grows with psi on [0, pi/4] (both pieces do), and psi is a triangle wave with its peaks
+/// pi/4 at the diagonals pi/4 + k pi/2: the sector maximum is r(pi/4) = a sqrt2 + q when the
+/// sector holds a diagonal, else the larger endpoint value (psi is V-shaped between peaks).
+double square_sector_max(double a, double q, double lo, double hi) {
+  const double k = std::ceil((lo - kPi / 4) / (kPi / 2));
+  if (kPi / 4 + k * (kPi / 2) <= hi) return a * std::sqrt(2.0) + q;
+  return std::max(square_radial(a, q, lo), square_radial(a, q, hi));
+}
+
+/// Segment (-a, 0)-(a, 0) buffered by q (a stadium) seen from the origin: with psi the angular
+/// distance of phi from the x axis (in [0, pi/2]) the ray leaves through the flat y = q at
+/// x = q cot psi <= a: r = q / sin psi; else through the cap about (a, 0): r = a cos psi +
+/// sqrt(q^2 - a^2 sin^2 psi). r falls with psi, psi is V-shaped with minima 0 at multiples of
+/// pi: the sector maximum is a + q when the sector holds a multiple of pi, else the larger end.
+double stadium_radial(double a, double q, double phi) {
+  const double psi = std::abs(std::remainder(phi, kPi));
+  if (psi > 0 && q * std::cos(psi) <= a * std::sin(psi)) return q / std::sin(psi);
+  return a * std::cos(psi) + std::sqrt(q * q - a * a * std::sin(psi) * std::sin(psi));
+}
+double stadium_sector_max(double a, double q, double lo, double hi) {
+  if (std::floor(hi / kPi) * kPi >= lo) return a + q;
+  return std::max(stadium_radial(a, q, lo), stadium_radial(a, q, hi));
+}
+
+// ----- scenes through compute_zone ------------------------------------------------------------------
+
+struct ScanRun {
+  std::unique_ptr<Vehicle> vehicle;
+  Zone zone{};
+  std::vector<std::int32_t> scan;
+  std::vector<P2> hull;
+};
+
+/// Standstill box v = [0, 0], w = [0, 0]: BM = (0, 0), every corner motion is the identity, so
+/// W = R (repeated) and q = q_num = 0.001 * max coordinate.
+ScanRun run_standstill(VehicleSpec spec, const ScannerConfig& sc, VelocityBox vb = {0, 0, 0, 0}) {
+  spec.has_scanner = true;
+  spec.scanner = sc;
+  ScanRun r;
+  r.vehicle = prepare(spec);
+  if (!r.vehicle) return r;
+  OwnedBuffers buf(*r.vehicle);
+  Diagnostic d;
+  const Status st = compute_zone(*r.vehicle, vb, buf.buffers(), &r.zone, &d);
+  EXPECT_EQ(st, Status::safe) << describe_string(d);
+  EXPECT_EQ(r.zone.scan_count, sc.sectors);
+  r.scan = buf.scan;
+  for (std::int32_t i = 0; i < r.zone.hull_count; ++i) r.hull.push_back(to_p2(buf.hull[i]));
+  return r;
+}
+
+ScannerConfig scanner(float x, float y, float theta, float fov_min, float fov_max, std::int32_t n,
+                      float unit = 0.001f) {
+  return ScannerConfig{x, y, theta, fov_min, fov_max, n, unit};
+}
+
+struct SquareCase {
+  float theta;
+  float fov_min;
+  float fov_max;
+  std::int32_t sectors;
+};
+
+TEST(Sampling, SquareFromItsCentre) {
+  // Square of half side a = 0.5: q = q_num = 0.001 * 0.5 = 0.0005.
+  const float a = 0.5f;
+  const SquareCase cases[] = {
+      {0.0f, -2.35619449f, 2.35619449f, 540},  // the demo field of view
+      {0.0f, -kPiF, kPiF, 1},                  // one sector, the whole circle
+      {0.0f, 0.1f, 0.2f, 1},                   // one narrow sector on the flat side
+      {0.3f, -2.35619449f, 2.35619449f, 540},  // rotated scanner
+      {-1.0f, -kPiF, kPiF, 4096},              // the most sectors
+      {0.785398163f, -0.5f, 0.5f, 7},          // a diagonal inside the middle sector
+  };
+  for (const SquareCase& c : cases) {
+    const ScannerConfig sc = scanner(0, 0, c.theta, c.fov_min, c.fov_max, c.sectors);
+    const ScanRun r = run_standstill(square_vehicle(a), sc);
+    ASSERT_NE(r.vehicle, nullptr);
+    EXPECT_NEAR(r.zone.radius.q, 0.001 * a, kEps * 0.001 * a);
+    EXPECT_EQ(r.zone.hull_count, 4);
+    const double q = r.zone.radius.q;
+    const double theta = c.theta;
+    expect_scan(sc, r.scan.data(),
+                [&](double lo, double hi) { return square_sector_max(a, q, lo + theta, hi + theta); },
+                "square theta=" + std::to_string(c.theta) + " N=" + std::to_string(c.sectors));
+  }
+}
+
+TEST(Sampling, SquareScanMeetsTheDocumentedTightness) {
+  // sampling.hpp: "the excess over the exact extent is below 2^-20 relative + 1 unit" (tighter
+  // than SPEC's 0.2 %). Checked with 2^-19 to leave room for the reference's own rounding.
+  const float a = 0.5f;
+  for (std::int32_t n : {1, 7, 540, 4096}) {
+    const ScannerConfig sc = scanner(0, 0, 0.3f, -kPiF, kPiF, n);
+    const ScanRun r = run_standstill(square_vehicle(a), sc);
+    ASSERT_NE(r.vehicle, nullptr);
+    const double q = r.zone.radius.q;
+    expect_scan(sc, r.scan.data(),
+                [&](double lo, double hi) { return square_sector_max(a, q, lo + 0.3f, hi + 0.3f); },
+                "tight N=" + std::to_string(n), std::ldexp(1.0, -19));
+  }
+}
+
+TEST(Sampling, SquareOneSectorValues) {
+  // Whole circle, one sector: the farthest point is a corner diagonal, a sqrt2 + q
+  // = 0.70710678 + 0.0005 = 0.70760678 m = 707.6 units of 0.001f -> the smallest admissible d
+  // is 708, the largest 707.6 * 1.002 + 1 = 710.0.
+  const ScanRun r = run_standstill(square_vehicle(0.5f), scanner(0, 0, 0, -kPiF, kPiF, 1));
+  ASSERT_NE(r.vehicle, nullptr);
+  EXPECT_GE(r.scan[0], 708);
+  EXPECT_LE(r.scan[0], 710);
+  // The flat side at 0.1 .. 0.2 rad: max at 0.2, (0.5005) / cos(0.2) = 0.51071 m -> d in [511, 512].
+  const ScanRun f = run_standstill(square_vehicle(0.5f), scanner(0, 0, 0, 0.1f, 0.2f, 1));
+  ASSERT_NE(f.vehicle, nullptr);
+  EXPECT_GE(f.scan[0], 511);
+  EXPECT_LE(f.scan[0], 512);
+}
+
+TEST(Sampling, ReferenceHelperAgreesWithClosedForm) {
+  // Sanity of the generic reference used below (pieces: vertex disks, edge rectangles).
+  const std::vector<P2> square{{0.5, 0.5}, {-0.5, 0.5}, {-0.5, -0.5}, {0.5, -0.5}};
+  for (int k = 0; k < 720; ++k) {
+    const double phi = -kPi + 2 * kPi * k / 720;
+    EXPECT_NEAR(ray_extent(square, 0.0005, {0, 0}, {std::cos(phi), std::sin(phi)}),
+                square_radial(0.5, 0.0005, phi), 1e-12);
+  }
+}
+
+TEST(Sampling, ScannerOnACornerOfTheSquare) {
+  // SPEC §3: a scanner on a corner of the footprint is common. From the corner (a, a) the zone
+  // extends only q outward (directions (0, pi/2) in the scanner frame) and up to 2 a sqrt2 + q
+  // along the diagonal into the square.
+  const float a = 0.5f;
+  const std::vector<P2> square{{a, a}, {-a, a}, {-a, -a}, {a, -a}};
+  const ScannerConfig configs[] = {scanner(a, a, 0, -kPiF, kPiF, 360), scanner(a, a, 0, -kPiF, kPiF, 1),
+                                   scanner(a, a, 0, -2.35619449f, 2.35619449f, 540),
+                                   scanner(a, a, 2.0f, -kPiF, kPiF, 97)};
+  for (const ScannerConfig& sc : configs) {
+    const ScanRun r = run_standstill(square_vehicle(a), sc);
+    ASSERT_NE(r.vehicle, nullptr);
+    const double q = r.zone.radius.q;
+    const P2 o{sc.x, sc.y};
+    expect_scan(sc, r.scan.data(),
+                [&](double lo, double hi) { return sector_max_extent(square, q, o, sc.theta, lo, hi); },
+                "corner theta=" + std::to_string(sc.theta) + " N=" + std::to_string(sc.sectors));
+  }
+}
+
+TEST(Sampling, ScannerOnAnEdgeOfTheSquare) {
+  const float a = 0.5f;
+  const std::vector<P2> square{{a, a}, {-a, a}, {-a, -a}, {a, -a}};
+  const ScannerConfig sc = scanner(a, 0.1f, 0.0f, -kPiF, kPiF, 720);
+  const ScanRun r = run_standstill(square_vehicle(a), sc);
+  ASSERT_NE(r.vehicle, nullptr);
+  const double q = r.zone.radius.q;
+  expect_scan(sc, r.scan.data(),
+              [&](double lo, double hi) { return sector_max_extent(square, q, {sc.x, sc.y}, 0.0, lo, hi); },
+              "edge");
+}
+
+TEST(Sampling, StadiumOfTwoPoints) {
+  // Footprint of two points (-0.5, 0), (0.5, 0): hull of two vertices, q = 0.0005; scanner at the
+  // midpoint (on conv(R)). Across the segment the zone is only q = 0.5 units thick: d = 1 there.
+  VehicleSpec spec = square_vehicle(0.5f);
+  spec.shape = {{-0.5f, 0.0f}, {0.5f, 0.0f}};
+  for (std::int32_t n : {1, 2, 540, 1000}) {
+    const ScannerConfig sc = scanner(0, 0, 0, -kPiF, kPiF, n);
+    const ScanRun r = run_standstill(spec, sc);
+    ASSERT_NE(r.vehicle, nullptr);
+    EXPECT_EQ(r.zone.hull_count, 2);
+    const double q = r.zone.radius.q;
+    expect_scan(sc, r.scan.data(), [&](double lo, double hi) { return stadium_sector_max(0.5, q, lo, hi); },
+                "stadium N=" + std::to_string(n));
+  }
+}
+
+TEST(Sampling, OnePointFootprintIsADisk) {
+  // One footprint point (0.5, 0), scanner on it: the zone is the disk of radius
+  // q = 0.001 * 0.5 = 0.0005 m = 0.5 unit about the scanner -> every d_j = ceil(0.5) = 1
+  // (and <= 0.5 * 1.002 + 1 = 1.5 -> exactly 1).
+  VehicleSpec spec = square_vehicle(0.5f);
+  spec.shape = {{0.5f, 0.0f}};
+  const ScannerConfig sc = scanner(0.5f, 0.0f, 0.0f, -2.35619449f, 2.35619449f, 540);
+  const ScanRun r = run_standstill(spec, sc);
+  ASSERT_NE(r.vehicle, nullptr);
+  EXPECT_EQ(r.zone.hull_count, 1);
+  for (std::int32_t j = 0; j < sc.sectors; ++j) EXPECT_EQ(r.scan[j], 1) << "sector " << j;
+}
+
+TEST(Sampling, PointZoneAtTheScannerIsAtMostOneUnit) {
+  // One footprint point at the origin, standstill: by SPEC q_num = 0.001 * 0 = 0 and the zone is
+  // the scanner's own position, extent 0 in every sector: SC-1 allows d in [0, 0 * 1.002 + 1].
+  // Checked with the coarsest and the finest unit of the domain (1 mm here, 1e-6 m = the smallest).
+  VehicleSpec spec = square_vehicle(0.5f);
+  spec.shape = {{0.0f, 0.0f}};
+  for (float unit : {0.001f, 1e-6f}) {
+    const ScannerConfig sc = scanner(0.0f, 0.0f, 0.0f, -1.0f, 1.0f, 16, unit);
+    const ScanRun r = run_standstill(spec, sc);
+    ASSERT_NE(r.vehicle, nullptr);
+    EXPECT_EQ(r.zone.hull_count, 1);
+    for (std::int32_t j = 0; j < sc.sectors; ++j) {
+      EXPECT_GE(r.scan[j], 0) << "unit " << unit << " sector " << j;
+      EXPECT_LE(r.scan[j], 1) << "unit " << unit << " sector " << j;
+    }
+  }
+}
+
+// ----- sams::sampling directly, larger buffers -------------------------------------------------------
+
+struct DirectRun {
+  Status status;
+  std::vector<std::int32_t> scan;
+};
+
+DirectRun run_sampling(const std::vector<Vec2>& hull, float q, const ScannerConfig& sc) {
+  VehicleSpec spec = square_vehicle(1.0f);
+  spec.shape = hull;  // the scanner must lie in conv(shape), as it lies in conv(W) in a cycle
+  spec.has_scanner = true;
+  spec.scanner = sc;
+  auto vehicle = prepare(spec);
+  DirectRun r{Status::safe, {}};
+  if (!vehicle) return r;
+  std::vector<SamplingVertexOf<float>> work(hull.size());
+  r.scan.assign(static_cast<std::size_t>(sc.sectors), -1);
+  r.status = sampling(vehicle->scanner, std::span<const Vec2>(hull), q, std::span(work), std::span(r.scan));
+  return r;
+}
+
+TEST(Sampling, SquareWithALargeBuffer) {
+  // q = 0.25 on the square a = 0.5: the flat/corner switch at tan psi = a / (a + q) = 2/3 falls
+  // inside sectors, where an implementation that only looks at vertices and rays would be wrong.
+  const std::vector<Vec2> square{{0.5f, 0.5f}, {-0.5f, 0.5f}, {-0.5f, -0.5f}, {0.5f, -0.5f}};
+  for (std::int32_t n : {1, 3, 8, 100, 1000}) {
+    const ScannerConfig sc = scanner(0, 0, 0, -kPiF, kPiF, n);
+    const DirectRun r = run_sampling(square, 0.25f, sc);
+    ASSERT_EQ(r.status, Status::safe);
+    expect_scan(sc, r.scan.data(), [&](double lo, double hi) { return square_sector_max(0.5, 0.25, lo, hi); },
+                "q=0.25 N=" + std::to_string(n));
+  }
+}
+
+TEST(Sampling, TriangleOffCentre) {
+  // A thin triangle with the scanner near one vertex (vertex directions not in their own normal
+  // cones); generic reference.
+  const std::vector<Vec2> tri{{-1.0f, -0.2f}, {2.0f, 0.0f}, {-1.0f, 0.3f}};
+  const std::vector<P2> poly{{-1.0, -0.2}, {2.0, 0.0}, {-1.0, 0.3}};
+  for (float q : {0.001f, 0.05f, 0.4f}) {
+    const ScannerConfig sc = scanner(-0.9f, 0.0f, 0.7f, -2.0f, 3.0f, 300, 0.0005f);
+    const DirectRun r = run_sampling(tri, q, sc);
+    ASSERT_EQ(r.status, Status::safe);
+    const double qd = q;
+    expect_scan(sc, r.scan.data(),
+                [&](double lo, double hi) { return sector_max_extent(poly, qd, {sc.x, sc.y}, sc.theta, lo, hi); },
+                "triangle q=" + std::to_string(q));
+  }
+}
+
+// ----- real zones -------------------------------------------------------------------------------------
+
+TEST(Sampling, DemoZonesAgainstTheirHull) {
+  // SC-1 on the demo vehicle: compute_zone's hull and q define A(hull; q); its scan must cover the
+  // exact extent of that set in every sector and exceed it by at most 0.2 % + 1 unit.
+  const scenes::DemoVehicle demo;
+  VehicleSpec spec;
+  spec.shape = demo.shape;
+  spec.braking = demo.braking;
+  spec.latency = demo.latency;
+  spec.arc_segments = demo.arc_segments;
+  const VelocityBox boxes[] = {scenes::demo_velocity_box(), {1.96f, 2.04f, -0.04f, 0.04f},
+                               {-0.02f, 0.02f, 0.9f, 1.1f}, {-1.0f, -0.9f, -0.1f, 0.1f}};
+  for (const VelocityBox& vb : boxes) {
+    const ScanRun r = run_standstill(spec, demo.scanner, vb);
+    ASSERT_NE(r.vehicle, nullptr);
+    const double q = r.zone.radius.q;
+    const ScannerConfig& sc = demo.scanner;
+    expect_scan(sc, r.scan.data(),
+                [&](double lo, double hi) { return sector_max_extent(r.hull, q, {sc.x, sc.y}, sc.theta, lo, hi); },
+                "demo v=[" + std::to_string(vb.v_min) + "," + std::to_string(vb.v_max) + "]");
+  }
+}
+
+}  // namespace
+}  // namespace sams::test
