@@ -654,7 +654,7 @@ TEST(InvalidInput, ArcSegmentsTooFew) {
   ASSERT_NE(vehicle, nullptr);
   expect_cycle_rejected(*vehicle, {0.0f, 0.0f, 0.0f, 0.8f}, Status::arc_segments_too_few, "alpha", 1);
   expect_cycle_rejected(*vehicle, {0.0f, 0.0f, -0.8f, 0.0f}, Status::arc_segments_too_few, "alpha", 0);
-  expect_cycle_safe(*vehicle, {0.0f, 0.0f, -0.7f, 0.7f}, "alpha = +-7.07");
+  expect_cycle_safe(*vehicle, {0.0f, 0.0f, 0.1f, 0.7f}, "alpha in [1.01, 7.07]");
 
   // Step 2 on one configuration: the float limit 5 * (pi_f / 2) is rejected, one ulp below is in.
   const float limit = 5.0f * (kPiF / 2.0f);
@@ -670,24 +670,37 @@ TEST(InvalidInput, ArcSegmentsTooFew) {
   }
 }
 
+TEST(InvalidInput, BrakingAngleRangeTooWide) {
+  // Table (1, 10): tau = 10 s for u <= 1; latency 0.1, L = 5. w in [-0.7, 0.7]: alpha in
+  // [-7.07, 7.07], each end below 5 pi/2 = 7.854, but the range 14.14 rad is more than one turn
+  // (kMaxAngleRange = 2 pi). w in [-0.31, 0.31]: range 2 * 3.131 = 6.262 < 6.283, accepted.
+  VehicleSpec spec = no_scanner(demo_spec());
+  spec.braking = {{1.0f, 10.0f}};
+  spec.arc_segments = 5;
+  auto vehicle = prepare(spec);
+  ASSERT_NE(vehicle, nullptr);
+  expect_cycle_rejected(*vehicle, {0.0f, 0.0f, -0.7f, 0.7f}, Status::braking_angle_range_too_wide, "alpha", -1);
+  expect_cycle_safe(*vehicle, {0.0f, 0.0f, -0.31f, 0.31f}, "alpha range 6.262");
+}
+
 TEST(InvalidInput, ScanOverflow) {
   // Table (20, 1000), latency 10, v = 30: tau(30) = 50 * 1.5^2 = 112.5 s, s = 30 * 122.5 = 3675 m.
-  // The zone reaches x ~ 3675.45 + q (q_num = 3.675) ahead; with unit 1e-6 m that is 3.68e9 units
-  // > 2^31 - 1. Across the zone it is only ~4 m wide, so only the sectors touching phi = 0
-  // overflow: the first is sector 269 = [phi_0 + 269 Delta, 0] (Delta = 2 * 2.356 / 540); sector
-  // 268 ends at -Delta = -0.0087 rad, where the extent is ~4 / 0.0087 = 455 m = 4.6e8 units.
+  // The zone reaches x ~ 3675.45 + q (q_num = 3.675) ahead; with unit 1 mm that is 3.68e6 units
+  // > kMaxScanUnits = 2^20. Across the zone it is only ~4 m wide, so only the sectors touching
+  // phi = 0 overflow: the first is sector 269 = [phi_0 + 269 Delta, 0] (Delta = 2 * 2.356 / 540);
+  // sector 268 ends at -Delta = -0.0087 rad, where the extent is ~4 / 0.0087 = 456 m = 4.6e5 units.
   VehicleSpec spec = demo_spec();
   spec.braking = {{20.0f, 1000.0f}};
   spec.latency = 10.0f;
-  spec.scanner.unit = 1e-6f;
+  spec.scanner.unit = 1e-3f;
   auto vehicle = prepare(spec);
   ASSERT_NE(vehicle, nullptr);
   expect_cycle_rejected(*vehicle, {30.0f, 30.0f, 0.0f, 0.0f}, Status::scan_overflow, "scan", 269);
-  // Unit 1e-5: 3.68e8 units fit.
-  spec.scanner.unit = 1e-5f;
+  // Unit 1 cm: 3.68e5 units fit.
+  spec.scanner.unit = 1e-2f;
   auto coarse = prepare(spec);
   ASSERT_NE(coarse, nullptr);
-  expect_cycle_safe(*coarse, {30.0f, 30.0f, 0.0f, 0.0f}, "unit 1e-5");
+  expect_cycle_safe(*coarse, {30.0f, 30.0f, 0.0f, 0.0f}, "unit 1 cm");
 }
 
 // ----- capacity ----------------------------------------------------------------------------------------

@@ -34,6 +34,7 @@ const char* status_name(Status status) noexcept {
     case Status::scanner_outside_shape: return "scanner_outside_shape";
     case Status::scan_overflow: return "scan_overflow";
     case Status::capacity_exceeded: return "capacity_exceeded";
+    case Status::braking_angle_range_too_wide: return "braking_angle_range_too_wide";
   }
   return "unknown_status";
 }
@@ -71,8 +72,10 @@ const char* rule_text(Status status) noexcept {
     case Status::scanner_fov_out_of_range: return "rad is outside [-pi, pi], limit";
     case Status::scanner_fov_reversed: return "rad must be greater than fov[0] =";
     case Status::scanner_outside_shape: return "is outside the convex hull of the shape";
-    case Status::scan_overflow: return "units does not fit Int32, limit";
+    case Status::scan_overflow: return "units is beyond the scan's range (float32 resolution), limit";
     case Status::capacity_exceeded: return "is the capacity given, but it needs";
+    case Status::braking_angle_range_too_wide:
+      return "rad of heading range is more than one turn (the zone would be meaningless), limit";
   }
   return "is invalid";
 }

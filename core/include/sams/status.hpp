@@ -36,11 +36,12 @@ enum class Status : std::uint8_t {
   scanner_fov_out_of_range = 22,    ///< phi_0 or phi_1 outside [-pi, pi].
   scanner_fov_reversed = 23,        ///< phi_0 >= phi_1.
   scanner_outside_shape = 24,       ///< The scanner position is outside conv(shape).
-  scan_overflow = 25,               ///< A sector distance does not fit Int32.
+  scan_overflow = 25,               ///< A sector distance beyond kMaxScanUnits units.
   capacity_exceeded = 26,           ///< A caller-provided buffer is too small; nothing was written.
+  braking_angle_range_too_wide = 27,///< alpha_max - alpha_min above kMaxAngleRange (one turn).
 };
 
-inline constexpr int kStatusCount = 27;
+inline constexpr int kStatusCount = 28;
 
 /// Canonical snake_case name of a status (the JSON `status` field), e.g. "braking_table_not_convex".
 [[nodiscard]] const char* status_name(Status status) noexcept;

@@ -82,7 +82,7 @@ template <class S>
 Status check_arc_angle(const VehicleT<S>& vehicle, const S& alpha, std::int32_t index, Diagnostic* d) {
   using std::abs;
   // |alpha| / L < pi/2, written as |alpha| < L pi/2 to avoid a division.
-  const S limit = S(vehicle.arc_segments) * (ScalarTraits<S>::pi() / S(2));
+  const S limit = static_cast<S>(vehicle.arc_segments) * S(kHalfPi);
   if (!(abs(alpha) < limit)) {
     return reject(d, Status::arc_segments_too_few, "alpha", index, nullptr, to_double(alpha),
                   to_double(limit));
@@ -142,6 +142,10 @@ Status safety_zone_interval(const VehicleT<S>& vehicle, const BrakingBoxT<S>& bo
   }
   if (const Status st = check_arc_angle(vehicle, box.alpha_max, 1, d); st != Status::safe) {
     return st;
+  }
+  if (box.alpha_max - box.alpha_min > S(kMaxAngleRange)) {
+    return reject(d, Status::braking_angle_range_too_wide, "alpha", -1, nullptr,
+                  to_double(box.alpha_max - box.alpha_min), kMaxAngleRange);
   }
   const std::int32_t n = vehicle.shape_count;
   const std::int32_t needed = zone_point_count(n, vehicle.arc_segments);

@@ -117,16 +117,15 @@ W edge_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p
 }
 
 /// Smallest integer d with d * unit >= extent, as d = ceil(extent * scale) where scale is
-/// (1 + 2^-20) / unit: the extent is raised by 2^-20 relative because the Wide evaluation of a
+/// (1 + 2^-20) / unit, at most kMaxScanUnits: the extent is raised by 2^-20 relative because the Wide evaluation of a
 /// grazing ray loses up to rho/q * 2^-52 < 2^-40 relative; the allowed excess is 0.2 % + 1 unit.
 /// The ceiling is taken by truncation and one step up (no libm call on the hot path).
 template <class W>
 Status store_sector(const W& extent, const W& scale, std::int32_t sector, std::int32_t* out,
                     Diagnostic* d) {
   const W units = max_of(W(0), extent) * scale;
-  if (!(units <= W(std::numeric_limits<std::int32_t>::max()))) {
-    return reject(d, Status::scan_overflow, "scan", sector, nullptr, to_double(units),
-                  static_cast<double>(std::numeric_limits<std::int32_t>::max()));
+  if (!(units <= W(kMaxScanUnits))) {
+    return reject(d, Status::scan_overflow, "scan", sector, nullptr, to_double(units), kMaxScanUnits);
   }
   std::int32_t whole = static_cast<std::int32_t>(units);
   if (W(whole) < units) {

@@ -130,7 +130,7 @@ Status check_scanner(const ScannerConfigT<S>& sc, std::span<const Vec2T<S>> shap
     return reject(d, Status::scanner_sectors_out_of_range, "scanner.sectors", -1, nullptr, sc.sectors,
                   sc.sectors < 1 ? 1 : kMaxSectors);
   }
-  const S pi = ScalarTraits<S>::pi();
+  const S pi(kPi);
   if (sc.fov_min < -pi || sc.fov_min > pi) {
     return reject(d, Status::scanner_fov_out_of_range, "scanner.fov", 0, nullptr, to_double(sc.fov_min),
                   to_double(pi));

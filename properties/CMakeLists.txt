@@ -1,0 +1,23 @@
+# RapidCheck properties, one executable per requirement group, each property named after its
+# requirement. Fast tier: ctest -L properties (RapidCheck's defaults, a fixed seed so CI is
+# reproducible); nightly tier: ctest -L nightly, 100,000 cases per property with a fresh seed
+# (printed by RapidCheck, kept in the test log). A failing property prints
+# RC_PARAMS="reproduce=..." and writes its shrunk case to corpus/regressions/properties/.
+find_package(rapidcheck REQUIRED)
+find_package(GTest REQUIRED)
+
+set(SAMS_PROPERTY_GROUPS in1 ovf1 det1 hull)
+set(SAMS_PROPERTY_SEED 20261212 CACHE STRING "RapidCheck seed of the fast tier")
+foreach(group IN LISTS SAMS_PROPERTY_GROUPS)
+  add_executable(properties_${group} ${group}_props.cpp)
+  target_include_directories(properties_${group} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(properties_${group} PRIVATE
+    SAMS_PROPERTY_REGRESSIONS="${PROJECT_SOURCE_DIR}/corpus/regressions/properties")
+  target_link_libraries(properties_${group} PRIVATE sams_core rapidcheck rapidcheck_gtest GTest::gtest GTest::gtest_main)
+  add_test(NAME properties_${group} COMMAND properties_${group})
+  set_tests_properties(properties_${group} PROPERTIES LABELS "properties"
+                       ENVIRONMENT "RC_PARAMS=seed=${SAMS_PROPERTY_SEED} max_success=300")
+  add_test(NAME nightly_properties_${group}
+           COMMAND ${CMAKE_COMMAND} -E env "RC_PARAMS=max_success=100000" $<TARGET_FILE:properties_${group}>)
+  set_tests_properties(nightly_properties_${group} PROPERTIES LABELS "nightly" TIMEOUT 14400)
+endforeach()

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: MIT
+// Oracle geometry: points, rigid motion, convex hull, distance to a hull and the sphere-swept hull
+// A(P; q) = conv(P) + disk(q), in long double.
+//
+// What it checks: membership of a point in A(P; q) (the `in_zone` oracle), on which the SZ-1/2/3
+// and NUM-2 oracles are built.
+//
+// Why it shares no code with core: nothing here includes a core header except the plain value
+// types (sams/types.hpp, for the input only). The hull is a gift-wrapping (Jarvis) march, not the
+// core's Akl-Toussaint + monotone chain; the motion is evaluated from SPEC §1 with its own sinc
+// series; the distance to conv(P) is a point-to-segment minimum, which the core never computes.
+// A bug in the core's hull, motion or buffer therefore cannot be repeated here.
+//
+// Tolerance: `ConvexZone::contains` accepts distance <= q + tolerance with
+// tolerance = kRelativeTolerance * scale, scale = max(1 m, largest |coordinate| of P, of the
+// query point, and q). The oracle's own rounding is a few dozen long double operations of relative
+// error 2^-64 ~ 5.4e-20 each on magnitudes <= scale, plus the rounding of MPFR inputs to long double
+// (2^-64): below 1e-17 * scale. kRelativeTolerance = 1e-15 is 100 times that, and 6e7 times below the
+// smallest effect that matters (float32 rounding ~6e-8 of scale; q_num is 1e-3 of scale).
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace sams::oracle {
+
+using Real = long double;
+
+inline constexpr Real kRelativeTolerance = 1e-15L;
+
+struct P2 {
+  Real x = 0;
+  Real y = 0;
+};
+
+inline P2 operator+(P2 a, P2 b) { return {a.x + b.x, a.y + b.y}; }
+inline P2 operator-(P2 a, P2 b) { return {a.x - b.x, a.y - b.y}; }
+inline P2 operator*(Real k, P2 a) { return {k * a.x, k * a.y}; }
+inline Real dot(P2 a, P2 b) { return a.x * b.x + a.y * b.y; }
+inline Real cross(P2 a, P2 b) { return a.x * b.y - a.y * b.x; }
+Real norm(P2 a);
+
+inline constexpr Real kPi = 3.141592653589793238462643383279502884L;
+
+/// T(s, alpha) p of SPEC §1: rotation by alpha, then translation s sinc(alpha/2) (cos, sin)(alpha/2).
+/// sinc is evaluated by its Taylor series below |x| = 1e-2 (exact to long double there), by
+/// sin(x)/x above.
+P2 motion(Real s, Real alpha, P2 p);
+
+/// The same motion from the instantaneous centre of rotation (0, s/alpha): c + R(alpha) (p - c),
+/// or p + (s, 0) for alpha = 0. Independent of `motion`; the self-test compares the two.
+P2 motion_about_centre(Real s, Real alpha, P2 p);
+
+/// Counter-clockwise convex hull by gift wrapping, starting at the lowest-then-leftmost point,
+/// without collinear or duplicate vertices. 0, 1 or 2 vertices for degenerate input.
+std::vector<P2> gift_wrap_hull(std::span<const P2> points);
+
+/// Distance from x to the segment [a, b].
+Real segment_distance(P2 x, P2 a, P2 b);
+
+/// Distance from x to the convex polygon `hull` (counter-clockwise, as gift_wrap_hull): 0 inside.
+Real hull_distance(std::span<const P2> hull, P2 x);
+
+/// A(P; q): the hull of P (own), the buffer q and the tolerance scale.
+class ConvexZone {
+ public:
+  ConvexZone(std::span<const P2> points, Real q);
+
+  /// dist(x, conv(P)) - q: <= 0 inside A(P; q).
+  [[nodiscard]] Real excess(P2 x) const;
+  /// The oracle's rounding allowance for a query at x (see the header comment).
+  [[nodiscard]] Real tolerance(P2 x) const;
+  [[nodiscard]] bool contains(P2 x) const { return excess(x) <= tolerance(x); }
+
+  [[nodiscard]] const std::vector<P2>& hull() const { return hull_; }
+  [[nodiscard]] Real q() const { return q_; }
+  [[nodiscard]] Real scale() const { return scale_; }
+
+ private:
+  std::vector<P2> hull_;
+  Real q_ = 0;
+  Real scale_ = 1;
+};
+
+/// Points on the boundary of A(hull; r) for a counter-clockwise hull: every vertex offset by r in
+/// `directions` evenly spread directions; each vertex arc (between the outward normals of its two
+/// edges) at angular steps of at most `arc_step` rad, ends included; each offset edge at
+/// `per_edge` points, ends included.
+std::vector<P2> buffered_boundary(std::span<const P2> hull, Real r, int directions, Real arc_step,
+                                  int per_edge);
+
+/// The worst point of a containment check.
+struct ContainmentReport {
+  bool holds = true;
+  std::size_t checked = 0;
+  Real worst_excess = 0;  ///< max over points of excess - tolerance (> 0: outside)
+  P2 worst_point{};
+};
+
+/// NUM-2 form: A(inner; inner_q) within `outer`, checked on buffered_boundary(gift_wrap_hull(inner),
+/// inner_q, 16 directions, 0.01 rad, 9 per edge). Both sets are convex, so containment of the
+/// sampled boundary means containment of its convex hull; that hull misses A(inner; inner_q) only
+/// between arc samples, by at most inner_q (1 - cos 0.005) = 1.25e-5 inner_q (the offset edges are
+/// straight, their samples miss nothing). A violation shallower than that would be 80 times below
+/// q_num whenever inner_q < scale, so it cannot hide a NUM-2 failure that matters.
+ContainmentReport check_contains(const ConvexZone& outer, std::span<const P2> inner, Real inner_q);
+
+}  // namespace sams::oracle

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+// Every oracle on one computed zone: BM-2, SZ-1, SZ-2, SZ-3, SC-1 (what each checks and why it
+// shares no code with core is in its own header).
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "reference/oracle_braking.hpp"
+#include "reference/oracle_scan.hpp"
+#include "reference/oracle_swept.hpp"
+#include "reference/reference.hpp"
+
+namespace sams::oracle {
+
+struct SuiteOptions {
+  SweepOptions sweep{};
+  int bm_grid = 21;
+  int bm_random = 200;
+  int scan_sampling = 0;  ///< SC-1 cross-check rays per sector (0: off)
+};
+
+struct SuiteReport {
+  BrakingCoverageReport bm2;   ///< zone.box against the oracle's BM over the velocity box
+  SweepReport sz1;             ///< step 2 of the reference (the four corner blocks of W_ref and the
+                               ///< box centre), q = 0: the algorithm's geometry, exactly
+  SweepReport sz2;             ///< the zone under test, A(W; q), over zone.box
+  SweepReport sz2_margin_free; ///< the reference zone without q_num, A(W_ref; q_A + q_B), over its box
+  SweepReport sz3;             ///< the zone under test over the velocity box, through the oracle's BM
+  bool has_scan = false;
+  ScanReport sc1;              ///< zone.scan against the exact extents of A(W; q)
+
+  [[nodiscard]] bool holds() const;
+  /// One line per requirement with its verdict and worst value.
+  [[nodiscard]] std::string summary() const;
+};
+
+/// Runs every oracle on `zone` (normally the float32 core's; a test may hand in a broken one).
+/// `ref` is the MPFR reference of the same input, for SZ-1 and the margin-free SZ-2. Both must be
+/// `safe`.
+SuiteReport check_zone(const VehicleConfig& config, const VelocityBox& velocity,
+                       const reference::ReferenceZone<float>& zone,
+                       const reference::ReferenceZone<reference::Mp>& ref,
+                       const SuiteOptions& options = {});
+
+/// Points of a float or MPFR zone as oracle points.
+std::vector<P2> to_oracle_points(std::span<const Vec2> points);
+std::vector<P2> to_oracle_points(std::span<const Vec2T<reference::Mp>> points);
+
+}  // namespace sams::oracle
