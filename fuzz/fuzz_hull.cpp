@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "fuzz/fuzz_input.hpp"
@@ -22,14 +23,33 @@ LD orientation(const sams::Vec2& a, const sams::Vec2& b, const sams::Vec2& c) {
          (static_cast<LD>(b.y) - a.y) * (static_cast<LD>(c.x) - a.x);
 }
 
-// What the double predicate of core/ may get wrong: its coordinate differences round when the
-// coordinates are far apart in magnitude (more than 2^29), by up to 2^-53 of the larger one, so a
-// chain decision can drop a point that lies within ~2^-50 M of the hull, M the largest
-// |coordinate| of the input. The check is on distance to the edge line: orientation / |b - a|.
-// 2^-45 M is far below q_num = 1e-3 M, which absorbs it in the zone.
-LD tolerance(const sams::Vec2& a, const sams::Vec2& b, LD scale) {
-  const LD length = std::hypot(static_cast<LD>(b.x) - a.x, static_cast<LD>(b.y) - a.y);
-  return length * scale * 0x1p-45L;
+// What the double predicate of core/ may get wrong: its coordinate differences and products
+// round at ~2^-53 of the largest coordinate M of the input, so a chain decision can misjudge a
+// point lying within ~2^-50 M of a hull line. Every check is therefore a distance and allows
+// delta = 2^-45 M (far below q_num = 1e-3 M, which absorbs it in the zone): a vertex may dent the
+// polygon by at most delta from the chord of its neighbours, and an input point may lie outside
+// the polygon by at most delta.
+LD segment_distance(const sams::Vec2& a, const sams::Vec2& b, const sams::Vec2& p) {
+  const LD ex = static_cast<LD>(b.x) - a.x, ey = static_cast<LD>(b.y) - a.y;
+  const LD px = static_cast<LD>(p.x) - a.x, py = static_cast<LD>(p.y) - a.y;
+  const LD len2 = ex * ex + ey * ey;
+  const LD t = len2 > 0 ? std::clamp((px * ex + py * ey) / len2, 0.0L, 1.0L) : 0.0L;
+  return std::hypot(px - t * ex, py - t * ey);
+}
+
+// Winding number of the closed polygon around p (0 outside).
+int winding(const std::vector<sams::Vec2>& h, std::int32_t k, const sams::Vec2& p) {
+  int w = 0;
+  for (std::int32_t i = 0; i < k; ++i) {
+    const sams::Vec2& a = h[static_cast<std::size_t>(i)];
+    const sams::Vec2& b = h[static_cast<std::size_t>((i + 1) % k)];
+    if (a.y <= p.y) {
+      if (b.y > p.y && orientation(a, b, p) > 0) ++w;
+    } else if (b.y <= p.y && orientation(a, b, p) < 0) {
+      --w;
+    }
+  }
+  return w;
 }
 
 }  // namespace
@@ -79,27 +99,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (hull[i].x == hull[j].x && hull[i].y == hull[j].y) sams::fuzz::report_finding("hull", "duplicate vertex");
     }
   }
+  const LD delta = scale * 0x1p-45L;
   if (k >= 3) {
     for (std::int32_t i = 0; i < k; ++i) {
       const Vec2& a = hull[i];
       const Vec2& b = hull[(i + 1) % k];
       const Vec2& c = hull[(i + 2) % k];
-      if (orientation(a, b, c) < -tolerance(a, b, scale)) sams::fuzz::report_finding("hull", "a clockwise turn");
+      const LD chord = std::hypot(static_cast<LD>(c.x) - a.x, static_cast<LD>(c.y) - a.y);
+      if (orientation(a, b, c) < -delta * chord) sams::fuzz::report_finding("hull", "a clockwise turn");
     }
   }
   for (const Vec2& p : points) {
-    if (k == 1) {
-      if (p.x != hull[0].x || p.y != hull[0].y) sams::fuzz::report_finding("hull", "a point outside a 1-vertex hull");
-      continue;
-    }
-    for (std::int32_t i = 0; i < k; ++i) {
-      const Vec2& a = hull[i];
-      const Vec2& b = hull[(i + 1) % k];
-      if (orientation(a, b, p) < -tolerance(a, b, scale)) {
-        std::fprintf(stderr, "point (%a, %a) outside edge (%a, %a) -> (%a, %a): %Lg < -%Lg\n", p.x, p.y, a.x, a.y, b.x, b.y,
-                     orientation(a, b, p), tolerance(a, b, scale));
-        sams::fuzz::report_finding("hull", "an input point outside the hull");
-      }
+    if (k >= 3 && winding(hull, k, p) != 0) continue;
+    LD nearest = std::numeric_limits<LD>::infinity();
+    for (std::int32_t i = 0; i < k; ++i) nearest = std::fmin(nearest, segment_distance(hull[i], hull[(i + 1) % k], p));
+    if (nearest > delta) {
+      std::fprintf(stderr, "point (%a, %a) is %Lg outside the hull (allowed %Lg)\n", p.x, p.y, nearest, delta);
+      sams::fuzz::report_finding("hull", "an input point outside the hull");
     }
   }
   return 0;
