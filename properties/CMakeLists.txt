@@ -7,16 +7,23 @@ find_package(rapidcheck REQUIRED)
 find_package(GTest REQUIRED)
 
 set(SAMS_PROPERTY_GROUPS in1 ovf1 det1 hull)
+set(SAMS_REFERENCE_PROPERTY_GROUPS bm sz sc num)  # judged by reference/ (MPFR and oracles)
 set(SAMS_PROPERTY_SEED 20261212 CACHE STRING "RapidCheck seed of the fast tier")
-foreach(group IN LISTS SAMS_PROPERTY_GROUPS)
+foreach(group IN LISTS SAMS_PROPERTY_GROUPS SAMS_REFERENCE_PROPERTY_GROUPS)
   add_executable(properties_${group} ${group}_props.cpp)
   target_include_directories(properties_${group} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(properties_${group} PRIVATE
     SAMS_PROPERTY_REGRESSIONS="${PROJECT_SOURCE_DIR}/corpus/regressions/properties")
   target_link_libraries(properties_${group} PRIVATE sams_core rapidcheck rapidcheck_gtest GTest::gtest GTest::gtest_main)
+  # An oracle check costs ~15 ms, a core run ~20 us: the fast tier sizes each group to seconds.
+  set(cases 300)
+  if(group IN_LIST SAMS_REFERENCE_PROPERTY_GROUPS)
+    target_link_libraries(properties_${group} PRIVATE sams_reference)
+    set(cases 60)
+  endif()
   add_test(NAME properties_${group} COMMAND properties_${group})
   set_tests_properties(properties_${group} PROPERTIES LABELS "properties"
-                       ENVIRONMENT "RC_PARAMS=seed=${SAMS_PROPERTY_SEED} max_success=300")
+                       ENVIRONMENT "RC_PARAMS=seed=${SAMS_PROPERTY_SEED} max_success=${cases}")
   add_test(NAME nightly_properties_${group}
            COMMAND ${CMAKE_COMMAND} -E env "RC_PARAMS=max_success=100000" $<TARGET_FILE:properties_${group}>)
   set_tests_properties(nightly_properties_${group} PROPERTIES LABELS "nightly" TIMEOUT 14400)
