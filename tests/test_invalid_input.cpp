@@ -684,23 +684,44 @@ TEST(InvalidInput, BrakingAngleRangeTooWide) {
 }
 
 TEST(InvalidInput, ScanOverflow) {
-  // Table (20, 1000), latency 10, v = 30: tau(30) = 50 * 1.5^2 = 112.5 s, s = 30 * 122.5 = 3675 m.
-  // The zone reaches x ~ 3675.45 + q (q_num = 3.675) ahead; with unit 1 mm that is 3.68e6 units
-  // > kMaxScanUnits = 2^20. Across the zone it is only ~4 m wide, so only the sectors touching
-  // phi = 0 overflow: the first is sector 269 = [phi_0 + 269 Delta, 0] (Delta = 2 * 2.356 / 540);
-  // sector 268 ends at -Delta = -0.0087 rad, where the extent is ~4 / 0.0087 = 456 m = 4.6e5 units.
+  // A footprint 100 m long ([-50, 50] x [-0.3, 0.3]) with the scanner at its back (-50, 0),
+  // table (2, 19.8): tau = 9.9 s, latency 0.1, v = 2: s = 20 m straight ahead. The largest
+  // coordinate is ~70.07 m = 7.0e5 units of 0.1 mm (inside 2^20 = 1048576), but the extent ahead
+  // is 70.07 + 50 = 120.07 m = 1.2e6 units > 2^20: the first sector to overflow is 269 =
+  // [-Delta, 0] (Delta = 2 * 2.356 / 540); sector 268 ends at -Delta = -0.0087 rad, where the
+  // extent is ~0.37 / 0.0087 = 42 m. At 1 mm everything fits.
   VehicleSpec spec = demo_spec();
-  spec.braking = {{20.0f, 1000.0f}};
-  spec.latency = 10.0f;
-  spec.scanner.unit = 1e-3f;
+  spec.shape = {{50.0f, 0.3f}, {-50.0f, 0.3f}, {-50.0f, -0.3f}, {50.0f, -0.3f}};
+  spec.braking = {{2.0f, 19.8f}};
+  spec.scanner.x = -50.0f;
+  spec.scanner.y = 0.0f;
+  spec.scanner.unit = 1e-4f;
   auto vehicle = prepare(spec);
   ASSERT_NE(vehicle, nullptr);
-  expect_cycle_rejected(*vehicle, {30.0f, 30.0f, 0.0f, 0.0f}, Status::scan_overflow, "scan", 269);
-  // Unit 1 cm: 3.68e5 units fit.
-  spec.scanner.unit = 1e-2f;
+  expect_cycle_rejected(*vehicle, {2.0f, 2.0f, 0.0f, 0.0f}, Status::scan_overflow, "scan", 269);
+  spec.scanner.unit = 1e-3f;
   auto coarse = prepare(spec);
   ASSERT_NE(coarse, nullptr);
-  expect_cycle_safe(*coarse, {30.0f, 30.0f, 0.0f, 0.0f}, "unit 1 cm");
+  expect_cycle_safe(*coarse, {2.0f, 2.0f, 0.0f, 0.0f}, "unit 1 mm");
+}
+
+TEST(InvalidInput, ScanOverflowOfTheCoordinates) {
+  // A one-point footprint at (19.84, 6.86) standing still, scanned in micrometres: every extent is
+  // q ~ 0.0198 m = 19842 units, but the coordinates are 1.98e7 units > 2^20, where float32 rounds
+  // W by more than a unit (NUM-1; the property finding in corpus/regressions/properties/).
+  // At 1e-4 m the coordinates are 198424 units: accepted.
+  VehicleSpec spec = demo_spec();
+  spec.shape = {{19.8423767f, 6.85609102f}};
+  spec.scanner.x = 19.8423767f;
+  spec.scanner.y = 6.85609102f;
+  spec.scanner.unit = 1e-6f;
+  auto vehicle = prepare(spec);
+  ASSERT_NE(vehicle, nullptr);
+  expect_cycle_rejected(*vehicle, {0.0f, 0.0f, 0.0f, 0.0f}, Status::scan_overflow, "scan", -1, "coordinates");
+  spec.scanner.unit = 1e-4f;
+  auto coarse = prepare(spec);
+  ASSERT_NE(coarse, nullptr);
+  expect_cycle_safe(*coarse, {0.0f, 0.0f, 0.0f, 0.0f}, "unit 0.1 mm");
 }
 
 // ----- capacity ----------------------------------------------------------------------------------------

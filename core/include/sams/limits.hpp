@@ -36,9 +36,10 @@ inline constexpr float kMaxExtrapolation = 1.5f;
 inline constexpr float kMinScanUnit = 1e-6f;
 inline constexpr float kMaxScanUnit = 1.0f;
 inline constexpr std::int32_t kMaxSectors = 4096;
-/// Largest sector distance in units (extends SPEC §3's "fits Int32"): float32's W and q carry
-/// ~4e-7 relative error, so beyond ~2.5e6 units d_j cannot stay within 1 unit of the exact zone
-/// (NUM-1; a reference finding). 2^20 keeps a factor 2.4: 1 km at 1 mm, 1 m at 1 um.
+/// Largest sector distance, and largest |coordinate| of the zone, in scan units (extends SPEC
+/// §3's "fits Int32"): float32's W and q carry ~4e-7 relative error, so beyond ~2.5e6 units d_j
+/// cannot stay within 1 unit of the exact zone (NUM-1; reference and property findings). 2^20
+/// keeps a factor 2.4: 1 km at 1 mm, 1 m at 1 um.
 inline constexpr std::int32_t kMaxScanUnits = 1 << 20;
 /// Widest braking box heading range alpha_max - alpha_min in rad (extends SPEC §3): beyond one
 /// full turn the heading is unknown, q_A = h^2/6 max|s| outgrows the zone's points by orders of

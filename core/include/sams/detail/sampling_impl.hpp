@@ -180,6 +180,21 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
     return reject(d, Status::capacity_exceeded, "sampling_work", -1, nullptr,
                   static_cast<double>(work.size()), ng);
   }
+  // The zone's coordinates must be resolvable in scan units: float32 rounds W at ~2^-24 of its
+  // largest coordinate M (the max over conv(W) is at a hull vertex), so d_j can stay within 1
+  // unit of the exact zone (NUM-1) only while M / unit <= kMaxScanUnits (a property finding: a
+  // point at 20 m scanned in micrometres was 2 units off).
+  {
+    using std::abs;
+    S largest(0);
+    for (const Vec2T<S>& p : hull) {
+      largest = max_of(largest, max_of(abs(p.x), abs(p.y)));
+    }
+    const W units = static_cast<W>(largest) / static_cast<W>(c.unit);
+    if (units > W(kMaxScanUnits)) {
+      return reject(d, Status::scan_overflow, "scan", -1, "coordinates", to_double(units), kMaxScanUnits);
+    }
+  }
   const W q = static_cast<W>(q_in);
   const W sx = static_cast<W>(c.x);
   const W sy = static_cast<W>(c.y);

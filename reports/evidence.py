@@ -1,0 +1,732 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""The certification evidence bundle (SPEC §5 `sams evidence`).
+
+Runs, with progress on stderr: the unit, CLI, reference and corpus-replay tests (ctest, JUnit
+XML), the property suite at the tier, the numerical-error survey (float32 vs MPFR) with the
+oracle margins, the physics check (BM-3) and the availability study (AV-1) when their tools are
+built, the benchmark (cycle time against n, callgrind instructions per cycle), the last nightly
+fuzz summary if there is one, and line and branch coverage of core/ (gcovr). Writes
+reports/out/<UTC time>/ (index.html, evidence.json, junit.xml, coverage.json, coverage/,
+cases/) and points reports/out/latest at it. Exit status 1 when any requirement fails.
+
+Only the Python standard library is used.
+"""
+from __future__ import annotations
+
+import argparse
+import datetime as dt
+import html
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+REQUIREMENTS = [
+    ("BM-1", "Step 1 computes the formulas of §2 (float32 within the numerical bound of the reference)."),
+    ("BM-2", "Step 1*: every BM(v, w) of the velocity box lies in the braking box (high precision)."),
+    ("BM-3", "Physics: the simulated stop never exceeds BM (Coulomb, proportional, power brakes); viscous must violate."),
+    ("SZ-1", "Step 2: every arc T(λs, λα) p of one motion lies in conv(R ∪ W)."),
+    ("SZ-2", "Step 2*: every arc of every (s, α) of the braking box lies in A(W; q)."),
+    ("SZ-3", "End to end: the area swept while driving Δt and braking lies in A(W; q)."),
+    ("SC-1", "Step 3*: A(W; q) ∩ field of view ⊆ scan field; d_j exceeds the extent by ≤ 0.2 % + 1 unit."),
+    ("NUM-1", "Every float32 output within its bound of the MPFR reference."),
+    ("NUM-2", "The float32 zone contains the reference zone without its numerical margin."),
+    ("OVF-1", "No overflow, invalid operation, division by zero, UB or out-of-bounds access in the domain."),
+    ("IN-1", "Every input outside §3 gets its specific status, never safe; buffers untouched past capacity."),
+    ("DET-1", "No allocation, no recursion, no exceptions on the production path; bit-identical results."),
+    ("AV-1", "Availability: zone area over true braking area, not above the paper's figures."),
+]
+ASSUMPTIONS = [
+    ("A1", "Static obstacles: the current position of obstacles suffices."),
+    ("A2", "Circular braking: the vehicle keeps its curvature v/ω while braking (an approximation)."),
+    ("A3a", "Energy dissipation depends only on the kinetic energy (an approximation, checked by BM-3)."),
+    ("A3b", "|Ė|/v² does not increase with v: the straight braking curve is convex (the table must be)."),
+    ("A3c", "Dissipation does not decrease with growing v (justifies the cubic extrapolation)."),
+    ("A3d", "Dissipation is independent of location and time."),
+    ("A4", "The verification tools work as specified; float and int abstract to ℝ and ℤ (tested: NUM-1, OVF-1)."),
+    ("A5", "Correct system integration: the API is used as specified, on a suitable platform and compiler."),
+    ("A6", "Real-time: the computation fits the cycle time (the benchmark gives the figures)."),
+    ("A7", "Correct input intervals: the true (v, ω) lies in the velocity box."),
+    ("A8", "Free space: laser readings minus their error bound bound the free space."),
+]
+
+
+def log(msg: str) -> None:
+    print(f"[evidence {time.strftime('%H:%M:%S')}] {msg}", file=sys.stderr, flush=True)
+
+
+def run(cmd, *, cwd=ROOT, env=None, timeout=None, check=False) -> subprocess.CompletedProcess:
+    e = dict(os.environ)
+    if env:
+        e.update(env)
+    return subprocess.run(cmd, cwd=cwd, env=e, timeout=timeout, check=check, text=True,
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+
+
+# ----- the steps ------------------------------------------------------------------------------
+
+def step_ctest(build: Path, out: Path) -> dict:
+    """Unit, CLI, reference and replay tests; the property label runs separately at its tier."""
+    log("ctest: unit, cli, reference, fuzz replay, corpus replay")
+    junit = out / "junit.xml"
+    r = run(["ctest", "--test-dir", str(build), "-j", str(os.cpu_count() or 2), "-LE", "nightly|properties",
+             "--output-junit", str(junit)], timeout=3600)
+    (out / "ctest.log").write_text(r.stdout)
+    labels: dict[str, dict] = {}
+    cases = []
+    if junit.exists():
+        for tc in ET.parse(junit).getroot().iter("testcase"):
+            name = tc.get("name", "")
+            failed = tc.find("failure") is not None or tc.get("status") == "fail"
+            label = label_of(name)
+            d = labels.setdefault(label, {"tests": 0, "failed": 0})
+            d["tests"] += 1
+            d["failed"] += int(failed)
+            if failed:
+                cases.append(name)
+    log(f"ctest: {sum(d['tests'] for d in labels.values())} tests, "
+        f"{sum(d['failed'] for d in labels.values())} failed")
+    return {"labels": labels, "failed": cases, "exit": r.returncode}
+
+
+def label_of(name: str) -> str:
+    if name.startswith("cli."):
+        return "cli"
+    if name.startswith(("fuzz_replay", "replay")):
+        return "replay"
+    if name.split(".")[0] in {"ReferenceAgreement", "Num", "Oracles", "BrokenZones", "OracleSelf", "CoreFindings",
+                              "Chunks", "RandomNum", "RandomOracles", "Simulator", "Availability"} or "/" in name:
+        return "reference"
+    return "unit"
+
+
+PROPERTY_RE = re.compile(r"^\[ RUN      \] (\S+)\.(\S+)$")
+
+
+def step_properties(build: Path, tier: str, seed: int) -> dict:
+    """Every property executable at the tier; cases, seed, verdict and classification per property."""
+    exes = sorted((build / "bin").glob("properties_*"))
+    heavy = {"properties_bm", "properties_sz", "properties_sc", "properties_num", "properties_bm3"}
+    results = {}
+    for exe in exes:
+        cases = (2000 if exe.name in heavy else 100000) if tier == "nightly" else (60 if exe.name in heavy else 300)
+        log(f"properties: {exe.name} ({cases} cases each, seed {seed})")
+        t0 = time.time()
+        r = run([str(exe)], env={"RC_PARAMS": f"seed={seed} max_success={cases}"}, timeout=4 * 3600)
+        current = None
+        for line in r.stdout.splitlines():
+            m = PROPERTY_RE.match(line)
+            if m:
+                current = f"{m.group(1)}_{m.group(2)}"
+                results[current] = {"suite": m.group(1), "cases": 0, "verdict": "not-run", "seed": seed,
+                                    "classes": [], "reproduce": None, "message": ""}
+                continue
+            if current is None:
+                continue
+            p = results[current]
+            if line.startswith("OK, passed"):
+                p["cases"] = int(line.split()[2])
+                p["verdict"] = "pass"
+            elif line.startswith("Falsifiable after"):
+                p["cases"] = int(line.split()[2])
+                p["verdict"] = "fail"
+            elif "RC_PARAMS=\"reproduce=" in line:
+                p["reproduce"] = line.strip()
+            elif line.startswith("Gave up after"):
+                p["verdict"] = "fail"
+                p["message"] = line.strip()
+            elif re.match(r"^\s*[0-9.]+% - ", line):
+                p["classes"].append(line.strip())
+            elif p["verdict"] == "fail" and not p["message"] and line.strip():
+                p["message"] = line.strip()[:400]
+        log(f"properties: {exe.name} done in {time.time() - t0:.1f} s")
+    return results
+
+
+def step_survey(build: Path, tier: str, seed: int) -> dict | None:
+    exe = build / "bin" / "sams_num_survey"
+    if not exe.exists():
+        return None
+    n = 20000 if tier == "nightly" else 1000
+    log(f"numerical survey: demo boxes + {n} random inputs, float32 vs MPFR")
+    r = subprocess.run([str(exe), "--random", str(n), "--seed", str(seed)], text=True, capture_output=True,
+                       timeout=4 * 3600)
+    try:
+        return json.loads(r.stdout)
+    except json.JSONDecodeError:
+        return {"error": r.stdout[-2000:] + r.stderr[-2000:]}
+
+
+def step_json_tool(build: Path, name: str, args: list[str], what: str) -> dict | None:
+    exe = build / "bin" / name
+    if not exe.exists():
+        return None
+    log(what)
+    r = subprocess.run([str(exe), *args], text=True, capture_output=True, timeout=3600)
+    try:
+        return json.loads(r.stdout)
+    except json.JSONDecodeError:
+        return {"error": (r.stdout + r.stderr)[-2000:]}
+
+
+def step_bench(build: Path) -> dict:
+    sams = build / "bin" / "sams"
+    log("benchmark: sams bench, n = 4 .. 64, and callgrind instructions per cycle")
+    rows = []
+    for n in (4, 8, 16, 32, 64):
+        r = subprocess.run([str(sams), "bench", "--n", str(n), "--cycles", "3000"], text=True, capture_output=True)
+        try:
+            rows.append(json.loads(r.stdout))
+        except json.JSONDecodeError:
+            rows.append({"n": n, "error": r.stdout + r.stderr})
+    instructions = None
+    if shutil.which("valgrind"):
+        counts = []
+        for cycles in (100, 200):
+            r = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", str(sams), "bench",
+                                "--n", "8", "--cycles", str(cycles)], text=True, capture_output=True)
+            m = re.search(r"Collected : (\d+)", r.stderr)
+            counts.append(int(m.group(1)) if m else None)
+        if None not in counts:
+            instructions = (counts[1] - counts[0]) / 100
+    return {"rows": rows, "instructions_per_cycle_n8": instructions}
+
+
+def step_coverage(out: Path) -> dict | None:
+    """Line and branch coverage of core/ from the unit tests, core-only properties and replays."""
+    if not shutil.which("gcovr"):
+        return None
+    cov = ROOT / "build-cov"
+    log("coverage: instrumented build of core/ (build-cov), unit tests, properties, replays")
+    r = run(["cmake", "-S", str(ROOT), "-B", str(cov), "-DCMAKE_BUILD_TYPE=Release", "-DSAMS_COVERAGE=ON"])
+    if r.returncode != 0:
+        return {"error": r.stdout[-2000:]}
+    targets = ["sams_unit_tests", "properties_in1", "properties_ovf1", "properties_det1", "properties_hull",
+               "replay_braking", "replay_hull"]
+    r = run(["cmake", "--build", str(cov), "-j", str(os.cpu_count() or 2), "--target", *targets], timeout=3600)
+    if r.returncode != 0:
+        return {"error": r.stdout[-3000:]}
+    for gcda in cov.rglob("*.gcda"):
+        gcda.unlink()
+    run(["ctest", "--test-dir", str(cov), "-L", "unit|properties|replay", "-j", str(os.cpu_count() or 2)],
+        env={"RC_PARAMS": "seed=1 max_success=200"}, timeout=3600)
+    (out / "coverage").mkdir(exist_ok=True)
+    r = run(["gcovr", "--root", str(ROOT), "--filter", str(ROOT / "core"), "--object-directory", str(cov),
+             "--json-summary", str(out / "coverage.json"), "--html-details", str(out / "coverage" / "index.html"),
+             "--print-summary"], timeout=1800)
+    summary = {}
+    try:
+        summary = json.loads((out / "coverage.json").read_text())
+    except (OSError, json.JSONDecodeError):
+        summary = {"error": r.stdout[-2000:]}
+    return summary
+
+
+def step_zones(build: Path, config: Path, out: Path) -> list[dict]:
+    sams = build / "bin" / "sams"
+    boxes = [("straight", "1.96:2.04", "-0.08:0.08"), ("curve", "1.96:2.04", "0.34:0.66"),
+             ("spin", "-0.02:0.02", "0.9:1.1"), ("reverse", "-1.0:-0.8", "-0.1:0.1")]
+    zones = []
+    for name, v, w in boxes:
+        log(f"zone: {name} (v {v}, w {w})")
+        svg = out / f"zone_{name}.svg"
+        r = subprocess.run([str(sams), "zone", "--config", str(config), "--v", v, "--w", w, "--svg", str(svg)],
+                           text=True, capture_output=True)
+        z = {"name": name, "v": v, "w": w, "exit": r.returncode}
+        try:
+            j = json.loads(r.stdout)
+            z.update({"status": j.get("status"), "s": j.get("s"), "alpha": j.get("alpha"),
+                      "buffer_radius": j.get("buffer_radius"), "points": len(j.get("points", []))})
+        except json.JSONDecodeError:
+            z["status"] = "error"
+        z["svg"] = svg.read_text() if svg.exists() else ""
+        zones.append(z)
+    return zones
+
+
+def step_cases(out: Path, props: dict, survey: dict | None) -> list[dict]:
+    """Every counterexample as a replayable file in cases/, with its replay command."""
+    cases_dir = out / "cases"
+    cases_dir.mkdir(exist_ok=True)
+    cases = []
+    regressions = ROOT / "corpus" / "regressions"
+    for f in sorted(regressions.rglob("*")):
+        if f.is_file() and f.suffix not in {".md", ".txt"}:
+            rel = f.relative_to(regressions)
+            dest = cases_dir / str(rel).replace("/", "__")
+            shutil.copy2(f, dest)
+            cases.append({"file": f"cases/{dest.name}", "source": f"corpus/regressions/{rel}",
+                          "kind": rel.parts[0], "replay": f"build/bin/sams replay corpus/regressions/{rel}"})
+    if survey:
+        for i, c in enumerate(survey.get("counterexamples", [])):
+            dest = cases_dir / f"num_survey_{i}.json"
+            dest.write_text(json.dumps(c))
+            cases.append({"file": f"cases/{dest.name}", "source": "numerical survey", "kind": "NUM",
+                          "replay": f"build/bin/sams replay {dest}"})
+    return cases
+
+
+# ----- verdicts ---------------------------------------------------------------------------------
+
+def verdict(*parts: str) -> str:
+    if any(p == "fail" for p in parts):
+        return "fail"
+    if parts and all(p == "pass" for p in parts):
+        return "pass"
+    if any(p == "pass" for p in parts):
+        return "pass"
+    return "not-run"
+
+
+def props_verdict(props: dict, prefix: str) -> tuple[str, int, list]:
+    chosen = {k: v for k, v in props.items() if k.split("_")[0] == prefix}
+    if not chosen:
+        return "not-run", 0, []
+    v = verdict(*[p["verdict"] for p in chosen.values()])
+    return v, sum(p["cases"] for p in chosen.values()), sorted(chosen)
+
+
+def label_verdict(ct: dict, label: str) -> str:
+    d = ct["labels"].get(label)
+    if not d:
+        return "not-run"
+    return "fail" if d["failed"] else "pass"
+
+
+def build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed) -> list[dict]:
+    reqs = []
+    worst = (survey or {}).get("worst", {})
+    rows = {
+        "BM-1": ("float32 BM vs MPFR BM at random (v, w); unit tests of τ's three branches", "property + unit tests",
+                 ["BM1"], ["unit"], None, None),
+        "BM-2": ("oracle BM (own formula, MPFR) on a grid, random points and the extremes of every box",
+                 "property + fuzz replay + reference tests", ["BM2"], ["replay", "reference"], None, None),
+        "BM-3": ("simulated stops (§6.2 simulator) against BM of the table measured in it; viscous negative control",
+                 "simulation property + tests", ["BM3"], [], None, None),
+        "SZ-1": ("swept-arc oracle: λ grid, footprint boundary points, the motion's own points, q = 0",
+                 "property + reference tests", ["SZ1"], ["reference"], None, None),
+        "SZ-2": ("swept-arc oracle over the braking box (grid, corners, random), A(W; q)",
+                 "property + reference tests", ["SZ2"], ["reference"], None, None),
+        "SZ-3": ("swept-arc oracle over the velocity box through the oracle's BM, latency included",
+                 "property + reference tests", ["SZ3"], ["reference"], None, None),
+        "SC-1": ("exact sector extents of A(W; q) (boundary rays and arc peaks, own code) vs d_j, both directions",
+                 "property + unit tests + reference tests", ["SC1"], ["unit", "reference"], None, None),
+        "NUM-1": ("float32 vs MPFR (30 digits) on the demo boxes and random inputs, every output",
+                  "survey + property", ["NUM1"], [], worst, 1.0),
+        "NUM-2": ("A(W_ref; q_A + q_B) ⊆ A(W_f32; q_f32) on boundary points", "survey + property", ["NUM2"], [],
+                  None, None),
+        "OVF-1": ("FP flags around the core on domain and adversarial values; ASan + UBSan + FP traps on every corpus",
+                  "property + fuzz replay", ["OVF1"], ["replay"], None, None),
+        "IN-1": ("each domain rule broken alone → its status; buffers one short → untouched; 89 malformed CLI inputs",
+                 "property + unit + CLI tests", ["IN1"], ["unit", "cli"], None, None),
+        "DET-1": ("allocation counter (replaced operator new), bit-identical reruns, golden hashes",
+                  "property + unit tests", ["DET1"], ["unit"], None, None),
+        "AV-1": ("zone area / simulated braking area over a (v, w) grid, 1, 2 and 9 measurements",
+                 "availability study", [], [], None, None),
+    }
+    for rid, text in REQUIREMENTS:
+        what, method, pprefixes, labels, _, bound = rows[rid]
+        parts, cases, names = [], 0, []
+        for pp in pprefixes:
+            v, c, n = props_verdict(props, pp)
+            if v != "not-run":
+                parts.append(v)
+            cases += c
+            names += n
+        for lb in labels:
+            v = label_verdict(ct, lb)
+            if v != "not-run":
+                parts.append(v)
+        entry = {"id": rid, "requirement": text, "checked": what, "method": method, "properties": names,
+                 "cases": cases, "seed": seed, "worst": None, "bound": None}
+        if rid in {"NUM-1", "NUM-2"} and survey and "error" not in survey:
+            entry["cases"] += survey.get("compared", 0)
+            if rid == "NUM-1":
+                parts.append("pass" if survey.get("num1_failures", 1) == 0 else "fail")
+                w = max((v for v in worst.values()), key=lambda x: x["error"], default=None)
+                if w:
+                    entry["worst"] = w["error"]
+                    entry["worst_where"] = w["where"]
+                entry["bound"] = 1.0
+                entry["note"] = "errors normalised by their bound (1 = at the bound); d_j in units"
+            else:
+                parts.append("pass" if survey.get("num2_failures", 1) == 0 else "fail")
+                entry["worst"] = survey.get("num2_smallest_margin_m")
+                entry["bound"] = 0.0
+                entry["note"] = "smallest margin (m) by which the float32 zone contains the margin-free reference zone"
+        if rid == "OVF-1" and fuzz:
+            entry["cases"] += sum(t.get("execs", 0) for t in fuzz.get("targets", {}).values()) if isinstance(
+                fuzz.get("targets"), dict) else 0
+        if rid == "BM-3" and sim:
+            parts.append("pass" if sim.get("holds") else "fail")
+            entry["cases"] += sim.get("cases", 0)
+            entry["worst"] = sim.get("worst_ratio")
+            entry["bound"] = 1.0
+        if rid == "AV-1" and avail:
+            holds = avail.get("holds")
+            if holds is not None:
+                parts.append("pass" if holds else "fail")
+            entry["worst"] = avail.get("worst_factor")
+            entry["bound"] = avail.get("paper_worst_factor")
+        entry["verdict"] = verdict(*parts) if parts else "not-run"
+        reqs.append(entry)
+    return reqs
+
+
+# ----- plots (inline SVG, no dependencies) ------------------------------------------------------
+
+def svg_line_plot(pid: str, title: str, xs, series: list[tuple[str, list, str]], xlabel: str, ylabel: str,
+                  logy=False) -> str:
+    w, h, l, r, t, b = 520, 300, 60, 20, 30, 45
+    ys = [y for _, ys_, _ in series for y in ys_ if y is not None]
+    if not xs or not ys:
+        return f'<svg id="{pid}" width="{w}" height="60"><text x="10" y="30">{html.escape(title)}: no data</text></svg>'
+    fy = (lambda y: math.log10(y)) if logy else (lambda y: y)
+    x0, x1 = min(xs), max(xs)
+    y0, y1 = min(fy(y) for y in ys), max(fy(y) for y in ys)
+    if y1 == y0:
+        y1 = y0 + 1
+    y0 = min(y0, 0) if not logy else y0
+    px = lambda x: l + (x - x0) / (x1 - x0 or 1) * (w - l - r)
+    py = lambda y: h - b - (fy(y) - y0) / (y1 - y0) * (h - t - b)
+    out = [f'<svg id="{pid}" xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" font-family="sans-serif" font-size="11">',
+           f'<text x="{l}" y="18" font-size="13">{html.escape(title)}</text>',
+           f'<line x1="{l}" y1="{h - b}" x2="{w - r}" y2="{h - b}" stroke="black"/>',
+           f'<line x1="{l}" y1="{t}" x2="{l}" y2="{h - b}" stroke="black"/>']
+    for x in xs:
+        out.append(f'<text x="{px(x):.1f}" y="{h - b + 14}" text-anchor="middle">{x:g}</text>')
+    for k in range(5):
+        yv = y0 + (y1 - y0) * k / 4
+        label = f"{10 ** yv:.3g}" if logy else f"{yv:.3g}"
+        yy = h - b - (yv - y0) / (y1 - y0) * (h - t - b)
+        out.append(f'<text x="{l - 4}" y="{yy + 4:.1f}" text-anchor="end">{label}</text>')
+        out.append(f'<line x1="{l}" y1="{yy:.1f}" x2="{w - r}" y2="{yy:.1f}" stroke="#ddd"/>')
+    for i, (name, ys_, color) in enumerate(series):
+        pts = [(px(x), py(y)) for x, y in zip(xs, ys_) if y is not None]
+        out.append(f'<polyline fill="none" stroke="{color}" stroke-width="2" points="' +
+                   " ".join(f"{a:.1f},{c:.1f}" for a, c in pts) + '"/>')
+        for a, c in pts:
+            out.append(f'<circle cx="{a:.1f}" cy="{c:.1f}" r="3" fill="{color}"/>')
+        out.append(f'<text x="{w - r - 150}" y="{t + 14 * (i + 1)}" fill="{color}">{html.escape(name)}</text>')
+    out.append(f'<text x="{(l + w - r) / 2}" y="{h - 8}" text-anchor="middle">{html.escape(xlabel)}</text>')
+    out.append(f'<text x="14" y="{(t + h - b) / 2}" transform="rotate(-90 14 {(t + h - b) / 2})" '
+               f'text-anchor="middle">{html.escape(ylabel)}</text></svg>')
+    return "\n".join(out)
+
+
+def svg_histogram(pid: str, title: str, bins: list[dict]) -> str:
+    w, h, l, b, t = 560, 300, 60, 60, 30
+    if not bins:
+        return f'<svg id="{pid}" width="{w}" height="60"><text x="10" y="30">{html.escape(title)}: no data</text></svg>'
+    counts = [bn["count"] for bn in bins]
+    top = max(math.log10(c + 1) for c in counts) or 1
+    bw = (w - l - 20) / len(bins)
+    out = [f'<svg id="{pid}" xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" font-family="sans-serif" font-size="10">',
+           f'<text x="{l}" y="18" font-size="13">{html.escape(title)}</text>']
+    for i, bn in enumerate(bins):
+        hh = math.log10(bn["count"] + 1) / top * (h - t - b)
+        x = l + i * bw
+        over = bn["from"] >= 1.0
+        out.append(f'<rect x="{x:.1f}" y="{h - b - hh:.1f}" width="{bw - 2:.1f}" height="{hh:.1f}" '
+                   f'fill="{"#c0392b" if over else "#2e86c1"}"><title>{bn["from"]:.2g}–{bn["to"]:.2g}: {bn["count"]}</title></rect>')
+        label = "0" if bn["to"] == 0 else f'{bn["to"]:.0e}'
+        if i % 2 == 0 or i == len(bins) - 1:
+            out.append(f'<text x="{x + bw / 2:.1f}" y="{h - b + 12}" text-anchor="end" '
+                       f'transform="rotate(-45 {x + bw / 2:.1f} {h - b + 12})">{label}</text>')
+    out.append(f'<text x="{(l + w) / 2}" y="{h - 6}" text-anchor="middle">normalised error (1 = the NUM-1 bound; log bins)</text>')
+    out.append(f'<text x="14" y="{h / 2}" transform="rotate(-90 14 {h / 2})" text-anchor="middle">count (log scale)</text></svg>')
+    return "\n".join(out)
+
+
+def svg_heatmap(pid: str, title: str, xs, ys, grid, xlabel, ylabel, unit="") -> str:
+    w, h, l, b, t, r = 560, 360, 60, 50, 30, 90
+    if not xs or not ys or not grid:
+        return f'<svg id="{pid}" width="{w}" height="60"><text x="10" y="30">{html.escape(title)}: no data</text></svg>'
+    vals = [v for row in grid for v in row if v is not None]
+    lo, hi = min(vals), max(vals)
+    cw, ch = (w - l - r) / len(xs), (h - t - b) / len(ys)
+    out = [f'<svg id="{pid}" xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" font-family="sans-serif" font-size="10">',
+           f'<text x="{l}" y="18" font-size="13">{html.escape(title)}</text>']
+    for j, y in enumerate(ys):
+        for i, x in enumerate(xs):
+            v = grid[j][i]
+            if v is None:
+                color = "#eee"
+            else:
+                f = (v - lo) / (hi - lo or 1)
+                color = f"rgb({int(40 + 215 * f)},{int(90 + 80 * (1 - f))},{int(200 * (1 - f))})"
+            out.append(f'<rect x="{l + i * cw:.1f}" y="{h - b - (j + 1) * ch:.1f}" width="{cw + 0.5:.1f}" '
+                       f'height="{ch + 0.5:.1f}" fill="{color}"><title>{x:g}, {y:g}: {v}</title></rect>')
+    for i, x in enumerate(xs):
+        if i % max(1, len(xs) // 6) == 0:
+            out.append(f'<text x="{l + (i + 0.5) * cw:.1f}" y="{h - b + 14}" text-anchor="middle">{x:g}</text>')
+    for j, y in enumerate(ys):
+        if j % max(1, len(ys) // 6) == 0:
+            out.append(f'<text x="{l - 4}" y="{h - b - (j + 0.5) * ch + 3:.1f}" text-anchor="end">{y:g}</text>')
+    out.append(f'<text x="{w - r + 10}" y="{t + 10}">max {hi:.3g}{unit}</text>')
+    out.append(f'<text x="{w - r + 10}" y="{h - b}">min {lo:.3g}{unit}</text>')
+    out.append(f'<text x="{(l + w - r) / 2}" y="{h - 8}" text-anchor="middle">{html.escape(xlabel)}</text>')
+    out.append(f'<text x="14" y="{(t + h - b) / 2}" transform="rotate(-90 14 {(t + h - b) / 2})" '
+               f'text-anchor="middle">{html.escape(ylabel)}</text></svg>')
+    return "\n".join(out)
+
+
+def inline_svg(svg: str, prefix: str) -> str:
+    """A drawing from `sams zone --svg`, with its ids prefixed so that several fit one page."""
+    svg = re.sub(r"<\?xml[^>]*\?>", "", svg)
+    svg = re.sub(r'id="([^"]+)"', lambda m: f'id="{prefix}-{m.group(1)}"', svg)
+    return svg.replace("<svg ", f'<svg id="{prefix}" ', 1)
+
+
+# ----- the page ---------------------------------------------------------------------------------
+
+CSS = """
+body{font-family:sans-serif;max-width:1180px;margin:24px auto;padding:0 16px;color:#222}
+h1{font-size:24px}h2{border-bottom:1px solid #ccc;padding-bottom:4px;margin-top:32px}
+table{border-collapse:collapse;margin:8px 0;font-size:13px}td,th{border:1px solid #ccc;padding:4px 8px;vertical-align:top}
+th{background:#f3f3f3}.pass{background:#d5f5e3;font-weight:bold}.fail{background:#f5b7b1;font-weight:bold}
+.not-run{background:#fdebd0}code{background:#f4f4f4;padding:1px 3px}.verdict-banner{padding:10px;font-size:18px}
+figure{display:inline-block;margin:8px;vertical-align:top}figcaption{font-size:12px;color:#555;max-width:560px}
+.zone svg{max-width:560px;height:auto}
+"""
+
+
+def cell(v) -> str:
+    if v is None:
+        return "—"
+    if isinstance(v, float):
+        return f"{v:.4g}"
+    return html.escape(str(v))
+
+
+def write_page(out: Path, ev: dict) -> None:
+    reqs = ev["requirements"]
+    overall = "fail" if any(r["verdict"] == "fail" for r in reqs) else "pass"
+    p = []
+    p.append(f"<!doctype html><html><head><meta charset='utf-8'><title>SAMS evidence {ev['stamp']}</title>"
+             f"<style>{CSS}</style></head><body>")
+    p.append(f"<h1>SAMS safety zone — certification evidence</h1>")
+    p.append(f"<div id='overall' class='verdict-banner {overall}'>Overall verdict: {overall.upper()} "
+             f"({sum(r['verdict'] == 'pass' for r in reqs)} pass, {sum(r['verdict'] == 'fail' for r in reqs)} fail, "
+             f"{sum(r['verdict'] == 'not-run' for r in reqs)} not run) — tier {ev['tier']}, commit "
+             f"<code>{html.escape(ev['environment']['commit'])}</code>, {ev['stamp']}</div>")
+    p.append("<h2 id='scope'>Scope and assumptions</h2>")
+    p.append("<p>The float32 implementation in <code>core/</code> of the SAMS algorithm (Täubig et al., Autonomous "
+             "Robots 2012): braking model over a velocity box (step 1*), the sphere-swept convex hull of everything "
+             f"the vehicle sweeps while braking (step 2*), its laser-scan form (step 3*). Vehicle: "
+             f"<code>{html.escape(ev['config_file'])}</code>.</p>")
+    p.append("<table id='assumptions'><tr><th>assumption</th><th>statement</th></tr>" +
+             "".join(f"<tr><td>{a}</td><td>{html.escape(t)}</td></tr>" for a, t in ASSUMPTIONS) + "</table>")
+    p.append("<table id='domain'><tr><th>input</th><th>domain (SPEC §3, with this project's extensions)</th></tr>" +
+             "".join(f"<tr><td>{html.escape(a)}</td><td>{html.escape(b)}</td></tr>" for a, b in DOMAIN) + "</table>")
+    p.append("<h2 id='requirements-heading'>Requirements</h2>")
+    p.append("<table id='requirements'><tr><th>ID</th><th>requirement</th><th>what was checked</th><th>method</th>"
+             "<th>cases / execs</th><th>seed</th><th>verdict</th><th>worst observed</th><th>bound</th></tr>")
+    for r in reqs:
+        p.append(f"<tr id='req-{r['id']}'><td>{r['id']}</td><td>{html.escape(r['requirement'])}</td>"
+                 f"<td>{html.escape(r['checked'])}</td><td>{html.escape(r['method'])}</td><td>{r['cases']}</td>"
+                 f"<td>{r['seed']}</td><td class='{r['verdict']}'>{r['verdict']}</td><td>{cell(r.get('worst'))}"
+                 f"{(' at ' + html.escape(r['worst_where'])) if r.get('worst_where') else ''}</td>"
+                 f"<td>{cell(r.get('bound'))}</td></tr>")
+    p.append("</table>")
+    failing = [(k, v) for k, v in ev["properties"].items() if v["verdict"] == "fail"]
+    p.append("<h2 id='findings'>Findings and counterexamples</h2>")
+    if failing:
+        p.append("<table id='failing-properties'><tr><th>property</th><th>after</th><th>message</th><th>reproduce</th></tr>")
+        for k, v in failing:
+            p.append(f"<tr class='fail'><td>{k}</td><td>{v['cases']}</td><td>{html.escape(v['message'])}</td>"
+                     f"<td><code>{html.escape(v['reproduce'] or '')}</code><br>case: "
+                     f"<code>corpus/regressions/properties/{k}.json</code> — <code>build/bin/sams replay "
+                     f"corpus/regressions/properties/{k}.json</code></td></tr>")
+        p.append("</table>")
+    if ev["ctest"]["failed"]:
+        p.append("<p class='fail'>Failing tests: " + ", ".join(html.escape(n) for n in ev["ctest"]["failed"]) + "</p>")
+    readme = ROOT / "corpus" / "README.md"
+    p.append("<p>Every finding ever made is kept in <code>corpus/regressions/</code> and replayed by ctest "
+             "(table from <code>corpus/README.md</code>):</p>")
+    p.append(markdown_table(readme.read_text() if readme.exists() else "", "findings-table"))
+    p.append("<table id='cases'><tr><th>case file</th><th>from</th><th>replay</th></tr>" +
+             "".join(f"<tr><td><a href='{html.escape(c['file'])}'>{html.escape(c['file'])}</a></td>"
+                     f"<td>{html.escape(c['source'])}</td><td><code>{html.escape(c['replay'])}</code></td></tr>"
+                     for c in ev["cases"]) + "</table>")
+    p.append("<h2 id='plots'>Plots</h2>")
+    p.append("<h3>Safety zones of the demo vehicle (paper Fig. 20–23)</h3>")
+    for z in ev["zones"]:
+        p.append(f"<figure class='zone'>{inline_svg(z.pop('svg', ''), 'zone-' + z['name'])}<figcaption>{z['name']}: "
+                 f"v {z['v']}, w {z['w']} → {z.get('status')}, s {z.get('s')}, α {z.get('alpha')}, "
+                 f"q {z.get('buffer_radius')}</figcaption></figure>")
+    p.append("<h3>Availability, buffer radius, cycle time, numerical error</h3>")
+    p.extend(ev["plots"].values())
+    p.append("<h2 id='survey'>Numerical survey (NUM-1, NUM-2)</h2>")
+    s = ev.get("survey") or {}
+    if s and "error" not in s:
+        p.append(f"<p>{s['compared']} inputs compared (demo boxes + {s['random']} random, seed {s['seed']}); refused by "
+                 f"both: {html.escape(json.dumps(s['refused']))}; NUM-1 failures {s['num1_failures']}, NUM-2 failures "
+                 f"{s['num2_failures']}; smallest NUM-2 margin {s['num2_smallest_margin_m']:.3g} m.</p>")
+        p.append("<table id='num1-worst'><tr><th>output</th><th>worst / bound</th><th>where</th></tr>" +
+                 "".join(f"<tr><td>{k}</td><td>{v['error']:.3g}</td><td>{html.escape(v['where'])}</td></tr>"
+                         for k, v in s.get("worst", {}).items()) + "</table>")
+    p.append("<h2 id='benchmark'>Benchmark</h2>")
+    b = ev["bench"]
+    p.append("<table id='bench-table'><tr><th>n</th><th>median µs</th><th>min µs</th><th>max µs</th></tr>" +
+             "".join(f"<tr><td>{r.get('n')}</td><td>{cell(r.get('median_us'))}</td><td>{cell(r.get('min_us'))}</td>"
+                     f"<td>{cell(r.get('max_us'))}</td></tr>" for r in b["rows"]) + "</table>")
+    p.append(f"<p>callgrind: {cell(b.get('instructions_per_cycle_n8'))} instructions per cycle (n = 8, L = 8, "
+             f"540 sectors; difference of 200 and 100 cycles).</p>")
+    p.append("<h2 id='fuzzing'>Fuzzing</h2>")
+    fz = ev.get("fuzz")
+    p.append(f"<pre id='fuzz-summary'>{html.escape(json.dumps(fz, indent=1)[:6000]) if fz else 'no nightly fuzz run recorded (reports/fuzz/latest.json)'}</pre>")
+    p.append("<h2 id='coverage'>Coverage of core/</h2>")
+    cov = ev.get("coverage") or {}
+    if "line_percent" in cov:
+        p.append(f"<p id='coverage-summary'>lines {cov['line_percent']:.1f} % ({cov.get('line_covered')}/{cov.get('line_total')}), "
+                 f"branches {cov.get('branch_percent', 0):.1f} % ({cov.get('branch_covered')}/{cov.get('branch_total')}) — "
+                 f"<a href='coverage/index.html'>details</a>. No MC/DC on this toolchain; core/ is written with "
+                 f"single-condition decisions where it matters.</p>")
+    else:
+        p.append(f"<p id='coverage-summary'>not available: {html.escape(str(cov.get('error', 'gcovr missing'))[:500])}</p>")
+    p.append("<h2 id='environment'>Tools, packages, flags</h2>")
+    env = ev["environment"]
+    p.append("<table id='tools'>" + "".join(f"<tr><td>{html.escape(k)}</td><td><code>{html.escape(str(v))}</code></td></tr>"
+                                            for k, v in env.items()) + "</table>")
+    p.append("</body></html>")
+    (out / "index.html").write_text("\n".join(p))
+
+
+def markdown_table(md: str, tid: str) -> str:
+    rows = [l for l in md.splitlines() if l.startswith("|")]
+    if len(rows) < 2:
+        return ""
+    def cells(l):
+        return [c.strip() for c in l.strip().strip("|").split("|")]
+    head = cells(rows[0])
+    body = [cells(r) for r in rows[2:]]
+    fmt = lambda s: re.sub(r"`([^`]+)`", r"<code>\1</code>", re.sub(r"\*\*([^*]+)\*\*", r"<b>\1</b>", html.escape(s)))
+    return (f"<table id='{tid}'><tr>" + "".join(f"<th>{fmt(h)}</th>" for h in head) + "</tr>" +
+            "".join("<tr>" + "".join(f"<td>{fmt(c)}</td>" for c in r) + "</tr>" for r in body) + "</table>")
+
+
+DOMAIN = [
+    ("every number", "finite (no NaN, no ±inf)"),
+    ("shape", "1 … 64 points; |x|, |y| ≤ 100 m"),
+    ("braking table", "1 … 16 measurements; 0 < v_1 < … < v_m ≤ 30 m/s; 0 < s_j ≤ 1000 m; s_j / v_j ≤ 1000 s "
+                      "(added: overflow of τ); convex through (0, 0) (A3b)"),
+    ("latency", "0 … 10 s"),
+    ("arc_segments L", "5 … 64; |α| / L < π/2 for α_min and α_max"),
+    ("velocity box", "v_min ≤ v_max, ω_min ≤ ω_max; |v| ≤ 30 m/s, |ω| ≤ 20 rad/s; u ≤ 1.5 v_m at every candidate"),
+    ("braking box", "α_max − α_min ≤ 2π (added: beyond one turn q outgrows float32, NUM-1)"),
+    ("scanner", "unit in [1e-6, 1] m; 1 ≤ N ≤ 4096; −π ≤ φ_0 < φ_1 ≤ π (π as the float nearest π); position in "
+                "conv(shape); every d_j ≤ 2^20 units (added: float32 resolution, NUM-1)"),
+    ("buffers", "caller-provided; too small → capacity_exceeded, nothing written past the end"),
+]
+
+
+def environment(build: Path) -> dict:
+    def out(cmd):
+        try:
+            return subprocess.run(cmd, text=True, capture_output=True, timeout=30).stdout.strip().splitlines()[0]
+        except Exception:  # noqa: BLE001 - a missing tool is reported, not fatal
+            return "not found"
+    env = {"commit": out(["git", "-C", str(ROOT), "rev-parse", "HEAD"]),
+           "dirty": bool(out(["git", "-C", str(ROOT), "status", "--porcelain"]) not in ("", "not found")),
+           "g++": out(["g++", "--version"]), "clang++-14": out(["clang++-14", "--version"]),
+           "cmake": out(["cmake", "--version"]), "gcovr": out(["gcovr", "--version"]),
+           "valgrind": out(["valgrind", "--version"]), "python": sys.version.split()[0]}
+    for pkg in ("libboost-dev", "libmpfr-dev", "libeigen3-dev", "librapidcheck-dev", "libgtest-dev",
+                "libbenchmark-dev", "nlohmann-json3-dev", "libclang-rt-14-dev"):
+        env[pkg] = out(["dpkg-query", "-W", "-f=${Version}", pkg])
+    cache = build / "CMakeCache.txt"
+    if cache.exists():
+        text = cache.read_text()
+        for key in ("CMAKE_BUILD_TYPE", "CMAKE_CXX_FLAGS_RELEASE", "CMAKE_CXX_COMPILER"):
+            m = re.search(rf"^{key}:\w+=(.*)$", text, re.M)
+            env[key] = m.group(1) if m else ""
+    env["flags (all)"] = "-O2 -ffp-contract=off (no -march=native, no -ffast-math)"
+    env["flags (core)"] = "-Wall -Wextra -Wconversion -Wdouble-promotion -Wswitch-enum -Wshadow -Werror -fno-exceptions -fno-rtti"
+    env["flags (fuzz)"] = "clang -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -ffp-exception-behavior=strict"
+    return env
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--config", default=str(ROOT / "scenes" / "demo.json"))
+    ap.add_argument("--tier", choices=["fast", "nightly"], default="fast")
+    ap.add_argument("--out", default=None, help="bundle folder (default reports/out/<UTC time>)")
+    ap.add_argument("--build", default=str(ROOT / "build"))
+    ap.add_argument("--seed", type=int, default=None, help="RapidCheck and survey seed (fast: 20261212; nightly: fresh)")
+    ap.add_argument("--skip", default="", help="comma-separated steps to skip: ctest,properties,survey,coverage,bench")
+    a = ap.parse_args()
+    build = Path(a.build)
+    skip = set(filter(None, a.skip.split(",")))
+    stamp = dt.datetime.now(dt.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+    out = Path(a.out) if a.out else ROOT / "reports" / "out" / stamp
+    out.mkdir(parents=True, exist_ok=True)
+    seed = a.seed if a.seed is not None else (20261212 if a.tier == "fast" else int(time.time()))
+    t0 = time.time()
+    log(f"bundle {out} (tier {a.tier}, seed {seed})")
+    ct = step_ctest(build, out) if "ctest" not in skip else {"labels": {}, "failed": [], "exit": 0}
+    props = step_properties(build, a.tier, seed) if "properties" not in skip else {}
+    survey = step_survey(build, a.tier, seed) if "survey" not in skip else None
+    sim = step_json_tool(build, "sams_physics_check", ["--tier", a.tier], "physics check (BM-3)")
+    avail = step_json_tool(build, "sams_availability", [], "availability study (AV-1)")
+    bench = step_bench(build) if "bench" not in skip else {"rows": [], "instructions_per_cycle_n8": None}
+    fuzz_file = ROOT / "reports" / "fuzz" / "latest.json"
+    fuzz = json.loads(fuzz_file.read_text()) if fuzz_file.exists() else None
+    coverage = step_coverage(out) if "coverage" not in skip else None
+    zones = step_zones(build, Path(a.config), out)
+    cases = step_cases(out, props, survey)
+    plots = {
+        "cycle": svg_line_plot("plot-cycle-time", "Cycle time against n (paper Fig. 25)",
+                               [r.get("n") for r in bench["rows"] if "median_us" in r],
+                               [("median µs, steps 1*–3*", [r.get("median_us") for r in bench["rows"] if "median_us" in r],
+                                 "#2e86c1")], "footprint points n", "µs per cycle"),
+        "histogram": svg_histogram("plot-num1-histogram", "NUM-1: normalised errors of every output",
+                                   (survey or {}).get("histogram", [])),
+    }
+    plots["overestimation"] = svg_heatmap(
+        "plot-overestimation", "Overestimation area(zone) / area(braking) over (v, w) (paper Fig. 19)",
+        *(avail_grid(avail, "overestimation")), "v (m/s)", "w (rad/s)")
+    plots["buffer"] = svg_heatmap(
+        "plot-buffer-radius", "Buffer radius q for ±2 % encoder error (paper Fig. 24)",
+        *(avail_grid(avail, "buffer_radius")), "v (m/s)", "w (rad/s)", " m")
+    reqs = build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed)
+    ev = {"stamp": stamp, "tier": a.tier, "seed": seed, "config_file": a.config, "requirements": reqs,
+          "ctest": ct, "properties": props, "survey": survey, "physics": sim, "availability": avail,
+          "bench": bench, "fuzz": fuzz, "coverage": coverage, "zones": zones, "cases": cases,
+          "environment": environment(build), "elapsed_s": None}
+    ev["elapsed_s"] = round(time.time() - t0, 1)
+    ev["plots"] = plots
+    write_page(out, ev)
+    ev.pop("plots")
+    for z in ev["zones"]:
+        z.pop("svg", None)
+    (out / "evidence.json").write_text(json.dumps(ev, indent=1, default=str))
+    latest = ROOT / "reports" / "out" / "latest"
+    if not a.out:
+        if latest.is_symlink() or latest.exists():
+            latest.unlink()
+        latest.symlink_to(stamp)
+    failed = [r["id"] for r in reqs if r["verdict"] == "fail"]
+    log(f"done in {ev['elapsed_s']} s: " + (f"FAIL {', '.join(failed)}" if failed else "every requirement run passed")
+        + f" — {out / 'index.html'}")
+    return 1 if failed else 0
+
+
+def avail_grid(avail: dict | None, key: str):
+    """(xs, ys, grid) of one map of the availability study, or empty."""
+    if not avail or key not in avail:
+        return [], [], []
+    m = avail[key]
+    return m.get("v", []), m.get("w", []), m.get("values", [])
+
+
+if __name__ == "__main__":
+    sys.exit(main())
