@@ -3,3 +3,9 @@
 find_package(nlohmann_json REQUIRED)
 add_executable(sams_num_survey tools/num_survey.cpp)
 target_link_libraries(sams_num_survey PRIVATE sams_reference nlohmann_json::nlohmann_json)
+
+# The evidence page renders in headless Chromium with every table and plot (label "evidence").
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME evidence_page_renders
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_test.py ${PROJECT_BINARY_DIR})
+set_tests_properties(evidence_page_renders PROPERTIES LABELS "evidence" TIMEOUT 900)

@@ -151,14 +151,16 @@ def step_properties(build: Path, tier: str, seed: int) -> dict:
     return results
 
 
-def step_survey(build: Path, tier: str, seed: int) -> dict | None:
+def step_survey(build: Path, tier: str, seed: int, quick: bool = False) -> dict | None:
     exe = build / "bin" / "sams_num_survey"
     if not exe.exists():
         return None
-    n = 20000 if tier == "nightly" else 1000
+    n = 20 if quick else 20000 if tier == "nightly" else 1000
     log(f"numerical survey: demo boxes + {n} random inputs, float32 vs MPFR")
-    r = subprocess.run([str(exe), "--random", str(n), "--seed", str(seed)], text=True, capture_output=True,
-                       timeout=4 * 3600)
+    k = 5 if quick else 2000 if tier == "nightly" else 200
+    log(f"oracle survey: every oracle on the first {k} inputs")
+    r = subprocess.run([str(exe), "--random", str(n), "--seed", str(seed), "--oracles", str(k)], text=True,
+                       capture_output=True, timeout=4 * 3600)
     try:
         return json.loads(r.stdout)
     except json.JSONDecodeError:
@@ -177,7 +179,7 @@ def step_json_tool(build: Path, name: str, args: list[str], what: str) -> dict |
         return {"error": (r.stdout + r.stderr)[-2000:]}
 
 
-def step_bench(build: Path) -> dict:
+def step_bench(build: Path, callgrind: bool = True) -> dict:
     sams = build / "bin" / "sams"
     log("benchmark: sams bench, n = 4 .. 64, and callgrind instructions per cycle")
     rows = []
@@ -188,7 +190,7 @@ def step_bench(build: Path) -> dict:
         except json.JSONDecodeError:
             rows.append({"n": n, "error": r.stdout + r.stderr})
     instructions = None
-    if shutil.which("valgrind"):
+    if callgrind and shutil.which("valgrind"):
         counts = []
         for cycles in (100, 200):
             r = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", str(sams), "bench",
@@ -362,6 +364,19 @@ def build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed) -> list
                 entry["worst"] = survey.get("num2_smallest_margin_m")
                 entry["bound"] = 0.0
                 entry["note"] = "smallest margin (m) by which the float32 zone contains the margin-free reference zone"
+        margin_keys = {"BM-2": ["BM-2"], "SZ-1": ["SZ-1"], "SZ-2": ["SZ-2"], "SZ-3": ["SZ-3"],
+                       "SC-1": ["SC-1 coverage", "SC-1 tightness"]}.get(rid)
+        if margin_keys and survey and "margins" in survey:
+            found = [(key, survey["margins"][key]) for key in margin_keys if key in survey["margins"]]
+            if found:
+                key, m = max(found, key=lambda km: km[1]["excess"])
+                entry["worst"] = m["excess"]
+                entry["worst_where"] = f"{key}, {m['input']}"
+                entry["bound"] = 0.0
+                entry["cases"] += survey.get("oracle_runs", 0)
+                entry["note"] = ("largest excess beyond the zone or box over the oracle survey (m or rad; "
+                                 "SC-1 in units beyond coverage or beyond 0.2 % + 1 unit); <= 0 holds")
+                parts.append("pass" if m["excess"] <= 0 else "fail")
         if rid == "OVF-1" and fuzz:
             entry["cases"] += sum(t.get("execs", 0) for t in fuzz.get("targets", {}).values()) if isinstance(
                 fuzz.get("targets"), dict) else 0
@@ -663,9 +678,13 @@ def main() -> int:
     ap.add_argument("--build", default=str(ROOT / "build"))
     ap.add_argument("--seed", type=int, default=None, help="RapidCheck and survey seed (fast: 20261212; nightly: fresh)")
     ap.add_argument("--skip", default="", help="comma-separated steps to skip: ctest,properties,survey,coverage,bench")
+    ap.add_argument("--quick", action="store_true",
+                    help="a seconds-long page for the render test: no ctest, properties, coverage or callgrind, a 20-input survey")
     a = ap.parse_args()
     build = Path(a.build)
     skip = set(filter(None, a.skip.split(",")))
+    if a.quick:
+        skip |= {"ctest", "properties", "coverage", "callgrind"}
     stamp = dt.datetime.now(dt.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
     out = Path(a.out) if a.out else ROOT / "reports" / "out" / stamp
     out.mkdir(parents=True, exist_ok=True)
@@ -674,10 +693,10 @@ def main() -> int:
     log(f"bundle {out} (tier {a.tier}, seed {seed})")
     ct = step_ctest(build, out) if "ctest" not in skip else {"labels": {}, "failed": [], "exit": 0}
     props = step_properties(build, a.tier, seed) if "properties" not in skip else {}
-    survey = step_survey(build, a.tier, seed) if "survey" not in skip else None
+    survey = step_survey(build, a.tier, seed, a.quick) if "survey" not in skip else None
     sim = step_json_tool(build, "sams_physics_check", ["--tier", a.tier], "physics check (BM-3)")
     avail = step_json_tool(build, "sams_availability", [], "availability study (AV-1)")
-    bench = step_bench(build) if "bench" not in skip else {"rows": [], "instructions_per_cycle_n8": None}
+    bench = step_bench(build, "callgrind" not in skip) if "bench" not in skip else {"rows": [], "instructions_per_cycle_n8": None}
     fuzz_file = ROOT / "reports" / "fuzz" / "latest.json"
     fuzz = json.loads(fuzz_file.read_text()) if fuzz_file.exists() else None
     coverage = step_coverage(out) if "coverage" not in skip else None

@@ -10,6 +10,7 @@ packages=(
   librapidcheck-dev
   clang-14 libclang-rt-14-dev
   gcovr
+  chromium
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -3,7 +3,11 @@
 // MPFR reference on the demo boxes and N seeded random inputs from the domain. Writes JSON: the
 // inputs compared and refused, the worst normalised error per output kind with its input, a
 // histogram of every normalised error (log10 bins), and NUM-2's smallest margin.
-//   sams_num_survey [--random N] [--seed S] > survey.json
+// With --oracles K, the first K compared inputs also go through every oracle (reference/
+// oracle_suite.hpp), and the survey records each requirement's worst margin: BM-2, SZ-1, SZ-2,
+// SZ-3 as the largest excess beyond the zone or box (<= 0 holds), SC-1 as the largest shortfall
+// and the largest excess over 0.2 % + 1 unit, in units (<= 0 holds).
+//   sams_num_survey [--random N] [--seed S] [--oracles K] > survey.json
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +21,7 @@
 
 #include "reference/compare.hpp"
 #include "reference/inputs.hpp"
+#include "reference/oracle_suite.hpp"
 
 namespace {
 
@@ -41,10 +46,12 @@ int bin_of(double e) {
 
 int main(int argc, char** argv) {
   int random = 1000;
+  int oracles = 0;
   std::uint64_t seed = 1;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--random") == 0) random = std::atoi(argv[i + 1]);
     if (std::strcmp(argv[i], "--seed") == 0) seed = std::strtoull(argv[i + 1], nullptr, 10);
+    if (std::strcmp(argv[i], "--oracles") == 0) oracles = std::atoi(argv[i + 1]);
   }
   std::vector<Input> inputs = sams::reference::demo_inputs();
   for (int i = 0; i < random; ++i) inputs.push_back(sams::reference::random_input(seed * 1000003ULL + static_cast<std::uint64_t>(i)));
@@ -55,6 +62,12 @@ int main(int argc, char** argv) {
   double num2_margin = 1e300;
   std::string num2_margin_input;
   std::vector<std::string> failures;
+  std::map<std::string, Worst> margins;  // requirement -> largest excess (<= 0 holds)
+  int oracle_runs = 0, oracle_failures = 0;
+  const auto margin = [&](const std::string& id, double excess, const Input& in) {
+    Worst& w = margins[id];
+    if (w.input.empty() || excess > w.error) w = Worst{excess, in.name, in.to_json()};
+  };
   const auto note = [&](const std::string& kind, double e, const std::string& where, const Input& in) {
     histogram[static_cast<std::size_t>(bin_of(e))] += 1;
     Worst& w = worst[kind];
@@ -79,6 +92,24 @@ int main(int argc, char** argv) {
     if (!c.num1_holds) {
       ++num1_fail;
       failures.push_back(in.to_json());
+    }
+    if (oracle_runs < oracles) {
+      ++oracle_runs;
+      const auto zone = sams::reference::core_zone_f32(in.config(), in.velocity);
+      const auto ref = sams::reference::reference_zone_mpfr(in.config(), in.velocity);
+      const sams::oracle::SuiteReport r = sams::oracle::check_zone(in.config(), in.velocity, zone, ref);
+      if (!r.holds()) {
+        ++oracle_failures;
+        failures.push_back(in.to_json());
+      }
+      margin("BM-2", r.bm2.worst_excess, in);
+      margin("SZ-1", static_cast<double>(r.sz1.worst_excess), in);
+      margin("SZ-2", static_cast<double>(r.sz2.worst_excess), in);
+      margin("SZ-3", static_cast<double>(r.sz3.worst_excess), in);
+      if (r.has_scan) {
+        margin("SC-1 coverage", static_cast<double>(r.sc1.worst_shortfall_units), in);
+        margin("SC-1 tightness", static_cast<double>(r.sc1.worst_excess_units), in);
+      }
     }
     if (c.num2_checked) {
       if (!c.num2_holds) ++num2_fail;
@@ -109,8 +140,13 @@ int main(int argc, char** argv) {
                     {"count", histogram[static_cast<std::size_t>(b)]}});
   }
   out["histogram"] = bins;
+  out["oracle_runs"] = oracle_runs;
+  out["oracle_failures"] = oracle_failures;
+  for (const auto& [id, w] : margins) {
+    out["margins"][id] = {{"excess", w.error}, {"input", w.where}};
+  }
   out["counterexamples"] = nlohmann::json::array();
   for (const auto& f : failures) out["counterexamples"].push_back(nlohmann::json::parse(f));
   std::printf("%s\n", out.dump(1).c_str());
-  return num1_fail == 0 && num2_fail == 0 ? 0 : 1;
+  return num1_fail == 0 && num2_fail == 0 && oracle_failures == 0 ? 0 : 1;
 }
