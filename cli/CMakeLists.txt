@@ -7,10 +7,18 @@ target_link_libraries(sams_config PUBLIC sams_core nlohmann_json::nlohmann_json)
 target_include_directories(sams_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(sams_config PRIVATE -Wall -Wextra)
 
-add_executable(sams main.cpp cli_common.cpp cmd_zone.cpp cmd_bench.cpp svg.cpp)
+add_executable(sams main.cpp cli_common.cpp cmd_zone.cpp cmd_bench.cpp cmd_evidence.cpp svg.cpp)
+# sams evidence runs reports/evidence.py of this checkout against this build.
+target_compile_definitions(sams PRIVATE SAMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SAMS_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(sams PRIVATE sams_config)
 target_include_directories(sams PRIVATE ${PROJECT_SOURCE_DIR})  # scenes/demo_vehicle.hpp
 target_compile_options(sams PRIVATE -Wall -Wextra)
+# compare and replay: judged by reference/ (MPFR reference, oracles); alloc_count.cpp counts
+# operator new for replay's DET-1 check.
+target_sources(sams PRIVATE cmd_compare.cpp cmd_replay.cpp replay_case.cpp replay_checks.cpp replay_bm1.cpp
+                            alloc_count.cpp)
+target_link_libraries(sams PRIVATE sams_reference)
+target_sources(sams PRIVATE cmd_simulate.cpp)  # the §6.2 simulator (reference/simulator.hpp, via sams_reference)
 
 # Tests (label "cli"): one ctest per malformed input of tests/error_cases.txt, plus the positive
 # checks of tests/check_cli.py.
@@ -37,5 +45,27 @@ if(Python3_Interpreter_FOUND)
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     list(APPEND cli_tests cli.${check})
   endforeach()
+  # compare and replay: tests/check_replay.py.
+  foreach(check compare_demo compare_help replay_help replay_property replay_property_out_of_domain
+                replay_reference_input replay_fuzz_record replay_break_hook replay_hook_unknown)
+    add_test(NAME cli.${check}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_replay.py $<TARGET_FILE:sams> ${check}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    list(APPEND cli_tests cli.${check})
+  endforeach()
   set_tests_properties(${cli_tests} PROPERTIES LABELS cli TIMEOUT 60)
+  # The round trip (a case passes, and fails with q halved) also belongs to the replay label.
+  set_tests_properties(cli.replay_break_hook PROPERTIES LABELS "cli;replay" TIMEOUT 120)
 endif()
+
+# Label "replay": every kept property counterexample (corpus/regressions/properties/*.json, written
+# by properties/support.hpp keep_if_failing) must pass every check on the fixed core. The glob is
+# re-evaluated at build time (CONFIGURE_DEPENDS), so a new file becomes a test on the next build.
+file(GLOB kept_property_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/corpus/regressions/properties/*.json)
+foreach(case_file IN LISTS kept_property_cases)
+  get_filename_component(case_name ${case_file} NAME_WLE)
+  file(RELATIVE_PATH case_path ${PROJECT_SOURCE_DIR} ${case_file})
+  add_test(NAME replay.properties.${case_name} COMMAND $<TARGET_FILE:sams> replay ${case_path}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(replay.properties.${case_name} PROPERTIES LABELS replay TIMEOUT 300)
+endforeach()

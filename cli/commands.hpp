@@ -9,5 +9,9 @@ namespace sams::cli {
 
 int run_zone(std::span<const std::string_view> args);
 int run_bench(std::span<const std::string_view> args);
+int run_compare(std::span<const std::string_view> args);
+int run_replay(std::span<const std::string_view> args);
+int run_evidence(std::span<const std::string_view> args);
+int run_simulate(std::span<const std::string_view> args);
 
 }  // namespace sams::cli

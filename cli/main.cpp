@@ -18,6 +18,10 @@ using sams::cli::Failure;
 constexpr std::array kCommands{
     Command{"zone", "compute the safety zone of one velocity box (SPEC §5)", sams::cli::run_zone},
     Command{"bench", "time full cycles of the demo vehicle with a regular n-gon footprint", sams::cli::run_bench},
+    Command{"compare", "float32 core vs the MPFR reference on one input (NUM-1, NUM-2)", sams::cli::run_compare},
+    Command{"replay", "re-run a saved counterexample through every check", sams::cli::run_replay},
+    Command{"evidence", "the certification evidence bundle (reports/out/<UTC time>/)", sams::cli::run_evidence},
+    Command{"simulate", "the paper's §6.2 braking simulator: stop, measured table and BM (SPEC §5)", sams::cli::run_simulate},
 };
 
 void print_help() {

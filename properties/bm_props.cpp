@@ -35,7 +35,10 @@ RC_GTEST_PROP(BM1, floatBrakingModelMatchesTheReference, ()) {
   RC_ASSERT(sams::prepare_vehicle<Mp>(converted.config, &ref_vehicle) == sams::Status::safe);
   sams::BrakingConfigT<Mp> ref;
   RC_ASSERT(sams::braking_model<Mp>(ref_vehicle, Mp(v), Mp(w), &ref) == sams::Status::safe);
-  sams::props::keep_if_failing(within_bm1_bound(f32.s, ref.s) && within_bm1_bound(f32.alpha, ref.alpha), c,
+  // The case kept on failure is the point (v, w) itself, so that `sams replay` meets it again.
+  sams::gen::Case at_point = c;
+  at_point.box = {v, v, w, w};
+  sams::props::keep_if_failing(within_bm1_bound(f32.s, ref.s) && within_bm1_bound(f32.alpha, ref.alpha), at_point,
                                "BM1_floatBrakingModelMatchesTheReference",
                                "BM(" + std::to_string(v) + ", " + std::to_string(w) + ") off the reference");
 }

@@ -47,3 +47,27 @@ target_compile_options(sams_reference_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(sams_reference_tests
   PROPERTIES LABELS reference
   DISCOVERY_TIMEOUT 60)
+
+# The paper's §6.2 braking simulator (BM-3 ground truth, `sams simulate`) and the availability
+# study (AV-1). Its own library, linked into sams_reference's interface so that every reference
+# consumer (properties, cli) sees it.
+add_library(sams_simulator simulator.cpp availability.cpp)
+add_library(sams::simulator ALIAS sams_simulator)
+target_include_directories(sams_simulator PUBLIC ${SAMS_REPO_ROOT})
+target_link_libraries(sams_simulator PUBLIC sams_core Boost::headers PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(sams_simulator PRIVATE -Wall -Wextra)
+target_link_libraries(sams_reference PUBLIC sams_simulator)
+
+# AV-1: the availability study (paper Fig. 17-19, 23, 24) as JSON.
+add_executable(sams_availability tools/availability_main.cpp)
+target_link_libraries(sams_availability PRIVATE sams_simulator)
+target_compile_options(sams_availability PRIVATE -Wall -Wextra)
+
+add_executable(sams_simulator_tests tests/simulator_test.cpp)
+target_link_libraries(sams_simulator_tests PRIVATE sams_simulator GTest::gtest GTest::gtest_main)
+target_compile_options(sams_simulator_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(sams_simulator_tests
+  PROPERTIES LABELS reference
+  DISCOVERY_TIMEOUT 60)
+# Boost.Geometry 1.74's envelope and rescale code trips gcc 12's -Wmaybe-uninitialized (in Boost).
+set_source_files_properties(availability.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

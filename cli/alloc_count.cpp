@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+// DET-1 for `sams replay`: the global operator new of the sams executable counts its calls (per
+// thread), so that replay can assert that prepare_vehicle + compute_zone allocate nothing. The
+// counting costs one increment per allocation and changes nothing else.
+#include <cstdlib>
+#include <new>
+
+#include "replay_checks.hpp"
+
+namespace {
+thread_local long g_allocations = 0;
+}  // namespace
+
+long sams::cli::allocation_count() noexcept { return g_allocations; }
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) {
+    return p;
+  }
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  ++g_allocations;
+  return std::malloc(n == 0 ? 1 : n);
+}
+void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }

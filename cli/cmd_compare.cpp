@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+// `sams compare`: the float32 core against the MPFR reference on one input (NUM-1, NUM-2; SPEC §5).
+#include <array>
+#include <cstdio>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "config_json.hpp"
+#include "reference/compare.hpp"
+#include "reference/reference.hpp"
+
+namespace sams::cli {
+namespace {
+
+constexpr std::array kOptions{
+    OptionSpec{"config", "FILE", "vehicle configuration (JSON, SPEC §5), e.g. scenes/demo.json", true},
+    OptionSpec{"v", "VMIN:VMAX", "speed interval in m/s, e.g. 1.9:2.1", true},
+    OptionSpec{"w", "WMIN:WMAX", "turn-rate interval in rad/s, e.g. -0.1:0.1", true},
+};
+
+}  // namespace
+
+int run_compare(std::span<const std::string_view> args) {
+  ParsedOptions opt;
+  if (auto f = parse_options("compare", args, kOptions, &opt)) {
+    return report(*f);
+  }
+  if (opt.help) {
+    print_usage("compare",
+                "Runs the float32 core and the same algorithm in MPFR (30 digits) on one input and prints one\n"
+                "JSON object: both statuses, the bounds, every scalar output (s_min, s_max, alpha_min, alpha_max,\n"
+                "q) with its f32 and reference values and normalised error (1.0 = at the bound), the normalised\n"
+                "error of every W_k ([x, y]) and d_j, the worst, \"num1_holds\" and \"num2\" (the reference zone\n"
+                "without q_num inside the float zone). Exit 0 when NUM-1 holds, 1 when it fails, 2 on bad input\n"
+                "(as 'sams zone'; also when the core rejects the input).",
+                kOptions);
+    return kExitOk;
+  }
+  VelocityBox velocity;
+  if (auto f = parse_interval(*opt.get("v"), "--v", &velocity.v_min, &velocity.v_max)) {
+    return report(*f);
+  }
+  if (auto f = parse_interval(*opt.get("w"), "--w", &velocity.w_min, &velocity.w_max)) {
+    return report(*f);
+  }
+  VehicleFile file;
+  if (auto f = load_vehicle_file(*opt.get("config"), &file)) {
+    return report(*f);
+  }
+  const VehicleConfig config = file.view();
+  const reference::ReferenceZone<float> f32 = reference::core_zone_f32(config, velocity);
+  if (f32.status != Status::safe) {
+    return report(core_failure(f32.diagnostic));  // the input is outside SPEC §3: bad input, as for zone
+  }
+  const reference::Comparison c = reference::compare_zones(f32, reference::reference_zone_mpfr(config, velocity));
+  const std::string out = reference::comparison_json(c) + "\n";
+  std::fputs(out.c_str(), stdout);
+  return c.num1_holds ? kExitOk : kExitCheckFailed;
+}
+
+}  // namespace sams::cli

@@ -1,0 +1,395 @@
+// SPDX-License-Identifier: MIT
+#include "replay_case.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <initializer_list>
+#include <limits>
+#include <memory>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "fuzz/fuzz_input.hpp"
+
+namespace sams::cli {
+namespace {
+
+using json = nlohmann::json;
+
+constexpr double kFloatMax = std::numeric_limits<float>::max();
+
+std::string format_number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.9g", v);
+  return buffer;
+}
+
+std::string quote_text(std::string_view s) {
+  std::string text = json(std::string(s)).dump(-1, ' ', false, json::error_handler_t::replace);
+  return text.size() > 48 ? text.substr(0, 44) + "...\"" : text;
+}
+
+std::string what_is(const json& j) {
+  switch (j.type()) {
+    case json::value_t::array: return "an array of " + std::to_string(j.size()) + " elements";
+    case json::value_t::object: return "an object with " + std::to_string(j.size()) + " members";
+    case json::value_t::string: return "the string " + quote_text(j.get_ref<const std::string&>());
+    case json::value_t::boolean: return j.get<bool>() ? "true" : "false";
+    case json::value_t::null: return "null";
+    case json::value_t::number_float: return "the number " + format_number(j.get<double>());
+    default: return "the number " + j.dump();
+  }
+}
+
+/// nlohmann reads "-0" as the integer 0 and drops the sign, which a float -0.0 printed with %.9g
+/// needs: every number token "-0" outside strings becomes "-0.0" (read as the double -0.0).
+std::string keep_negative_zero(const std::string& text) {
+  std::string out;
+  out.reserve(text.size() + 16);
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    out += c;
+    if (in_string) {
+      if (c == '\\' && i + 1 < text.size()) {
+        out += text[++i];
+      } else if (c == '"') {
+        in_string = false;
+      }
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+    } else if (c == '-' && i + 1 < text.size() && text[i + 1] == '0') {
+      const char next = i + 2 < text.size() ? text[i + 2] : ' ';
+      if (next == ',' || next == ']' || next == '}' || next == ' ' || next == '\t' || next == '\n' || next == '\r') {
+        out += "0.0";
+        ++i;
+      }
+    }
+  }
+  return out;
+}
+
+/// Walks the JSON of a property case or a reference Input; the first problem is kept.
+class Reader {
+ public:
+  explicit Reader(const std::string& origin) : origin_(origin) {}
+
+  std::optional<Failure> failure;
+
+  bool fail(const char* st, const std::string& text) {
+    failure = Failure{st, std::string(st) + ": " + origin_ + ": " + text + "."};
+    return false;
+  }
+
+  bool object(const json& j, const std::string& path, std::initializer_list<std::string_view> required,
+              std::initializer_list<std::string_view> optional) {
+    if (!j.is_object()) {
+      return fail(status::kFieldWrongType, path + " must be an object, but it is " + what_is(j));
+    }
+    for (const auto& [key, value] : j.items()) {
+      bool known = false;
+      for (const auto list : {required, optional}) {
+        for (const std::string_view name : list) {
+          known = known || key == name;
+        }
+      }
+      if (!known) {
+        return fail(status::kFieldUnknown, "field " + quote_text(key) + " in " + path + " is not known");
+      }
+    }
+    for (const std::string_view name : required) {
+      if (!j.contains(name)) {
+        return fail(status::kFieldMissing, path + " has no field \"" + std::string(name) + "\", which is required");
+      }
+    }
+    return true;
+  }
+
+  bool tuple(const json& j, const std::string& path, std::size_t size, const char* form) {
+    if (!j.is_array()) {
+      return fail(status::kFieldWrongType, path + " must be an array " + form + ", but it is " + what_is(j));
+    }
+    if (j.size() != size) {
+      return fail(status::kFieldWrongLength, path + " must have " + std::to_string(size) + " elements " + form +
+                                                 ", but it has " + std::to_string(j.size()));
+    }
+    return true;
+  }
+
+  bool number(const json& j, const std::string& path, float* out) {
+    if (j.is_string()) {
+      const std::string& s = j.get_ref<const std::string&>();
+      if (s == "NaN") {
+        *out = std::numeric_limits<float>::quiet_NaN();
+        return true;
+      }
+      if (s == "inf" || s == "-inf") {
+        *out = s == "inf" ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity();
+        return true;
+      }
+    }
+    if (!j.is_number()) {
+      return fail(status::kFieldWrongType,
+                  path + " must be a number (or \"NaN\", \"inf\", \"-inf\"), but it is " + what_is(j));
+    }
+    const double v = j.get<double>();
+    if (std::fabs(v) > kFloatMax) {
+      return fail(status::kValueNotFloat32,
+                  path + " = " + format_number(v) + " is beyond the float32 range of +/-3.40282347e+38");
+    }
+    *out = static_cast<float>(v);
+    return true;
+  }
+
+  bool int32(const json& j, const std::string& path, std::int32_t* out) {
+    constexpr auto lo = std::numeric_limits<std::int32_t>::min();
+    constexpr auto hi = std::numeric_limits<std::int32_t>::max();
+    if (!j.is_number()) {
+      return fail(status::kFieldWrongType, path + " must be an integer, but it is " + what_is(j));
+    }
+    bool in_range = false;
+    if (j.is_number_unsigned()) {
+      in_range = j.get<std::uint64_t>() <= static_cast<std::uint64_t>(hi);
+    } else if (j.is_number_integer()) {
+      const auto v = j.get<std::int64_t>();
+      in_range = v >= lo && v <= hi;
+    } else {
+      const double v = j.get<double>();
+      if (v != std::trunc(v)) {
+        return fail(status::kValueNotInteger, path + " = " + format_number(v) + " must be an integer");
+      }
+      in_range = v >= lo && v <= hi;
+    }
+    if (!in_range) {
+      return fail(status::kValueNotInt32, path + " = " + j.dump() + " is outside the int32 range");
+    }
+    *out = static_cast<std::int32_t>(j.get<double>());
+    return true;
+  }
+
+  bool pair(const json& j, const std::string& path, float* a, float* b) {
+    return tuple(j, path, 2, "[lo, hi]") && number(j[0], path + "[0]", a) && number(j[1], path + "[1]", b);
+  }
+
+  /// The SPEC §5 vehicle fields of `j` (which may hold others, already checked by the caller).
+  bool vehicle(const json& j, const std::string& prefix, ReplayCase* out) {
+    const json& shape = j["shape"];
+    if (!shape.is_array()) {
+      return fail(status::kFieldWrongType, prefix + "shape must be an array, but it is " + what_is(shape));
+    }
+    for (std::size_t i = 0; i < shape.size(); ++i) {
+      const std::string at = prefix + "shape[" + std::to_string(i) + "]";
+      Vec2 p;
+      if (!tuple(shape[i], at, 2, "[x, y]") || !number(shape[i][0], at + ".x", &p.x) ||
+          !number(shape[i][1], at + ".y", &p.y)) {
+        return false;
+      }
+      out->shape.push_back(p);
+    }
+    const json& braking = j["braking"];
+    if (!braking.is_array()) {
+      return fail(status::kFieldWrongType, prefix + "braking must be an array, but it is " + what_is(braking));
+    }
+    for (std::size_t i = 0; i < braking.size(); ++i) {
+      const std::string at = prefix + "braking[" + std::to_string(i) + "]";
+      BrakingMeasurement m;
+      if (!tuple(braking[i], at, 2, "[v, s]") || !number(braking[i][0], at + ".v", &m.v) ||
+          !number(braking[i][1], at + ".s", &m.s)) {
+        return false;
+      }
+      out->braking.push_back(m);
+    }
+    if (!number(j["latency"], prefix + "latency", &out->latency)) {
+      return false;
+    }
+    if (j.contains("arc_segments") && !int32(j["arc_segments"], prefix + "arc_segments", &out->arc_segments)) {
+      return false;
+    }
+    if (!j.contains("scanner")) {
+      return true;
+    }
+    const json& sc = j["scanner"];
+    const std::string p = prefix + "scanner";
+    ScannerConfig& c = out->scanner;
+    out->has_scanner = true;
+    return object(sc, p, {"pose", "fov", "sectors", "unit"}, {}) && tuple(sc["pose"], p + ".pose", 3, "[x, y, theta]") &&
+           number(sc["pose"][0], p + ".pose[0]", &c.x) && number(sc["pose"][1], p + ".pose[1]", &c.y) &&
+           number(sc["pose"][2], p + ".pose[2]", &c.theta) && pair(sc["fov"], p + ".fov", &c.fov_min, &c.fov_max) &&
+           int32(sc["sectors"], p + ".sectors", &c.sectors) && number(sc["unit"], p + ".unit", &c.unit);
+  }
+
+  bool property_case(const json& j, ReplayCase* out) {
+    out->format = "property";
+    if (!object(j, "the property case", {"shape", "braking", "latency", "velocity"},
+                {"arc_segments", "scanner", "property"})) {
+      return false;
+    }
+    if (j.contains("property")) {
+      if (!j["property"].is_string()) {
+        return fail(status::kFieldWrongType, "property must be a string, but it is " + what_is(j["property"]));
+      }
+      out->name = j["property"].get<std::string>();
+    }
+    const json& v = j["velocity"];
+    return vehicle(j, "", out) && object(v, "velocity", {"v", "w"}, {}) &&
+           pair(v["v"], "velocity.v", &out->box.v_min, &out->box.v_max) &&
+           pair(v["w"], "velocity.w", &out->box.w_min, &out->box.w_max);
+  }
+
+  bool reference_input(const json& j, ReplayCase* out) {
+    out->format = "reference_input";
+    if (!object(j, "the reference Input", {"config", "v", "w"}, {"name"})) {
+      return false;
+    }
+    if (j.contains("name")) {
+      if (!j["name"].is_string()) {
+        return fail(status::kFieldWrongType, "name must be a string, but it is " + what_is(j["name"]));
+      }
+      out->name = j["name"].get<std::string>();
+    }
+    return object(j["config"], "config", {"shape", "braking", "latency"}, {"arc_segments", "scanner"}) &&
+           vehicle(j["config"], "config.", out) && pair(j["v"], "v", &out->box.v_min, &out->box.v_max) &&
+           pair(j["w"], "w", &out->box.w_min, &out->box.w_max);
+  }
+
+ private:
+  std::string origin_;
+};
+
+bool is_binary(const std::string& bytes) {
+  for (const char c : bytes) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 && u != '\t' && u != '\n' && u != '\r') {
+      return true;
+    }
+  }
+  return false;
+}
+
+void decode_record(const std::string& bytes, ReplayCase* out) {
+  fuzz::ZoneInput in;
+  fuzz::decode_zone(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), &in);
+  out->format = "fuzz_zone_record";
+  out->shape = in.shape;
+  out->braking = in.braking;
+  out->latency = in.config.latency;
+  out->arc_segments = in.config.arc_segments;
+  out->has_scanner = in.config.has_scanner;
+  out->scanner = in.config.scanner;
+  out->box = in.box;
+  constexpr std::size_t record = fuzz::Layout::kRecordSize;
+  if (bytes.size() > record) {
+    out->note = std::to_string(bytes.size() - record) + " bytes beyond the " + std::to_string(record) +
+                "-byte record are ignored, as decode_zone does";
+  } else if (bytes.size() < record) {
+    out->note = "a short record: the missing " + std::to_string(record - bytes.size()) +
+                " bytes read as zeros, as decode_zone does";
+  }
+}
+
+}  // namespace
+
+VehicleConfig ReplayCase::config() const {
+  VehicleConfig c;
+  c.shape = shape;
+  c.braking = braking;
+  c.latency = latency;
+  c.arc_segments = arc_segments;
+  c.has_scanner = has_scanner;
+  c.scanner = scanner;
+  return c;
+}
+
+std::optional<Failure> load_replay_case(const std::string& path, ReplayCase* out) {
+  const std::string origin = json(path).dump(-1, ' ', false, json::error_handler_t::replace);
+  const auto unreadable = [&origin](const char* why) {
+    return Failure{status::kCaseFileUnreadable,
+                   std::string(status::kCaseFileUnreadable) + ": " + origin + ": cannot read the file: " + why + "."};
+  };
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!file) {
+    return unreadable(std::strerror(errno));
+  }
+  std::string bytes;
+  char chunk[65536];
+  std::size_t got = 0;
+  while ((got = std::fread(chunk, 1, sizeof chunk, file.get())) > 0) {
+    bytes.append(chunk, got);
+    if (bytes.size() > kMaxCaseBytes) {
+      return Failure{status::kCaseFileTooLarge, std::string(status::kCaseFileTooLarge) + ": " + origin +
+                                                    ": the file is larger than " + std::to_string(kMaxCaseBytes) +
+                                                    " bytes."};
+    }
+  }
+  if (std::ferror(file.get()) != 0) {
+    return unreadable(std::strerror(errno));
+  }
+  return parse_replay_case(bytes, origin, out);
+}
+
+std::optional<Failure> parse_replay_case(const std::string& bytes, const std::string& origin, ReplayCase* out) {
+  ReplayCase c;
+  c.bytes = bytes.size();
+  if (bytes.empty()) {
+    return Failure{status::kCaseFileEmpty, std::string(status::kCaseFileEmpty) + ": " + origin +
+                                               ": the file is empty (neither a JSON case nor a zone record)."};
+  }
+  if (is_binary(bytes)) {
+    decode_record(bytes, &c);
+    *out = std::move(c);
+    return std::nullopt;
+  }
+  // Text: one JSON object. Duplicate keys are refused (the parser would keep the last silently).
+  std::vector<std::set<std::string>> keys;
+  std::string duplicate;
+  const json::parser_callback_t track = [&keys, &duplicate](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) {
+      keys.emplace_back();
+    } else if (event == json::parse_event_t::object_end && !keys.empty()) {
+      keys.pop_back();
+    } else if (event == json::parse_event_t::key && !keys.empty() &&
+               !keys.back().insert(parsed.get<std::string>()).second && duplicate.empty()) {
+      duplicate = parsed.get<std::string>();
+    }
+    return true;
+  };
+  json j;
+  try {
+    j = json::parse(keep_negative_zero(bytes), track);
+  } catch (const json::exception& e) {
+    std::string what = e.what();
+    if (const auto end = what.find("] "); end != std::string::npos) {
+      what.erase(0, end + 2);
+    }
+    const char* st = e.id == 406 ? status::kValueNotFloat32 : status::kJsonSyntax;
+    return Failure{st, std::string(st) + ": " + origin + ": " + what + "."};
+  }
+  if (!duplicate.empty()) {
+    return Failure{status::kFieldDuplicate, std::string(status::kFieldDuplicate) + ": " + origin + ": field " +
+                                                quote_text(duplicate) + " appears twice in one object."};
+  }
+  Reader reader(origin);
+  bool ok = false;
+  if (j.is_object() && j.contains("config")) {
+    ok = reader.reference_input(j, &c);
+  } else if (j.is_object() && j.contains("velocity")) {
+    ok = reader.property_case(j, &c);
+  } else {
+    return Failure{status::kCaseFormatUnknown,
+                   std::string(status::kCaseFormatUnknown) + ": " + origin + ": " + what_is(j) +
+                       " is neither a property case (SPEC §5 fields, \"velocity\", \"property\") nor a reference "
+                       "Input ({\"name\", \"config\", \"v\", \"w\"}) nor a binary zone record."};
+  }
+  if (!ok) {
+    return reader.failure;
+  }
+  *out = std::move(c);
+  return std::nullopt;
+}
+
+}  // namespace sams::cli

@@ -1,0 +1,671 @@
+// SPDX-License-Identifier: MIT
+#include "replay_checks.hpp"
+
+#include <algorithm>
+#include <cfenv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <initializer_list>
+#include <limits>
+#include <memory>
+
+#include "reference/compare.hpp"
+#include "reference/oracle_braking.hpp"
+#include "reference/oracle_geometry.hpp"
+#include "reference/oracle_suite.hpp"
+#include "reference/reference.hpp"
+#include "sams/pipeline.hpp"
+
+namespace sams::cli {
+namespace {
+
+using LD = long double;
+using reference::Mp;
+
+std::string num(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.9g", v);
+  return buffer;
+}
+
+std::string point(LD x, LD y) { return "(" + num(static_cast<double>(x)) + ", " + num(static_cast<double>(y)) + ")"; }
+
+ReplayCheck make(const char* id, const char* verdict, std::string detail, std::optional<double> worst = {}) {
+  return ReplayCheck{id, verdict, std::move(detail), worst};
+}
+ReplayCheck pass(const char* id, std::string detail, std::optional<double> worst = {}) {
+  return make(id, "pass", std::move(detail), worst);
+}
+ReplayCheck fail(const char* id, std::string detail, std::optional<double> worst = {}) {
+  return make(id, "fail", std::move(detail), worst);
+}
+ReplayCheck not_run(const char* id, std::string detail) { return make(id, "not-run", std::move(detail)); }
+ReplayCheck verdict(const char* id, bool holds, std::string detail, std::optional<double> worst = {}) {
+  return make(id, holds ? "pass" : "fail", std::move(detail), worst);
+}
+
+// ---------------------------------------------------------------------------------------------
+// SPEC §3 restated: long double, the reference's own hull (gift wrapping) and BM (MPFR). The
+// limits are SPEC's numbers as float32 values (what a configuration that writes them holds), and
+// pi is the float nearest pi (3.14159274, slightly above pi), as the core documents in limits.hpp.
+
+constexpr float kPiF = 3.14159265358979323846f;
+constexpr LD kRelBand = 1e-6L;  // a rule within this relative distance of its limit is borderline
+
+class Rules {
+ public:
+  DomainVerdict v;
+
+  void broken(const std::string& what, std::initializer_list<Status> statuses) {
+    v.broken.push_back(what);
+    v.statuses.insert(v.statuses.end(), statuses);
+  }
+  void borderline(const std::string& what, std::initializer_list<Status> statuses) {
+    v.borderline.push_back(what);
+    v.statuses.insert(v.statuses.end(), statuses);
+  }
+  void not_evaluated(const std::string& what) { v.not_evaluated.push_back(what); }
+  /// value > limit: broken beyond the band, borderline inside it.
+  void at_most(LD value, LD limit, const std::string& what, std::initializer_list<Status> statuses) {
+    if (value > limit * (1 + kRelBand)) {
+      broken(what, statuses);
+    } else if (value >= limit * (1 - kRelBand)) {
+      borderline(what, statuses);
+    }
+  }
+};
+
+bool finite(float f) { return std::isfinite(f); }
+
+DomainVerdict restate_domain(const VehicleConfig& c, const VelocityBox& b) {
+  Rules r;
+  using S = Status;
+  // Footprint.
+  const std::size_t n = c.shape.size();
+  bool shape_ok = n >= 1 && n <= 64;
+  if (n == 0) r.broken("shape has no points (1 ... 64)", {S::shape_empty});
+  if (n > 64) r.broken("shape has " + std::to_string(n) + " points (1 ... 64)", {S::shape_too_large});
+  LD d2 = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& p = c.shape[i];
+    const std::string at = "shape[" + std::to_string(i) + "]";
+    if (!finite(p.x) || !finite(p.y)) {
+      r.broken(at + " is not finite", {S::value_not_finite, S::shape_coordinate_out_of_range});
+      shape_ok = false;
+    } else if (std::fabs(p.x) > 100.0f || std::fabs(p.y) > 100.0f) {
+      r.broken(at + " = " + point(p.x, p.y) + " is beyond 100 m", {S::shape_coordinate_out_of_range});
+      shape_ok = false;
+    } else {
+      d2 = std::max(d2, static_cast<LD>(p.x) * p.x + static_cast<LD>(p.y) * p.y);
+    }
+  }
+  // Braking table.
+  const std::size_t m = c.braking.size();
+  bool table_ok = m >= 1 && m <= 16;
+  if (m == 0) r.broken("braking has no measurements (1 ... 16)", {S::braking_table_empty});
+  if (m > 16) r.broken("braking has " + std::to_string(m) + " measurements (1 ... 16)", {S::braking_table_too_large});
+  for (std::size_t j = 0; j < m; ++j) {
+    const BrakingMeasurement& bm = c.braking[j];
+    const std::string at = "braking[" + std::to_string(j) + "]";
+    if (!finite(bm.v) || !finite(bm.s)) {
+      r.broken(at + " is not finite",
+               {S::value_not_finite, S::braking_speed_not_positive, S::braking_speeds_not_increasing,
+                S::braking_speed_too_high, S::braking_distance_out_of_range, S::braking_time_too_long,
+                S::braking_table_not_convex});
+      table_ok = false;
+      continue;
+    }
+    if (j == 0 && !(bm.v > 0.0f)) {
+      r.broken(at + ".v = " + num(bm.v) + " is not above 0", {S::braking_speed_not_positive});
+      table_ok = false;
+    }
+    if (j > 0 && finite(c.braking[j - 1].v) && !(bm.v > c.braking[j - 1].v)) {
+      r.broken(at + ".v = " + num(bm.v) + " is not above the previous speed", {S::braking_speeds_not_increasing});
+      table_ok = false;
+    }
+    if (bm.v > 30.0f) {
+      r.broken(at + ".v = " + num(bm.v) + " is above 30 m/s", {S::braking_speed_too_high});
+      table_ok = false;
+    }
+    if (!(bm.s > 0.0f) || bm.s > 1000.0f) {
+      r.broken(at + ".s = " + num(bm.s) + " is outside (0, 1000] m", {S::braking_distance_out_of_range});
+      table_ok = false;
+    } else if (bm.v > 0.0f && static_cast<LD>(bm.s) > 1000.0L * bm.v) {
+      r.broken(at + ": s / v = " + num(static_cast<double>(static_cast<LD>(bm.s) / bm.v)) +
+                   " s is above 1000 s (core extension of SPEC §3, limits.hpp kMaxCharacteristicTime)",
+               {S::braking_time_too_long});
+      table_ok = false;
+    }
+  }
+  if (table_ok) {  // convex: the slopes of the polyline through (0, 0) never decrease
+    LD pv = 0, ps = 0, dv = 0, ds = 0;
+    for (std::size_t j = 0; j < m; ++j) {
+      const LD v = c.braking[j].v, s = c.braking[j].s;
+      if (j > 0) {
+        const LD lhs = (s - ps) * dv;  // slope_j >= slope_{j-1}, cross-multiplied (dv, v - pv > 0)
+        const LD rhs = ds * (v - pv);
+        const std::string what = "braking[" + std::to_string(j) + "]: the slope decreases (the table is not convex)";
+        if (lhs < rhs) {
+          if (rhs - lhs > 1e-12L * (std::fabs(lhs) + std::fabs(rhs))) {
+            r.broken(what, {S::braking_table_not_convex});
+            table_ok = false;
+          } else {
+            r.borderline(what, {S::braking_table_not_convex});
+          }
+        }
+      }
+      dv = v - pv;
+      ds = s - ps;
+      pv = v;
+      ps = s;
+    }
+  }
+  // Latency, arc segments.
+  if (!finite(c.latency)) {
+    r.broken("latency is not finite", {S::value_not_finite, S::latency_out_of_range});
+  } else if (c.latency < 0.0f || c.latency > 10.0f) {
+    r.broken("latency = " + num(c.latency) + " is outside [0, 10] s", {S::latency_out_of_range});
+  }
+  if (c.arc_segments < 5 || c.arc_segments > 64) {
+    r.broken("arc_segments = " + std::to_string(c.arc_segments) + " is outside 5 ... 64", {S::arc_segments_out_of_range});
+  }
+  // Scanner.
+  if (c.has_scanner) {
+    const ScannerConfig& s = c.scanner;
+    const struct {
+      const char* name;
+      float value;
+      Status status;
+    } fields[] = {{"scanner.pose[0]", s.x, S::scanner_outside_shape},  {"scanner.pose[1]", s.y, S::scanner_outside_shape},
+                  {"scanner.pose[2]", s.theta, S::value_not_finite},    {"scanner.fov[0]", s.fov_min, S::scanner_fov_out_of_range},
+                  {"scanner.fov[1]", s.fov_max, S::scanner_fov_out_of_range}, {"scanner.unit", s.unit, S::scanner_unit_out_of_range}};
+    bool finite_scanner = true;
+    for (const auto& f : fields) {
+      if (!finite(f.value)) {
+        r.broken(std::string(f.name) + " is not finite", {S::value_not_finite, f.status, S::scanner_fov_reversed});
+        finite_scanner = false;
+      }
+    }
+    if (finite(s.unit) && (s.unit < 1e-6f || s.unit > 1.0f)) {
+      r.broken("scanner.unit = " + num(s.unit) + " is outside [1e-6, 1] m", {S::scanner_unit_out_of_range});
+    }
+    if (s.sectors < 1 || s.sectors > 4096) {
+      r.broken("scanner.sectors = " + std::to_string(s.sectors) + " is outside 1 ... 4096", {S::scanner_sectors_out_of_range});
+    }
+    for (const float phi : {s.fov_min, s.fov_max}) {
+      if (finite(phi) && (phi < -kPiF || phi > kPiF)) {
+        r.broken("scanner.fov end " + num(phi) + " is outside [-pi, pi]", {S::scanner_fov_out_of_range});
+      }
+    }
+    if (finite(s.fov_min) && finite(s.fov_max) && !(s.fov_min < s.fov_max)) {
+      r.broken("scanner.fov = [" + num(s.fov_min) + ", " + num(s.fov_max) + "] is not increasing", {S::scanner_fov_reversed});
+    }
+    if (shape_ok && finite_scanner) {
+      std::vector<oracle::P2> shape;
+      LD scale = std::max(std::fabs(static_cast<LD>(s.x)), std::fabs(static_cast<LD>(s.y)));
+      for (const Vec2& p : c.shape) {
+        shape.push_back({p.x, p.y});
+        scale = std::max({scale, std::fabs(static_cast<LD>(p.x)), std::fabs(static_cast<LD>(p.y))});
+      }
+      const LD dist = oracle::hull_distance(oracle::gift_wrap_hull(shape), {s.x, s.y});
+      const std::string what = "the scanner " + point(s.x, s.y) + " is " + num(static_cast<double>(dist)) +
+                               " m outside conv(shape)";
+      if (dist > std::ldexp(scale, -48)) {
+        r.broken(what, {S::scanner_outside_shape});
+      } else if (dist > 0) {
+        r.borderline(what, {S::scanner_outside_shape});
+      }
+    } else {
+      r.not_evaluated("the scanner inside conv(shape) (needs a valid footprint and a finite pose)");
+    }
+    r.not_evaluated("every d_j fits Int32 (core: at most 2^20 units): needs the zone; SC-1 and NUM-1 judge the scan");
+  }
+  // Velocity box.
+  bool box_ok = finite(b.v_min) && finite(b.v_max) && finite(b.w_min) && finite(b.w_max);
+  if (!box_ok) {
+    r.broken("the velocity box is not finite", {S::value_not_finite, S::speed_out_of_range, S::turn_rate_out_of_range,
+                                                S::velocity_interval_reversed, S::speed_beyond_braking_table});
+  } else {
+    const std::string vb = "[" + num(b.v_min) + ", " + num(b.v_max) + "]";
+    const std::string wb = "[" + num(b.w_min) + ", " + num(b.w_max) + "]";
+    if (b.v_min > b.v_max || b.w_min > b.w_max) {
+      r.broken("the velocity box v " + vb + ", w " + wb + " is reversed", {S::velocity_interval_reversed});
+      box_ok = false;
+    }
+    if (std::fabs(b.v_min) > 30.0f || std::fabs(b.v_max) > 30.0f) {
+      r.broken("v " + vb + " is beyond 30 m/s", {S::speed_out_of_range});
+      box_ok = false;
+    }
+    if (std::fabs(b.w_min) > 20.0f || std::fabs(b.w_max) > 20.0f) {
+      r.broken("w " + wb + " is beyond 20 rad/s", {S::turn_rate_out_of_range});
+      box_ok = false;
+    }
+  }
+  if (box_ok && shape_ok && table_ok) {
+    // u = sqrt(v^2 + D^2 w^2) is convex in (v, w): its maximum over the box is at a corner.
+    const LD limit = 1.5L * c.braking.back().v;
+    LD worst = 0;
+    for (const float v : {b.v_min, b.v_max}) {
+      for (const float w : {b.w_min, b.w_max}) {
+        worst = std::max(worst, std::sqrt(static_cast<LD>(v) * v + d2 * w * w));
+      }
+    }
+    r.at_most(worst, limit,
+              "u = " + num(static_cast<double>(worst)) + " m/s at a corner of the box is above 1.5 v_m = " +
+                  num(static_cast<double>(limit)),
+              {S::speed_beyond_braking_table});
+  } else {
+    r.not_evaluated("u <= 1.5 v_m (needs a valid footprint, table and box)");
+  }
+  if (r.v.broken.empty()) {
+    // alpha of BM over the box, by the oracle's own BM at the analytic extremes {v_min, v_max,
+    // nearest 0} x {w_min, w_max, nearest 0} (reference/oracle_braking.hpp).
+    const oracle::BrakingOracle bm(c);
+    const auto nearest0 = [](float lo, float hi) { return lo > 0.0f ? lo : (hi < 0.0f ? hi : 0.0f); };
+    LD a_min = 0, a_max = 0;
+    bool first = true;
+    for (const float v : {b.v_min, b.v_max, nearest0(b.v_min, b.v_max)}) {
+      for (const float w : {b.w_min, b.w_max, nearest0(b.w_min, b.w_max)}) {
+        const LD a = static_cast<LD>(bm.bm(Mp(v), Mp(w)).alpha);
+        a_min = first ? a : std::min(a_min, a);
+        a_max = first ? a : std::max(a_max, a);
+        first = false;
+      }
+    }
+    const LD half_pi = 1.570796326794896619231321691639751442L;
+    const LD per_segment = std::max(std::fabs(a_min), std::fabs(a_max)) / c.arc_segments;
+    r.at_most(per_segment, half_pi,
+              "|alpha| / L = " + num(static_cast<double>(per_segment)) + " rad is not below pi/2",
+              {S::arc_segments_too_few});
+    r.at_most(a_max - a_min, 2.0L * kPiF,
+              "alpha_max - alpha_min = " + num(static_cast<double>(a_max - a_min)) +
+                  " rad is above one turn (core extension of SPEC §3, limits.hpp kMaxAngleRange)",
+              {S::braking_angle_range_too_wide});
+  } else {
+    r.not_evaluated("|alpha| / L < pi/2 and alpha_max - alpha_min <= 2 pi (need every other rule)");
+  }
+  r.v.verdict = !r.v.broken.empty() ? "outside" : (!r.v.borderline.empty() ? "borderline" : "inside");
+  return r.v;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The float32 core, called directly (no copies), with the FP flags and the allocations of the
+// production calls alone.
+
+struct DirectRun {
+  std::unique_ptr<Vehicle> vehicle = std::make_unique<Vehicle>();
+  std::unique_ptr<ZoneStorage> storage = std::make_unique<ZoneStorage>();
+  Zone zone{};
+  Diagnostic why{};
+  Status prepared = Status::safe;
+  Status status = Status::safe;
+  int flags = 0;
+  long allocations = 0;
+
+  DirectRun(const VehicleConfig& config, const VelocityBox& box) {
+    const ZoneBuffers buffers = storage->buffers();
+    const long before = allocation_count();
+    std::feclearexcept(FE_ALL_EXCEPT);
+    prepared = prepare_vehicle(config, vehicle.get(), &why);
+    status = prepared == Status::safe ? compute_zone(*vehicle, box, buffers, &zone, &why) : prepared;
+    flags = std::fetestexcept(FE_OVERFLOW | FE_INVALID | FE_DIVBYZERO);
+    std::feclearexcept(FE_ALL_EXCEPT);
+    allocations = allocation_count() - before;
+  }
+
+  [[nodiscard]] std::span<const Vec2> points() const {
+    return std::span<const Vec2>(storage->points).first(static_cast<std::size_t>(zone.point_count));
+  }
+  [[nodiscard]] std::span<const Vec2> hull() const {
+    return std::span<const Vec2>(storage->hull).first(static_cast<std::size_t>(zone.hull_count));
+  }
+  [[nodiscard]] std::span<const std::int32_t> scan() const {
+    return std::span<const std::int32_t>(storage->scan).first(static_cast<std::size_t>(zone.scan_count));
+  }
+};
+
+template <class T>
+bool same_bytes(std::span<const T> a, std::span<const T> b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size_bytes()) == 0);
+}
+
+template <class T>
+bool same_bytes(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+bool same_text(const char* a, const char* b) { return a == b || (a && b && std::strcmp(a, b) == 0); }
+
+bool same_diagnostic(const Diagnostic& a, const Diagnostic& b) {
+  return a.status == b.status && same_text(a.field, b.field) && a.index == b.index && same_text(a.member, b.member) &&
+         same_bytes(a.value, b.value) && same_bytes(a.limit, b.limit);
+}
+
+bool same_run(const DirectRun& a, const DirectRun& b) {
+  return a.prepared == b.prepared && a.status == b.status && same_diagnostic(a.why, b.why) &&
+         same_bytes(a.zone, b.zone) && same_bytes(a.points(), b.points()) && same_bytes(a.hull(), b.hull()) &&
+         same_bytes(a.scan(), b.scan());
+}
+
+bool same_as_owned(const DirectRun& a, const reference::ReferenceZone<float>& z) {
+  return a.status == z.status && same_bytes(a.zone.box, z.box) && same_bytes(a.zone.radius, z.radius) &&
+         same_bytes(a.points(), std::span<const Vec2>(z.points)) && same_bytes(a.hull(), std::span<const Vec2>(z.hull)) &&
+         same_bytes(a.scan(), std::span<const std::int32_t>(z.scan));
+}
+
+std::string flag_names(int flags) {
+  std::string s;
+  const auto add = [&s](const char* name) { s += (s.empty() ? "" : ", ") + std::string(name); };
+  if (flags & FE_OVERFLOW) add("FE_OVERFLOW");
+  if (flags & FE_INVALID) add("FE_INVALID");
+  if (flags & FE_DIVBYZERO) add("FE_DIVBYZERO");
+  return s;
+}
+
+bool outputs_finite(const DirectRun& r) {
+  const Zone& z = r.zone;
+  bool ok = std::isfinite(z.box.s_min) && std::isfinite(z.box.s_max) && std::isfinite(z.box.alpha_min) &&
+            std::isfinite(z.box.alpha_max) && std::isfinite(z.radius.q) && z.radius.q >= 0.0f;
+  for (const auto span : {r.points(), r.hull()}) {
+    for (const Vec2& p : span) ok = ok && std::isfinite(p.x) && std::isfinite(p.y);
+  }
+  for (const std::int32_t d : r.scan()) ok = ok && d >= 0;
+  return ok;
+}
+
+/// IN-1's buffer half: compute_zone with each buffer one element too small must answer
+/// capacity_exceeded and leave every byte behind the given capacity untouched.
+std::string capacity_problem(const Vehicle& vehicle, const VelocityBox& box) {
+  const std::size_t k = static_cast<std::size_t>(zone_point_count(vehicle.shape_count, vehicle.arc_segments));
+  const std::size_t sectors = vehicle.has_scanner ? static_cast<std::size_t>(vehicle.scanner.config.sectors) : 0;
+  const char* names[] = {"points", "scratch", "hull", "sampling", "scan"};
+  constexpr unsigned char kSentinel = 0xA5;
+  constexpr std::size_t kSlack = 8;
+  for (int which = 0; which < 5; ++which) {
+    if ((which == 3 && !vehicle.has_scanner) || (which == 4 && sectors == 0)) {
+      continue;
+    }
+    const std::size_t need[5] = {k, k, static_cast<std::size_t>(hull_capacity(static_cast<std::int32_t>(k))),
+                                 vehicle.has_scanner ? k : 0, sectors};
+    std::vector<Vec2> points(need[0] + kSlack), scratch(need[1] + kSlack), hull(need[2] + kSlack);
+    std::vector<SamplingVertexOf<float>> sampling(need[3] + kSlack);
+    std::vector<std::int32_t> scan(need[4] + kSlack);
+    const auto fill = [](auto& v) { std::memset(static_cast<void*>(v.data()), kSentinel, v.size() * sizeof(v[0])); };
+    fill(points), fill(scratch), fill(hull), fill(sampling), fill(scan);
+    std::size_t given[5];
+    for (int i = 0; i < 5; ++i) given[i] = need[i] - (i == which ? 1 : 0);
+    const ZoneBuffers buffers{std::span(points.data(), given[0]), std::span(scratch.data(), given[1]),
+                              std::span(hull.data(), given[2]), std::span(sampling.data(), given[3]),
+                              std::span(scan.data(), given[4])};
+    Zone zone;
+    const Status st = compute_zone(vehicle, box, buffers, &zone);
+    const auto untouched = [](const auto& v, std::size_t from) {
+      const auto* bytes = reinterpret_cast<const unsigned char*>(v.data());
+      for (std::size_t i = from * sizeof(v[0]); i < v.size() * sizeof(v[0]); ++i) {
+        if (bytes[i] != kSentinel) return false;
+      }
+      return true;
+    };
+    const bool clean = untouched(points, given[0]) && untouched(scratch, given[1]) && untouched(hull, given[2]) &&
+                       untouched(sampling, given[3]) && untouched(scan, given[4]);
+    if (st != Status::capacity_exceeded || !clean) {
+      return std::string("with ") + names[which] + " one element too small (" + std::to_string(given[which]) +
+             " of " + std::to_string(need[which]) + ") compute_zone answered " + status_name(st) +
+             (clean ? "" : " and wrote past a buffer's capacity");
+    }
+  }
+  return "";
+}
+
+/// The hull step's own contract on the core's output (properties/hull_props.cpp, restated): every
+/// point of W within 2^-45 M of conv, counter-clockwise and convex, vertices from W, no repeats.
+std::string hull_problem(std::span<const Vec2> w, std::span<const Vec2> hull) {
+  const std::size_t k = hull.size();
+  if (k == 0) return "the hull is empty";
+  LD scale = 0;
+  for (const Vec2& p : w) scale = std::max<LD>(scale, std::max(std::fabs(p.x), std::fabs(p.y)));
+  const LD delta = scale * 0x1p-45L;
+  const auto orient = [](const Vec2& a, const Vec2& b, const Vec2& c) {
+    return (static_cast<LD>(b.x) - a.x) * (static_cast<LD>(c.y) - a.y) -
+           (static_cast<LD>(b.y) - a.y) * (static_cast<LD>(c.x) - a.x);
+  };
+  const auto seg = [](const Vec2& a, const Vec2& b, const Vec2& p) {
+    const LD ex = static_cast<LD>(b.x) - a.x, ey = static_cast<LD>(b.y) - a.y;
+    const LD px = static_cast<LD>(p.x) - a.x, py = static_cast<LD>(p.y) - a.y;
+    const LD len2 = ex * ex + ey * ey;
+    const LD t = len2 > 0 ? std::clamp((px * ex + py * ey) / len2, 0.0L, 1.0L) : 0.0L;
+    return std::hypot(px - t * ex, py - t * ey);
+  };
+  for (std::size_t i = 0; i < k; ++i) {
+    const bool from_w = std::any_of(w.begin(), w.end(), [&](const Vec2& p) { return same_bytes(p, hull[i]); });
+    if (!from_w) return "hull vertex " + std::to_string(i) + " is not a point of W";
+    for (std::size_t j = i + 1; j < k; ++j) {
+      if (hull[i].x == hull[j].x && hull[i].y == hull[j].y) return "hull vertex " + std::to_string(i) + " repeats";
+    }
+  }
+  const auto at = [&](std::size_t i) -> const Vec2& { return hull[i % k]; };
+  if (k >= 3) {
+    for (std::size_t i = 0; i < k; ++i) {
+      const LD chord = std::hypot(static_cast<LD>(at(i + 2).x) - at(i).x, static_cast<LD>(at(i + 2).y) - at(i).y);
+      if (orient(at(i), at(i + 1), at(i + 2)) < -delta * chord) {
+        return "a clockwise turn at hull vertex " + std::to_string((i + 1) % k);
+      }
+    }
+  }
+  for (std::size_t p = 0; p < w.size(); ++p) {
+    bool inside = k >= 3;
+    for (std::size_t i = 0; inside && i < k; ++i) inside = orient(at(i), at(i + 1), w[p]) >= 0;
+    if (inside) continue;
+    LD nearest = std::numeric_limits<LD>::infinity();
+    for (std::size_t i = 0; i < k; ++i) nearest = std::min(nearest, seg(at(i), at(i + 1), w[p]));
+    if (nearest > delta) {
+      return "W[" + std::to_string(p) + "] is " + num(static_cast<double>(nearest)) + " m outside the hull";
+    }
+  }
+  return "";
+}
+
+std::string sweep_detail(const oracle::SweepReport& r, const char* what) {
+  std::string s = std::string(what) + ": " + std::to_string(r.checked) + " points checked, worst excess " +
+                  num(static_cast<double>(r.worst_excess)) + " m";
+  if (!r.holds) {
+    s += " (footprint point " + point(r.footprint_point.x, r.footprint_point.y) + " moved by s = " +
+         num(static_cast<double>(r.s)) + ", alpha = " + num(static_cast<double>(r.alpha)) + ", lambda = " +
+         num(static_cast<double>(r.lambda)) + " to " + point(r.image.x, r.image.y) + ")";
+  }
+  return s;
+}
+
+ReplayCheck bm2_check(const oracle::BrakingCoverageReport& r) {
+  std::string d = "BM(v, w) inside the braking box at " + std::to_string(r.checked) +
+                  " samples of the velocity box (oracle BM in MPFR); worst excess " + num(r.worst_excess) + " m|rad";
+  if (!r.holds) {
+    d += std::string(" beyond ") + r.worst_bound + " at (v, w) = " + point(r.worst_v, r.worst_w);
+  }
+  return verdict("BM-2", r.holds, d, r.worst_excess);
+}
+
+ReplayCheck sc1_check(const oracle::ScanReport& r) {
+  std::string d = std::to_string(r.sectors) + " sectors: worst shortfall " +
+                  num(static_cast<double>(r.worst_shortfall_units)) + " units (sector " +
+                  std::to_string(r.worst_short_sector) + "), worst excess over 1.002 extent + 1 unit " +
+                  num(static_cast<double>(r.worst_excess_units)) + " units (sector " +
+                  std::to_string(r.worst_excess_sector) + ")";
+  if (!r.covered) d = "A(W; q) in the field of view is not inside the scan field; " + d;
+  if (!r.tight) d = "a d_j is larger than the exact extent allows; " + d;
+  if (!r.sampling_agrees) d = "the sampled cross-check disagrees; " + d;
+  return verdict("SC-1", r.holds(), d,
+                 static_cast<double>(std::max(r.worst_shortfall_units, r.worst_excess_units)));
+}
+
+std::string scalar_summary(const reference::Comparison& c) {
+  return "worst " + c.worst_name + " at " + num(c.worst_error) + " of its bound (scale " + num(c.scale) +
+         " m, point bound " + num(c.point_bound) + " m)";
+}
+
+}  // namespace
+
+std::vector<std::string> ReplayResult::failing() const {
+  std::vector<std::string> ids;
+  for (const ReplayCheck& c : checks) {
+    if (c.verdict == "fail") ids.push_back(c.id);
+  }
+  return ids;
+}
+
+ReplayResult run_replay_checks(const VehicleConfig& config, const VelocityBox& box, const ReplayOptions& options) {
+  ReplayResult out;
+  const DirectRun first(config, box);
+  const DirectRun second(config, box);
+  const bool safe = first.status == Status::safe;
+  out.status = status_name(first.status);
+  out.domain = restate_domain(config, box);
+  const DomainVerdict& dom = out.domain;
+  const std::string rules = dom.broken.empty() ? "" : dom.broken.front() + (dom.broken.size() > 1 ? " (+" +
+                                                      std::to_string(dom.broken.size() - 1) + " more)" : "");
+
+  // domain: an input inside SPEC §3 (restated) must not be rejected.
+  if (!safe && dom.verdict == "inside") {
+    if (first.status == Status::scan_overflow || first.status == Status::capacity_exceeded) {
+      out.checks.push_back(pass("domain", std::string("rejected with ") + out.status +
+                                              ", a rule the restatement cannot judge before the zone exists"));
+    } else {
+      out.checks.push_back(fail("domain", std::string("the core rejected an input inside SPEC §3 (restated) with ") +
+                                              out.status + ": not unsafe (the vehicle stops), but the core's "
+                                              "domain is stricter than SPEC §3 and its documented extensions"));
+    }
+  } else {
+    out.checks.push_back(pass("domain", "SPEC §3 restated: " + dom.verdict + (rules.empty() ? "" : ", " + rules) +
+                                            "; the core answered " + out.status +
+                                            (dom.verdict == "outside" && safe ? " (IN-1 judges that)" : "")));
+  }
+
+  // IN-1: out of the domain is never safe, and gets the status of a rule it breaks; buffers.
+  std::string in1;
+  if (dom.verdict == "outside" && safe) {
+    in1 = "an input outside SPEC §3 was answered safe: " + rules;
+  } else if (dom.verdict == "outside" &&
+             std::find(dom.statuses.begin(), dom.statuses.end(), first.status) == dom.statuses.end()) {
+    in1 = std::string("rejected with ") + out.status + ", which names none of the rules broken: " + rules;
+  } else if (first.prepared == Status::safe) {
+    in1 = capacity_problem(*first.vehicle, box);
+  }
+  if (in1.empty()) {
+    const std::string buffers = first.prepared == Status::safe ? "; every buffer one element too small is refused "
+                                                                 "(capacity_exceeded) and nothing is written past it"
+                                                               : "";
+    out.checks.push_back(pass("IN-1", std::string(dom.verdict == "outside" ? "out of the domain and rejected with "
+                                                                          : "answered ") +
+                                          out.status + buffers));
+  } else {
+    out.checks.push_back(fail("IN-1", in1));
+  }
+
+  // OVF-1: no FP exception inside the production calls; a safe zone is finite.
+  const int flags = first.flags | second.flags;
+  if (flags != 0) {
+    out.checks.push_back(fail("OVF-1", "prepare_vehicle + compute_zone raised " + flag_names(flags) +
+                                           " (status " + out.status + ")"));
+  } else if (safe && !(outputs_finite(first) && outputs_finite(second))) {
+    out.checks.push_back(fail("OVF-1", "the core answered safe with a non-finite or negative output"));
+  } else {
+    out.checks.push_back(pass("OVF-1", "no FE_OVERFLOW, FE_INVALID or FE_DIVBYZERO inside prepare_vehicle + "
+                                       "compute_zone (two runs)" + std::string(safe ? "; every output finite" : "")));
+  }
+
+  reference::ReferenceZone<float> f32;
+  if (safe) {
+    f32 = reference::core_zone_f32(config, box);
+  }
+  // DET-1: no allocation, two runs bit-identical (and the owned copy the oracles see).
+  {
+    std::string det;
+    if (first.allocations != 0 || second.allocations != 0) {
+      det = std::to_string(std::max(first.allocations, second.allocations)) +
+            " allocations in prepare_vehicle + compute_zone";
+    } else if (!same_run(first, second)) {
+      det = "two runs on identical inputs differ";
+    } else if (safe && !same_as_owned(first, f32)) {
+      det = "the run with exact-size buffers (reference::core_zone_f32) differs from the run with full storage";
+    }
+    out.checks.push_back(det.empty() ? pass("DET-1", "no allocation; two runs bit-identical (status, diagnostic, "
+                                                     "box, q, W, hull, scan)" +
+                                                     std::string(safe ? "; equal to the exact-size-buffer run" : ""))
+                                     : fail("DET-1", det));
+  }
+
+  if (!safe) {
+    const std::string why = std::string("the core rejected the input (") + out.status + "): no zone to check";
+    for (const char* id : {"BM-1", "BM-2", "SZ-1", "SZ-2", "SZ-3", "SC-1", "HULL"}) {
+      out.checks.push_back(not_run(id, why));
+    }
+    // NUM-1 still demands the same answer from the reference.
+    const reference::Comparison c = reference::compare(config, box);
+    out.reference_status = status_name(c.status_ref);
+    out.checks.push_back(verdict("NUM-1", c.num1_holds,
+                                 std::string("float32 core ") + status_name(c.status_f32) + ", MPFR reference " +
+                                     status_name(c.status_ref) + (c.num1_holds ? ": the same rejection" : "")));
+    out.checks.push_back(not_run("NUM-2", why));
+    return out;
+  }
+
+  const reference::ReferenceZone<Mp> ref = reference::reference_zone_mpfr(config, box);
+  out.reference_status = status_name(ref.status);
+  if (options.break_q_half) {
+    f32.radius.q /= 2;
+  }
+  out.checks.push_back(check_bm1(config, box, *first.vehicle));
+  const std::vector<oracle::P2> w = oracle::to_oracle_points(f32.points);
+  if (ref.status == Status::safe) {
+    const oracle::SuiteReport s = oracle::check_zone(config, box, f32, ref);
+    out.checks.push_back(bm2_check(s.bm2));
+    out.checks.push_back(verdict("SZ-1", s.sz1.holds, sweep_detail(s.sz1, "the reference's step 2, q = 0"),
+                                 static_cast<double>(s.sz1.worst_excess)));
+    const bool sz2 = s.sz2.holds && s.sz2_margin_free.holds;
+    out.checks.push_back(verdict("SZ-2", sz2,
+                                 sweep_detail(s.sz2, "A(W; q) over the braking box") + "; " +
+                                     sweep_detail(s.sz2_margin_free, "A(W_ref; q_A + q_B) over its box"),
+                                 static_cast<double>(std::max(s.sz2.worst_excess, s.sz2_margin_free.worst_excess))));
+    out.checks.push_back(verdict("SZ-3", s.sz3.holds, sweep_detail(s.sz3, "A(W; q) over the velocity box"),
+                                 static_cast<double>(s.sz3.worst_excess)));
+    out.checks.push_back(s.has_scan ? sc1_check(s.sc1) : not_run("SC-1", "no scanner"));
+  } else {
+    // The reference rejects what the core accepted (NUM-1 fails below); the oracles that need
+    // only the float zone still run, as oracle::check_zone composes them.
+    const oracle::SuiteOptions o;
+    out.checks.push_back(bm2_check(oracle::check_braking_box(config, box, f32.box, o.bm_grid, o.bm_random, o.sweep.seed)));
+    out.checks.push_back(not_run("SZ-1", std::string("the reference rejected the input (") + out.reference_status + ")"));
+    const oracle::ConvexZone a(w, f32.radius.q);
+    const std::vector<oracle::P2> footprint = oracle::footprint_samples(config.shape, o.sweep.per_edge);
+    const BrakingBoxT<oracle::Real> b{f32.box.s_min, f32.box.s_max, f32.box.alpha_min, f32.box.alpha_max};
+    const oracle::SweepReport sz2 = oracle::check_braking_box_sweep(footprint, b, a, o.sweep);
+    out.checks.push_back(verdict("SZ-2", sz2.holds, sweep_detail(sz2, "A(W; q) over the braking box"),
+                                 static_cast<double>(sz2.worst_excess)));
+    const oracle::SweepReport sz3 = oracle::check_velocity_sweep(config, box, a, o.sweep);
+    out.checks.push_back(verdict("SZ-3", sz3.holds, sweep_detail(sz3, "A(W; q) over the velocity box"),
+                                 static_cast<double>(sz3.worst_excess)));
+    out.checks.push_back(config.has_scanner
+                             ? sc1_check(oracle::check_scan(w, f32.radius.q, config.scanner, f32.scan, o.scan_sampling))
+                             : not_run("SC-1", "no scanner"));
+  }
+  const std::string hull = hull_problem(first.points(), first.hull());
+  out.checks.push_back(hull.empty() ? pass("HULL", std::to_string(first.hull().size()) + " hull vertices of " +
+                                                       std::to_string(first.points().size()) +
+                                                       " points: counter-clockwise, convex, complete")
+                                    : fail("HULL", hull));
+  const reference::Comparison c = reference::compare_zones(f32, ref);
+  if (!c.compared) {
+    out.checks.push_back(fail("NUM-1", std::string("float32 core safe, MPFR reference ") + out.reference_status));
+    out.checks.push_back(not_run("NUM-2", "the reference has no zone"));
+  } else {
+    out.checks.push_back(verdict("NUM-1", c.num1_holds, scalar_summary(c), c.worst_error));
+    out.checks.push_back(verdict("NUM-2", c.num2_holds,
+                                 "A(W_ref; q_A + q_B) inside A(W_f32; q_f32) at " + std::to_string(c.num2_points) +
+                                     " boundary points; worst excess " + num(c.num2_worst_excess) + " m",
+                                 c.num2_worst_excess));
+  }
+  return out;
+}
+
+}  // namespace sams::cli
