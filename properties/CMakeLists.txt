@@ -24,7 +24,8 @@ foreach(group IN LISTS SAMS_PROPERTY_GROUPS SAMS_REFERENCE_PROPERTY_GROUPS)
   add_test(NAME properties_${group} COMMAND properties_${group})
   set_tests_properties(properties_${group} PROPERTIES LABELS "properties"
                        ENVIRONMENT "RC_PARAMS=seed=${SAMS_PROPERTY_SEED} max_success=${cases}")
+  # A fresh seed each night, printed first so that the log records it.
   add_test(NAME nightly_properties_${group}
-           COMMAND ${CMAKE_COMMAND} -E env "RC_PARAMS=max_success=100000" $<TARGET_FILE:properties_${group}>)
+           COMMAND sh -c "seed=$(date +%s); echo \"RapidCheck seed $seed\"; RC_PARAMS=\"seed=$seed max_success=100000\" exec \"$0\"" $<TARGET_FILE:properties_${group}>)
   set_tests_properties(nightly_properties_${group} PROPERTIES LABELS "nightly" TIMEOUT 14400)
 endforeach()
