@@ -145,8 +145,8 @@ def step_properties(build: Path, tier: str, seed: int) -> dict:
                 p["message"] = line.strip()
             elif re.match(r"^\s*[0-9.]+% - ", line):
                 p["classes"].append(line.strip())
-            elif p["verdict"] == "fail" and not p["message"] and line.strip():
-                p["message"] = line.strip()[:400]
+            elif p["verdict"] == "fail" and line.startswith(current + ":"):
+                p["message"] = line[len(current) + 1:].strip()[:400]  # keep_if_failing's sentence
         log(f"properties: {exe.name} done in {time.time() - t0:.1f} s")
     return results
 
@@ -509,7 +509,7 @@ h1{font-size:24px}h2{border-bottom:1px solid #ccc;padding-bottom:4px;margin-top:
 table{border-collapse:collapse;margin:8px 0;font-size:13px}td,th{border:1px solid #ccc;padding:4px 8px;vertical-align:top}
 th{background:#f3f3f3}.pass{background:#d5f5e3;font-weight:bold}.fail{background:#f5b7b1;font-weight:bold}
 .not-run{background:#fdebd0}code{background:#f4f4f4;padding:1px 3px}.verdict-banner{padding:10px;font-size:18px}
-figure{display:inline-block;margin:8px;vertical-align:top}figcaption{font-size:12px;color:#555;max-width:560px}
+td code{word-break:break-all}figure{display:inline-block;margin:8px;vertical-align:top}figcaption{font-size:12px;color:#555;max-width:560px}
 .zone svg{max-width:560px;height:auto}
 """
 
