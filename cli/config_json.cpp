@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "config_json.hpp"
+#include "json_text.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -17,37 +18,6 @@ namespace sams::cli {
 namespace {
 
 using json = nlohmann::json;
-
-constexpr double kFloatMax = std::numeric_limits<float>::max();
-
-std::string format_number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.9g", v);
-  return buffer;
-}
-
-std::string json_quoted(std::string_view s) {
-  std::string text = json(std::string(s)).dump(-1, ' ', false, json::error_handler_t::replace);
-  if (text.size() > 48) {
-    text = text.substr(0, 44) + "...\"";
-  }
-  return text;
-}
-
-// What a JSON value is, for messages. Never dumps a container: nesting may be deep.
-std::string what_is(const json& j) {
-  switch (j.type()) {
-    case json::value_t::array:
-      return "an array of " + std::to_string(j.size()) + (j.size() == 1 ? " element" : " elements");
-    case json::value_t::object:
-      return "an object with " + std::to_string(j.size()) + (j.size() == 1 ? " member" : " members");
-    case json::value_t::string: return "the string " + json_quoted(j.get_ref<const std::string&>());
-    case json::value_t::boolean: return j.get<bool>() ? "true" : "false";
-    case json::value_t::null: return "null";
-    case json::value_t::number_float: return "the number " + format_number(j.get<double>());
-    default: return "the number " + j.dump();
-  }
-}
 
 std::string with_prefix(const char* status, const std::string& origin, const std::string& text) {
   return std::string(status) + ": " + origin + ": " + text + ".";

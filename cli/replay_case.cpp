@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "replay_case.hpp"
+#include "json_text.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -18,31 +19,6 @@ namespace sams::cli {
 namespace {
 
 using json = nlohmann::json;
-
-constexpr double kFloatMax = std::numeric_limits<float>::max();
-
-std::string format_number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.9g", v);
-  return buffer;
-}
-
-std::string quote_text(std::string_view s) {
-  std::string text = json(std::string(s)).dump(-1, ' ', false, json::error_handler_t::replace);
-  return text.size() > 48 ? text.substr(0, 44) + "...\"" : text;
-}
-
-std::string what_is(const json& j) {
-  switch (j.type()) {
-    case json::value_t::array: return "an array of " + std::to_string(j.size()) + " elements";
-    case json::value_t::object: return "an object with " + std::to_string(j.size()) + " members";
-    case json::value_t::string: return "the string " + quote_text(j.get_ref<const std::string&>());
-    case json::value_t::boolean: return j.get<bool>() ? "true" : "false";
-    case json::value_t::null: return "null";
-    case json::value_t::number_float: return "the number " + format_number(j.get<double>());
-    default: return "the number " + j.dump();
-  }
-}
 
 /// nlohmann reads "-0" as the integer 0 and drops the sign, which a float -0.0 printed with %.9g
 /// needs: every number token "-0" outside strings becomes "-0.0" (read as the double -0.0).
@@ -99,7 +75,7 @@ class Reader {
         }
       }
       if (!known) {
-        return fail(status::kFieldUnknown, "field " + quote_text(key) + " in " + path + " is not known");
+        return fail(status::kFieldUnknown, "field " + json_quoted(key) + " in " + path + " is not known");
       }
     }
     for (const std::string_view name : required) {
@@ -371,7 +347,7 @@ std::optional<Failure> parse_replay_case(const std::string& bytes, const std::st
   }
   if (!duplicate.empty()) {
     return Failure{status::kFieldDuplicate, std::string(status::kFieldDuplicate) + ": " + origin + ": field " +
-                                                quote_text(duplicate) + " appears twice in one object."};
+                                                json_quoted(duplicate) + " appears twice in one object."};
   }
   Reader reader(origin);
   bool ok = false;
