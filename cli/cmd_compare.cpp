@@ -37,14 +37,8 @@ int run_compare(std::span<const std::string_view> args) {
     return kExitOk;
   }
   VelocityBox velocity;
-  if (auto f = parse_interval(*opt.get("v"), "--v", &velocity.v_min, &velocity.v_max)) {
-    return report(*f);
-  }
-  if (auto f = parse_interval(*opt.get("w"), "--w", &velocity.w_min, &velocity.w_max)) {
-    return report(*f);
-  }
   VehicleFile file;
-  if (auto f = load_vehicle_file(*opt.get("config"), &file)) {
+  if (auto f = load_case(std::string(*opt.get("config")), *opt.get("v"), *opt.get("w"), &file, &velocity)) {
     return report(*f);
   }
   const VehicleConfig config = file.view();

@@ -62,14 +62,8 @@ int run_zone(std::span<const std::string_view> args) {
     return kExitOk;
   }
   VelocityBox velocity;
-  if (auto f = parse_interval(*opt.get("v"), "--v", &velocity.v_min, &velocity.v_max)) {
-    return report(*f);
-  }
-  if (auto f = parse_interval(*opt.get("w"), "--w", &velocity.w_min, &velocity.w_max)) {
-    return report(*f);
-  }
   VehicleFile file;
-  if (auto f = load_vehicle_file(*opt.get("config"), &file)) {
+  if (auto f = load_case(std::string(*opt.get("config")), *opt.get("v"), *opt.get("w"), &file, &velocity)) {
     return report(*f);
   }
   // Vehicle (~100 kB) and ZoneStorage (~1.5 MB) are too large for the stack.

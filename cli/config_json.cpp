@@ -434,4 +434,15 @@ std::optional<Failure> parse_interval(std::string_view text, const std::string& 
   return parse_bound(text.substr(colon + 1), option, "upper end", hi);
 }
 
+std::optional<Failure> load_case(const std::string& config_path, std::string_view v, std::string_view w,
+                                 VehicleFile* file, VelocityBox* velocity) {
+  if (auto f = parse_interval(v, "--v", &velocity->v_min, &velocity->v_max)) {
+    return f;
+  }
+  if (auto f = parse_interval(w, "--w", &velocity->w_min, &velocity->w_max)) {
+    return f;
+  }
+  return load_vehicle_file(config_path, file);
+}
+
 }  // namespace sams::cli

@@ -67,4 +67,9 @@ inline constexpr std::size_t kMaxFileBytes = 16u << 20;
 [[nodiscard]] std::optional<Failure> parse_interval(std::string_view text, const std::string& option,
                                                     float* lo, float* hi);
 
+/// The input of `zone` and `compare`: the vehicle file and the --v / --w intervals, read in the
+/// order the messages expect (intervals first, then the file).
+std::optional<Failure> load_case(const std::string& config_path, std::string_view v, std::string_view w,
+                                 VehicleFile* file, VelocityBox* velocity);
+
 }  // namespace sams::cli
