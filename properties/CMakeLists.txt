@@ -7,7 +7,7 @@ find_package(rapidcheck REQUIRED)
 find_package(GTest REQUIRED)
 
 set(SAMS_PROPERTY_GROUPS in1 ovf1 det1 hull)
-set(SAMS_REFERENCE_PROPERTY_GROUPS bm sz sc num)  # judged by reference/ (MPFR and oracles)
+set(SAMS_REFERENCE_PROPERTY_GROUPS bm sz sc num bm3)  # judged by reference/ (MPFR and oracles)
 set(SAMS_PROPERTY_SEED 20261212 CACHE STRING "RapidCheck seed of the fast tier")
 foreach(group IN LISTS SAMS_PROPERTY_GROUPS SAMS_REFERENCE_PROPERTY_GROUPS)
   add_executable(properties_${group} ${group}_props.cpp)
@@ -21,7 +21,15 @@ foreach(group IN LISTS SAMS_PROPERTY_GROUPS SAMS_REFERENCE_PROPERTY_GROUPS)
     target_link_libraries(properties_${group} PRIVATE sams_reference)
     set(cases 60)
   endif()
-  add_test(NAME properties_${group} COMMAND properties_${group})
+  # BM-3 as SPEC words it fails on known vehicles (A3a, and eq. 12's missing cross term; see
+  # reference/SIMULATOR.md): the literal property stays out of the fast tier, which must stay
+  # green on regressions; the nightly tier and the evidence report run it and show it failing,
+  # and the BM3Finding.* tests pin each counterexample.
+  set(filter "")
+  if(group STREQUAL "bm3")
+    set(filter "--gtest_filter=-BM3.simulatedStopNeverExceedsTheBrakingModel")
+  endif()
+  add_test(NAME properties_${group} COMMAND properties_${group} ${filter})
   set_tests_properties(properties_${group} PROPERTIES LABELS "properties"
                        ENVIRONMENT "RC_PARAMS=seed=${SAMS_PROPERTY_SEED} max_success=${cases}")
   # A fresh seed each night, printed first so that the log records it.

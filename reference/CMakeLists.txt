@@ -64,10 +64,22 @@ target_link_libraries(sams_availability PRIVATE sams_simulator)
 target_compile_options(sams_availability PRIVATE -Wall -Wextra)
 
 add_executable(sams_simulator_tests tests/simulator_test.cpp)
-target_link_libraries(sams_simulator_tests PRIVATE sams_simulator GTest::gtest GTest::gtest_main)
+target_link_libraries(sams_simulator_tests PRIVATE sams_simulator nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_options(sams_simulator_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(sams_simulator_tests PRIVATE SAMS_REPO_ROOT_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(sams_simulator_tests
   PROPERTIES LABELS reference
   DISCOVERY_TIMEOUT 60)
 # Boost.Geometry 1.74's envelope and rescale code trips gcc 12's -Wmaybe-uninitialized (in Boost).
 set_source_files_properties(availability.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+
+# `sams simulate` (SPEC §5), label "cli": reference/tests/check_simulate.py.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND TARGET sams)
+  foreach(check simulate_demo simulate_table simulate_errors simulate_help)
+    add_test(NAME cli.${check}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_simulate.py $<TARGET_FILE:sams> ${check}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(cli.${check} PROPERTIES LABELS cli TIMEOUT 60)
+  endforeach()
+endif()

@@ -17,7 +17,7 @@
 // no footprint point moves by more than 5 mm between them. Both bounds converge as 1/n (the edges'
 // envelopes leave a saw-tooth of O(1/n^2) per step), so the estimate is the Richardson extrapolation
 // from n and 2 n poses of each bound; the two extrapolations agree to ~1e-6 relative (`spread`),
-// the guaranteed bracket [lower, upper] at 2 n poses is ~1e-3 wide at worst.
+// the guaranteed bracket [lower, upper] at 2 n poses is <= 2e-3 wide (measured).
 //
 // Zone area. A(W; q) = conv(W) + disk(q) of sams::compute_zone for the point box (v, v) x (w, w)
 // (or the encoder box), latency 0: area(conv W) + perimeter(conv W) q + pi q^2.

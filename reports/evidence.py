@@ -179,6 +179,29 @@ def step_json_tool(build: Path, name: str, args: list[str], what: str) -> dict |
         return {"error": (r.stdout + r.stderr)[-2000:]}
 
 
+def step_availability(build: Path) -> dict | None:
+    """AV-1 on the demo AGV of scenes/sim_demo.json (paper Fig. 17-19, 24), judged against the paper."""
+    d = step_json_tool(build, "sams_availability", ["--vehicle", str(ROOT / "scenes" / "sim_demo.json"), "--track", "0.5"],
+                       "availability study (AV-1): zone area / simulated braking area, 1, 2, 9 measurements")
+    if not d or "error" in d:
+        return d
+    paper = d["paper"]
+    checks = []
+    for m in ("1", "2", "9"):
+        checks.append((f"straight, {m} measurements", d["straight"][m]["max"]["factor"] - 1,
+                       paper["straight_overestimation"][m]))
+        checks.append((f"worst case, {m} measurements", d["worst"][m]["factor"] - 1, paper["worst_overestimation"][m]))
+    checks.append(("buffer radius at ±2 % encoders (m)", d["encoder"]["max_q"]["q"], paper["max_buffer_radius"]))
+    d["checks"] = [{"what": w, "ours": o, "paper": p, "holds": o <= p} for w, o, p in checks]
+    d["holds"] = all(c["holds"] for c in d["checks"])
+    d["worst_factor"] = d["worst"]["1"]["factor"] - 1
+    d["paper_worst_factor"] = paper["worst_overestimation"]["1"]
+    transpose = lambda rows: [list(col) for col in zip(*rows)]
+    d["overestimation"] = {"v": d["grid"]["v"], "w": d["grid"]["w"], "values": transpose(d["factor"]["2"])}
+    d["buffer_radius"] = {"v": d["grid"]["v"], "w": d["grid"]["w"], "values": transpose(d["encoder"]["q"])}
+    return d
+
+
 def step_bench(build: Path, callgrind: bool = True) -> dict:
     sams = build / "bin" / "sams"
     log("benchmark: sams bench, n = 4 .. 64, and callgrind instructions per cycle")
@@ -391,6 +414,9 @@ def build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed) -> list
                 parts.append("pass" if holds else "fail")
             entry["worst"] = avail.get("worst_factor")
             entry["bound"] = avail.get("paper_worst_factor")
+            grid = avail.get("grid", {})
+            entry["cases"] += len(grid.get("v", [])) * len(grid.get("w", [])) * 3
+            entry["note"] = "worst overestimation (1 measurement) against the paper's 62 %; every figure in the availability table"
         entry["verdict"] = verdict(*parts) if parts else "not-run"
         reqs.append(entry)
     return reqs
@@ -580,6 +606,14 @@ def write_page(out: Path, ev: dict) -> None:
                  f"q {z.get('buffer_radius')}</figcaption></figure>")
     p.append("<h3>Availability, buffer radius, cycle time, numerical error</h3>")
     p.extend(ev["plots"].values())
+    av = ev.get("availability") or {}
+    if av.get("checks"):
+        p.append(f"<h3>Availability (AV-1) — {html.escape(av['vehicle']['name'])}, mass {av['vehicle']['mass']} kg, "
+                 f"D {av['vehicle']['D']:.3f} m</h3>")
+        p.append("<table id='availability'><tr><th>overestimation</th><th>this vehicle</th><th>paper</th><th></th></tr>" +
+                 "".join(f"<tr><td>{html.escape(c['what'])}</td><td>{c['ours']:.3g}</td><td>{c['paper']:.3g}</td>"
+                         f"<td class='{'pass' if c['holds'] else 'fail'}'>{'within' if c['holds'] else 'beyond'}</td></tr>"
+                         for c in av["checks"]) + "</table>")
     p.append("<h2 id='survey'>Numerical survey (NUM-1, NUM-2)</h2>")
     s = ev.get("survey") or {}
     if s and "error" not in s:
@@ -695,7 +729,7 @@ def main() -> int:
     props = step_properties(build, a.tier, seed) if "properties" not in skip else {}
     survey = step_survey(build, a.tier, seed, a.quick) if "survey" not in skip else None
     sim = step_json_tool(build, "sams_physics_check", ["--tier", a.tier], "physics check (BM-3)")
-    avail = step_json_tool(build, "sams_availability", [], "availability study (AV-1)")
+    avail = step_availability(build)
     bench = step_bench(build, "callgrind" not in skip) if "bench" not in skip else {"rows": [], "instructions_per_cycle_n8": None}
     fuzz_file = ROOT / "reports" / "fuzz" / "latest.json"
     fuzz = json.loads(fuzz_file.read_text()) if fuzz_file.exists() else None

@@ -1,0 +1,1671 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""Mutation testing of core/: how many seeded bugs does the harness kill? (issue 7)
+
+  mutate.py list    [selection]                 the catalogue: one line per mutant (id, diff with -v)
+  mutate.py run     [selection] [--jobs N] ...  build and test every selected mutant, append to results
+  mutate.py report                              reports/mutation/report.json and report.md from results
+  mutate.py show ID                             the diff of one mutant
+
+Selection: --file PATH (repeatable), --operator FAMILY[.VARIANT] (repeatable, prefix match),
+--ids ID[,ID...] (repeatable), --limit N, --sample N --seed S (a reproducible random sample).
+
+Mutants come from a tokenizer that skips comments, string and character literals, preprocessor
+lines and static_assert(...). Binary operators are recognised by the project's clang-format
+layout: a binary operator has white space on both sides, a template bracket, a unary operator,
+a pointer or reference declarator never does (checked on every site of the catalogue; a site the
+rule gets wrong does not compile and is classified build_error, which is not counted).
+
+Each mutant has a stable id "file:line:col:operator" (line and column 1-based, of the first
+mutated character in the unmutated file) and a unified diff. A result records the SHA-256 of the
+unmutated file, so a result of an older core is not reused after the file changed.
+
+Per mutant, a job (its own copy of the repository and its own Ninja build directory, so that
+only the translation units that include the mutated file rebuild) writes the mutated file into
+its copy, builds the tier's targets, runs the tier's tests in a fixed order (cheapest first) and
+stops at the first failure, then restores the file (and any corpus file a failing property
+wrote). Classification: killed (by which test first), survived, timeout, build_error (not
+counted), and equivalent (listed in equivalent.json with the reason; still run, and flagged if
+killed).
+"""
+from __future__ import annotations
+
+import argparse
+import datetime as _dt
+import difflib
+import fnmatch
+import hashlib
+import json
+import os
+import random
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parent.parent
+RESULTS = HERE / "results.jsonl"
+EQUIVALENT = HERE / "equivalent.json"
+REPORT_JSON = HERE / "report.json"
+REPORT_MD = HERE / "report.md"
+DEFAULT_WORKDIR = Path("/tmp/sams-mutants")
+
+# The files of core/ that hold code. types.hpp and status.hpp hold only declarations, an enum and
+# default member initialisers (a mutated enum value is a different status, not a bug in the
+# algorithm); they are left out.
+CORE_FILES = [
+    "core/include/sams/detail/braking_model_impl.hpp",
+    "core/include/sams/detail/safety_zone_impl.hpp",
+    "core/include/sams/detail/convex_hull_impl.hpp",
+    "core/include/sams/detail/sampling_impl.hpp",
+    "core/include/sams/detail/vehicle_impl.hpp",
+    "core/include/sams/detail/pipeline_impl.hpp",
+    "core/include/sams/detail/common.hpp",
+    "core/include/sams/scalar.hpp",
+    "core/include/sams/limits.hpp",
+    "core/include/sams/braking_model.hpp",
+    "core/include/sams/safety_zone.hpp",
+    "core/include/sams/convex_hull.hpp",
+    "core/include/sams/sampling.hpp",
+    "core/include/sams/pipeline.hpp",
+    "core/include/sams/vehicle.hpp",
+    "core/src/status.cpp",
+    "core/src/braking_model.cpp",
+    "core/src/safety_zone.cpp",
+    "core/src/convex_hull.cpp",
+    "core/src/sampling.cpp",
+    "core/src/pipeline.cpp",
+    "core/src/vehicle.cpp",
+]
+
+# --------------------------------------------------------------------------------------------
+# Tokenizer
+# --------------------------------------------------------------------------------------------
+
+PUNCTS = sorted(
+    """>>= <<= ... -> ++ -- << >> <= >= == != && || += -= *= /= %= &= |= ^= :: ## .* ->*
+    + - * / % < > = ! ~ & | ^ ? : ; , . ( ) [ ] { } #""".split(),
+    key=len,
+    reverse=True,
+)
+KEYWORDS = {
+    "alignas", "alignof", "auto", "bool", "break", "case", "char", "class", "const", "constexpr",
+    "continue", "default", "delete", "do", "double", "else", "enum", "explicit", "extern", "false",
+    "float", "for", "if", "inline", "int", "long", "namespace", "noexcept", "nullptr", "operator",
+    "private", "public", "return", "short", "signed", "sizeof", "static", "static_assert",
+    "static_cast", "struct", "switch", "template", "this", "true", "typename", "unsigned", "using",
+    "void", "while", "reinterpret_cast", "const_cast", "decltype", "new",
+}
+NUMBER_RE = re.compile(r"(0[xX][0-9a-fA-F']+|(\d[\d']*\.?[\d']*|\.\d[\d']*)([eE][+-]?\d+)?)[uUlLfF]*")
+IDENT_RE = re.compile(r"[A-Za-z_]\w*")
+
+
+@dataclass
+class Tok:
+    kind: str  # ident, number, punct, string
+    text: str
+    start: int
+    end: int
+    excluded: bool = False  # inside static_assert(...)
+
+
+def tokenize(src: str) -> list[Tok]:
+    toks: list[Tok] = []
+    i = 0
+    n = len(src)
+    at_line_start = True
+    while i < n:
+        c = src[i]
+        if c == "\n":
+            at_line_start = True
+            i += 1
+            continue
+        if c in " \t\r\f\v":
+            i += 1
+            continue
+        if at_line_start and c == "#":  # preprocessor line, with continuations
+            while i < n:
+                j = src.find("\n", i)
+                if j < 0:
+                    i = n
+                    break
+                if src[j - 1] == "\\":
+                    i = j + 1
+                    continue
+                i = j
+                break
+            continue
+        at_line_start = False
+        if src.startswith("//", i):
+            j = src.find("\n", i)
+            i = n if j < 0 else j
+            continue
+        if src.startswith("/*", i):
+            j = src.find("*/", i + 2)
+            i = n if j < 0 else j + 2
+            continue
+        m = re.match(r'(u8|u|U|L)?R"([^(\s]*)\(', src[i:])
+        if m:  # raw string literal
+            close = ")" + m.group(2) + '"'
+            j = src.find(close, i + m.end())
+            j = n if j < 0 else j + len(close)
+            toks.append(Tok("string", src[i:j], i, j))
+            i = j
+            continue
+        if c in "\"'":
+            j = i + 1
+            while j < n and src[j] != c:
+                j += 2 if src[j] == "\\" else 1
+            j += 1
+            toks.append(Tok("string", src[i:j], i, j))
+            i = j
+            continue
+        if c.isdigit() or (c == "." and i + 1 < n and src[i + 1].isdigit()):
+            m = NUMBER_RE.match(src, i)
+            toks.append(Tok("number", m.group(0), i, m.end()))
+            i = m.end()
+            continue
+        m = IDENT_RE.match(src, i)
+        if m:
+            # string prefixes u8"..." are handled as an identifier followed by a string: harmless
+            toks.append(Tok("ident", m.group(0), i, m.end()))
+            i = m.end()
+            continue
+        for p in PUNCTS:
+            if src.startswith(p, i):
+                toks.append(Tok("punct", p, i, i + len(p)))
+                i += len(p)
+                break
+        else:
+            raise ValueError(f"unexpected character {c!r} at offset {i}")
+    # static_assert(...) is compile-time checking, not behaviour: its tokens are excluded.
+    k = 0
+    while k < len(toks):
+        if toks[k].text == "static_assert" and k + 1 < len(toks) and toks[k + 1].text == "(":
+            close = match_forward(toks, k + 1)
+            for t in toks[k : close + 1]:
+                t.excluded = True
+            k = close + 1
+        else:
+            k += 1
+    return toks
+
+
+OPEN = {"(": ")", "[": "]", "{": "}"}
+CLOSE = {v: k for k, v in OPEN.items()}
+
+
+def match_forward(toks: list[Tok], k: int) -> int:
+    """Index of the bracket closing toks[k]."""
+    depth = 0
+    for j in range(k, len(toks)):
+        t = toks[j].text
+        if toks[j].kind == "punct" and t in OPEN:
+            depth += 1
+        elif toks[j].kind == "punct" and t in CLOSE:
+            depth -= 1
+            if depth == 0:
+                return j
+    raise ValueError("unbalanced brackets")
+
+
+def match_backward(toks: list[Tok], k: int) -> int:
+    depth = 0
+    for j in range(k, -1, -1):
+        t = toks[j].text
+        if toks[j].kind == "punct" and t in CLOSE:
+            depth += 1
+        elif toks[j].kind == "punct" and t in OPEN:
+            depth -= 1
+            if depth == 0:
+                return j
+    raise ValueError("unbalanced brackets")
+
+
+def spaced(src: str, t: Tok) -> bool:
+    """A binary operator in clang-format layout: white space on both sides."""
+    before = src[t.start - 1] if t.start > 0 else "\n"
+    after = src[t.end] if t.end < len(src) else "\n"
+    return before in " \t\n" and after in " \t\n"
+
+
+# --------------------------------------------------------------------------------------------
+# Mutants
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass
+class Mutant:
+    file: str
+    line: int
+    col: int
+    operator: str  # family.variant
+    start: int
+    end: int
+    replacement: str
+    note: str = ""
+    id: str = ""
+    diff: str = ""
+    src_sha: str = ""
+    selective: bool = False  # inside a function body of a header: rebuild only its objects
+
+    def apply(self, src: str) -> str:
+        return src[: self.start] + self.replacement + src[self.end :]
+
+
+def line_col(src: str, offset: int) -> tuple[int, int]:
+    line = src.count("\n", 0, offset) + 1
+    col = offset - (src.rfind("\n", 0, offset) + 1) + 1
+    return line, col
+
+
+REL_BOUNDARY = {"<": "<=", "<=": "<", ">": ">=", ">=": ">"}
+REL_DIRECTION = {"<": ">", ">": "<", "<=": ">=", ">=": "<="}
+REL_EQUALITY = {"==": "!=", "!=": "=="}
+ARITH = {"+": "-", "-": "+", "*": "/", "/": "*", "+=": "-=", "-=": "+=", "*=": "/=", "/=": "*="}
+CALL_SWAP = {
+    "max_of": "min_of", "min_of": "max_of",
+    "floor": "ceil", "ceil": "floor",
+    "widen_up": "widen_down", "widen_down": "widen_up",
+    "round_up": "round_down", "round_down": "round_up",
+    "sin": "cos", "cos": "sin",
+}
+CALL_DROP = {"abs"}  # abs(x) -> (x)
+# Calls whose arguments are not swapped: commutative (max_of/min_of: a swap changes only which of
+# two equal values is returned), diagnostics plumbing and the C library.
+NO_ARG_SWAP = {"max_of", "min_of", "reject", "accept", "memcpy", "snprintf", "static_cast", "if",
+               "while", "for", "switch", "return", "sizeof", "decltype", "alignof", "nextafter"}
+STMT_START = {";", "{", "}"}
+# Tokens that end an operand of a binary + or - when walking away from it at bracket depth 0.
+ADDITIVE_STOP = {"+", "-", "=", "+=", "-=", "*=", "/=", ",", ";", "?", ":", "<", ">", "<=", ">=",
+                 "==", "!=", "&&", "||", "return", "<<", ">>", "&", "|", "^", "{", "}"}
+
+# Hand-written mutants the generic operators cannot produce: (file, exact original text,
+# replacement, operator, note). The text must occur exactly once in the file.
+SPECIAL = [
+    ("core/include/sams/detail/safety_zone_impl.hpp",
+     "const S t = first.sin_half / first.cos_half;",
+     "const S t = first.sin_a / first.cos_a;",
+     "special.tan_full_angle",
+     "tan(beta/2) replaced by tan(beta) in emit_motion_points (sanity mutant)"),
+]
+
+
+def _mk(path, src, start, end, repl, op, note=""):
+    line, col = line_col(src, start)
+    if repl == "":
+        # a deleted statement that fills its lines takes the lines with it
+        ls = src.rfind("\n", 0, start) + 1
+        le = src.find("\n", end)
+        le = len(src) if le < 0 else le
+        if src[ls:start].strip() == "" and src[end:le].strip() == "":
+            start, end = ls, min(le + 1, len(src))
+    return Mutant(path, line, col, op, start, end, repl, note)
+
+
+def is_stmt_start(toks, k):
+    return k == 0 or (toks[k - 1].kind == "punct" and toks[k - 1].text in STMT_START)
+
+
+def operand_left(src, toks, k):
+    """Index of the first token of the left operand of the binary + / - at toks[k]."""
+    j = k - 1
+    first = k
+    while j >= 0:
+        t = toks[j]
+        if t.kind == "punct" and t.text in CLOSE:
+            j = match_backward(toks, j)
+            first = j
+            j -= 1
+            continue
+        if t.kind == "punct" and t.text in OPEN:
+            break
+        if t.text in ADDITIVE_STOP and (t.kind != "punct" or t.text not in "<>" or spaced(src, t)):
+            if t.text in ("+", "-") and not spaced(src, t):  # unary sign: part of the operand
+                first = j
+                j -= 1
+                continue
+            if t.text in ("<", ">") and not spaced(src, t):
+                first = j
+                j -= 1
+                continue
+            break
+        if t.kind == "ident" and t.text == "return":
+            break
+        first = j
+        j -= 1
+    return first
+
+
+def operand_right(src, toks, k):
+    """Index of the last token of the right operand of the binary + / - at toks[k]."""
+    j = k + 1
+    last = k
+    while j < len(toks):
+        t = toks[j]
+        if t.kind == "punct" and t.text in OPEN:
+            j = match_forward(toks, j)
+            last = j
+            j += 1
+            continue
+        if t.kind == "punct" and t.text in CLOSE:
+            break
+        if t.text in ADDITIVE_STOP:
+            if t.text in ("+", "-", "<", ">") and not spaced(src, t):
+                last = j
+                j += 1
+                continue
+            break
+        last = j
+        j += 1
+    return last
+
+
+def call_args(toks, open_k):
+    """Top-level argument spans [(first, last)] of the bracket at toks[open_k]."""
+    close_k = match_forward(toks, open_k)
+    args = []
+    depth = 0
+    first = open_k + 1
+    for j in range(open_k + 1, close_k):
+        t = toks[j]
+        if t.kind == "punct" and t.text in OPEN:
+            depth += 1
+        elif t.kind == "punct" and t.text in CLOSE:
+            depth -= 1
+        elif depth == 0 and t.text == ",":
+            args.append((first, j - 1))
+            first = j + 1
+    if first <= close_k - 1:
+        args.append((first, close_k - 1))
+    return args, close_k
+
+
+def is_call_position(toks, k):
+    """toks[k] is an identifier used as a call, not declared or qualified by a namespace."""
+    if k == 0:
+        return False
+    p = toks[k - 1]
+    if p.kind == "ident":
+        return p.text == "return"
+    if p.kind == "punct" and p.text == "::":
+        # detail::f(...) is a call (the public headers forward to detail); std::f and
+        # using-declarations are not mutated
+        return k >= 2 and toks[k - 2].text == "detail" and (k < 3 or toks[k - 3].text != "::")
+    if p.kind == "punct" and p.text in ("&", "*", ">", "~", ".", "->"):
+        # a.b(...) member calls and x->f(...) are calls too, but none of the swapped names are
+        # members; '::' means a using-declaration or a qualified std:: name
+        return False
+    return True
+
+
+def statement_end(toks, k):
+    """Index of the ';' that ends the expression statement beginning at toks[k]."""
+    depth = 0
+    for j in range(k, len(toks)):
+        t = toks[j]
+        if t.kind == "punct" and t.text in OPEN:
+            depth += 1
+        elif t.kind == "punct" and t.text in CLOSE:
+            depth -= 1
+            if depth < 0:
+                return None
+        elif depth == 0 and t.text == ";":
+            return j
+    return None
+
+
+def looks_like_declaration(toks, a, b):
+    """toks[a..b] (before a top-level '=') declares something: two names in a row, or a type."""
+    prev = None
+    j = a
+    while j <= b:
+        t = toks[j]
+        if t.kind == "punct" and t.text == "<" :
+            return True  # Type<...> x = ...
+        if t.kind == "ident" and t.text in KEYWORDS and t.text not in ("this",):
+            return True
+        if prev is not None and prev.kind == "ident" and t.kind == "ident":
+            return True
+        if prev is not None and prev.kind == "ident" and t.kind == "punct" and t.text in ("&", "*"):
+            return True
+        if t.kind == "punct" and t.text in OPEN:
+            j = match_forward(toks, j)
+            prev = toks[j]
+            j += 1
+            continue
+        prev = t
+        j += 1
+    return False
+
+
+def catalogue_file(path: str, src: str) -> list[Mutant]:
+    toks = tokenize(src)
+    out: list[Mutant] = []
+    N = len(toks)
+    # Function-like macros are skipped with the preprocessor lines; nothing else to skip here.
+    for k, t in enumerate(toks):
+        if t.excluded or t.kind == "string":
+            continue
+        # ---- relational, arithmetic ------------------------------------------------------
+        if t.kind == "punct" and spaced(src, t):
+            if t.text in REL_BOUNDARY:
+                out.append(_mk(path, src, t.start, t.end, REL_BOUNDARY[t.text], "relational.boundary"))
+                out.append(_mk(path, src, t.start, t.end, REL_DIRECTION[t.text], "relational.direction"))
+            elif t.text in REL_EQUALITY:
+                out.append(_mk(path, src, t.start, t.end, REL_EQUALITY[t.text], "relational.equality"))
+            elif t.text in ("&&", "||"):
+                out.append(_mk(path, src, t.start, t.end, "||" if t.text == "&&" else "&&", "logical.and_or"))
+            elif t.text in ARITH:
+                out.append(_mk(path, src, t.start, t.end, ARITH[t.text], "arithmetic." + _arith_name(t.text)))
+            # ---- dropped term of a sum ------------------------------------------------------
+            if t.text in ("+", "-"):
+                last = operand_right(src, toks, k)
+                # a dropped literal term (j - 1 -> j) is the constant mutant j - 0: not repeated
+                if last > k and not (last == k + 1 and toks[last].kind == "number"):
+                    # 'a + b' -> 'a': delete from the end of the left operand to the end of b
+                    out.append(_mk(path, src, toks[k - 1].end, toks[last].end, "",
+                                   "delete.term", f"term '{src[toks[k + 1].start:toks[last].end]}' dropped"))
+                first = operand_left(src, toks, k)
+                if t.text == "+" and first < k and not (first == k - 1 and toks[first].kind == "number"):
+                    p = toks[first - 1] if first > 0 else None
+                    # only the first term of a chain: a '-' before it would change the sign
+                    if p is None or p.text not in ("+", "-") or not spaced(src, p):
+                        out.append(_mk(path, src, toks[first].start, toks[k + 1].start, "",
+                                       "delete.term", f"term '{src[toks[first].start:toks[k - 1].end]}' dropped"))
+        # ---- a dropped negation: !x -> x (not '!=') ----------------------------------------
+        if t.kind == "punct" and t.text == "!" and k + 1 < N:
+            out.append(_mk(path, src, t.start, t.end, "", "logical.not_drop"))
+        # ---- constants --------------------------------------------------------------------
+        if t.kind == "number":
+            for repl, variant in _constant_mutations(t.text):
+                out.append(_mk(path, src, t.start, t.end, repl, "constant." + variant))
+        # ---- calls: name swaps, dropped abs, swapped arguments ------------------------------
+        if t.kind == "ident" and k + 1 < N and is_call_position(toks, k):
+            open_k = k + 1
+            if toks[open_k].text == "<" and not spaced(src, toks[open_k]):  # f<S>(...)
+                j = open_k
+                depth = 0
+                while j < N:
+                    if toks[j].text == "<":
+                        depth += 1
+                    elif toks[j].text == ">":
+                        depth -= 1
+                        if depth == 0:
+                            break
+                    elif toks[j].text == ">>":
+                        depth -= 2
+                        if depth <= 0:
+                            break
+                    j += 1
+                open_k = j + 1
+            if open_k < N and toks[open_k].text == "(":
+                if t.text in CALL_SWAP:
+                    out.append(_mk(path, src, t.start, t.end, CALL_SWAP[t.text], "call.swap", f"{t.text} -> {CALL_SWAP[t.text]}"))
+                if t.text in CALL_DROP:
+                    out.append(_mk(path, src, t.start, t.end, "", "call.drop", f"{t.text}(x) -> (x)"))
+                if t.text not in NO_ARG_SWAP and t.text not in KEYWORDS:
+                    args, _ = call_args(toks, open_k)
+                    out.extend(_arg_swaps(path, src, toks, args, t.text))
+        # brace initialisers of a value: Type{a, b}, v0{a, b}, return {a, b}
+        if t.kind == "punct" and t.text == "{" and k > 0 and (
+                (toks[k - 1].kind == "ident" and toks[k - 1].text not in KEYWORDS) or toks[k - 1].text == "return"
+                or (toks[k - 1].text == ">" and not spaced(src, toks[k - 1]))):
+            args, close_k = call_args(toks, k)
+            # a function body or struct body has ';' inside; an initialiser does not
+            if not any(toks[j].text == ";" for j in range(k, close_k)):
+                out.extend(_arg_swaps(path, src, toks, args, "{}"))
+        # ---- deleted statements -------------------------------------------------------------
+        if is_stmt_start(toks, k):
+            if t.text == "if" and k + 1 < N and toks[k + 1].text in ("(",):
+                cond_close = match_forward(toks, k + 1)
+                if cond_close + 1 < N and toks[cond_close + 1].text == "{":
+                    body_close = match_forward(toks, cond_close + 1)
+                    has_else = body_close + 1 < N and toks[body_close + 1].text == "else"
+                    prev_else = k > 0 and toks[k - 1].text == "else"
+                    body = toks[cond_close + 2 : body_close]
+                    single_incdec = (len(body) == 3 and body[0].text in ("++", "--") and body[2].text == ";")
+                    if not has_else and not prev_else and not single_incdec:
+                        kind = "return" if body and body[0].text == "return" else "block"
+                        if body and body[0].text in ("continue", "break"):
+                            kind = body[0].text
+                        cond = " ".join(src[toks[k + 2].start : toks[cond_close - 1].end].split())
+                        out.append(_mk(path, src, t.start, toks[body_close].end, "",
+                                       "delete.if", f"if ({cond[:60]}) {{...{kind}}} removed"))
+            elif t.text in ("++", "--") and k + 2 < N and toks[k + 1].kind == "ident" and toks[k + 2].text == ";":
+                out.append(_mk(path, src, t.start, toks[k + 2].end, "", "delete.incdec", f"'{t.text}{toks[k + 1].text};' removed"))
+            elif t.kind in ("ident", "punct") and t.text not in KEYWORDS | {"}", "{", ";", "#", "return"}:
+                end = statement_end(toks, k)
+                if end is not None and end > k:
+                    out.extend(_statement_deletion(path, src, toks, k, end))
+            elif t.text == "(" and k + 3 < N and toks[k + 1].text == "void":  # (void)f(...);
+                end = statement_end(toks, k)
+                if end is not None:
+                    out.append(_mk(path, src, t.start, toks[end].end, "", "delete.call", "call removed"))
+    # hand-written
+    for f, old, new, op, note in SPECIAL:
+        if f == path:
+            i = src.find(old)
+            if i >= 0 and src.find(old, i + 1) < 0:
+                out.append(_mk(path, src, i, i + len(old), new, op, note))
+    # ids, diffs, dedupe by resulting text
+    sha = hashlib.sha256(src.encode()).hexdigest()
+    seen: dict[str, Mutant] = {}
+    result = []
+    for m in out:
+        mutated = m.apply(src)
+        if mutated == src:
+            continue
+        key = hashlib.sha1(mutated.encode()).hexdigest()
+        if key in seen:
+            continue
+        seen[key] = m
+        m.id = f"{m.file}:{m.line}:{m.col}:{m.operator}"
+        m.src_sha = sha
+        result.append(m)
+    # make ids unique (two variants of one operator at one site, e.g. two constant changes)
+    counts: dict[str, int] = {}
+    for m in result:
+        counts[m.id] = counts.get(m.id, 0) + 1
+    dup: dict[str, int] = {}
+    for m in result:
+        if counts[m.id] > 1:
+            dup[m.id] = dup.get(m.id, 0) + 1
+            m.id = f"{m.id}#{dup[m.id]}"
+    return result
+
+
+def _arith_name(op):
+    return {"+": "plus_to_minus", "-": "minus_to_plus", "*": "times_to_div", "/": "div_to_times",
+            "+=": "plus_to_minus", "-=": "minus_to_plus", "*=": "times_to_div", "/=": "div_to_times"}[op]
+
+
+def _constant_mutations(text: str):
+    if text.lower().startswith("0x"):
+        return []  # bit masks of is_finite: not a numeric constant
+    m = re.fullmatch(r"([\d'.eE+-]+)([uUlLfF]*)", text)
+    if not m:
+        return []
+    body, suffix = m.group(1), m.group(2)
+    is_float = any(c in body for c in ".eE") or "f" in suffix.lower()
+    if is_float:
+        value = float(body.replace("'", ""))
+        up = repr(value * 4 / 3)
+        up = up if ("." in up or "e" in up) else up + ".0"
+        if value != 1.0:
+            return [("1.0" + suffix, "to_one"), (up + suffix, "up")]
+        return [("2.0" + suffix, "to_two")]
+    value = int(body.replace("'", ""))
+    if value == 0:
+        return [("1" + suffix, "zero_to_one")]
+    if value == 1:
+        return [("0" + suffix, "one_to_zero")]
+    return [("1" + suffix, "to_one"), (str(value + max(1, value // 3)) + suffix, "up")]
+
+
+def _arg_swaps(path, src, toks, args, callee):
+    out = []
+    for i in range(len(args) - 1):
+        (a0, a1), (b0, b1) = args[i], args[i + 1]
+        ta = src[toks[a0].start : toks[a1].end]
+        tb = src[toks[b0].start : toks[b1].end]
+        if ta == tb:
+            continue
+        start, end = toks[a0].start, toks[b1].end
+        middle = src[toks[a1].end : toks[b0].start]
+        out.append(_mk(path, src, start, end, tb + middle + ta, f"swap.args",
+                       f"{callee}: arguments {i + 1} and {i + 2} swapped"))
+    return out
+
+
+def _statement_deletion(path, src, toks, k, end):
+    """Expression statements: assignments (not declarations) and discarded calls."""
+    depth = 0
+    assign = None
+    for j in range(k, end):
+        t = toks[j]
+        if t.kind == "punct" and t.text in OPEN:
+            depth += 1
+        elif t.kind == "punct" and t.text in CLOSE:
+            depth -= 1
+        elif depth == 0 and t.text in ("=", "+=", "-=", "*=", "/="):
+            assign = j
+            break
+    if assign is not None:
+        if assign == k or looks_like_declaration(toks, k, assign - 1):
+            return []
+        target = src[toks[k].start : toks[assign - 1].end]
+        return [_mk(path, src, toks[k].start, toks[end].end, "", "delete.assign", f"assignment to '{target}' removed")]
+    # a call: name(...); or a.b(...); or std::swap(...);
+    if toks[end - 1].text == ")" and toks[k].kind == "ident":
+        open_k = match_backward(toks, end - 1)
+        head = toks[k:open_k]
+        if head and all(x.kind == "ident" or x.text in ("::", ".", "->") for x in head) and not looks_like_declaration(toks, k, open_k - 1):
+            return [_mk(path, src, toks[k].start, toks[end].end, "", "delete.call", f"call '{src[toks[k].start:toks[open_k].start]}(...)' removed")]
+    return []
+
+
+def function_bodies(toks: list[Tok]) -> list[tuple[int, int, bool]]:
+    """(open brace, close brace, constexpr) of every function defined at namespace or class
+    scope; lambdas and local classes are inside these bodies."""
+    bodies = []
+    stack: list[tuple[str, int, bool]] = []
+    for k, t in enumerate(toks):
+        if t.kind != "punct":
+            continue
+        if t.text == "{":
+            if any(kind in ("func", "other") for kind, _, _ in stack):
+                stack.append(("other", k, False))
+                continue
+            # the declaration before the brace: back to the previous ; { } at bracket depth 0
+            j = k - 1
+            while j >= 0:
+                x = toks[j]
+                if x.kind == "punct" and x.text in (")", "]"):
+                    j = match_backward(toks, j) - 1
+                    continue
+                if x.kind == "punct" and x.text in (";", "{", "}"):
+                    break
+                j -= 1
+            decl = toks[j + 1 : k]
+            i = 0
+            if i < len(decl) and decl[i].text == "template" and i + 1 < len(decl) and decl[i + 1].text == "<":
+                depth = 0
+                i += 1
+                while i < len(decl):
+                    if decl[i].text == "<":
+                        depth += 1
+                    elif decl[i].text == ">":
+                        depth -= 1
+                    elif decl[i].text == ">>":
+                        depth -= 2
+                    i += 1
+                    if depth <= 0:
+                        break
+            rest = decl[i:]
+            words = []  # the declaration's tokens at bracket depth 0 (parentheses kept as '(')
+            q = 0
+            while q < len(rest):
+                x = rest[q]
+                words.append(x.text)
+                if x.kind == "punct" and x.text in OPEN:
+                    q = q + 1
+                    depth = 1
+                    while q < len(rest) and depth:
+                        if rest[q].kind == "punct" and rest[q].text in OPEN:
+                            depth += 1
+                        elif rest[q].kind == "punct" and rest[q].text in CLOSE:
+                            depth -= 1
+                        q += 1
+                    continue
+                q += 1
+            if words[:1] == ["namespace"] or (words[:2] == ["inline", "namespace"]):
+                stack.append(("ns", k, False))
+            elif any(w in ("struct", "class", "union", "enum") for w in words[:3]):
+                stack.append(("class", k, False))
+            elif "(" in words and "=" not in words:
+                stack.append(("func", k, "constexpr" in words or "consteval" in words))
+            else:
+                stack.append(("other", k, False))
+        elif t.text == "}":
+            kind, open_k, cexpr = stack.pop()
+            if kind == "func":
+                bodies.append((open_k, k, cexpr))
+    return bodies
+
+
+CANARY = '__asm__ volatile(".pushsection .sams_canary_{n},\\"\\",@progbits\\n.byte 1\\n.popsection");'
+
+
+def canary_source(src: str, n: int) -> str:
+    """src with a marker at the top of every non-constexpr function body: an object file that
+    holds any code of this file (instantiated or inlined) has the section .sams_canary_<n>."""
+    toks = tokenize(src)
+    out = []
+    last = 0
+    for open_k, _, cexpr in sorted(function_bodies(toks)):
+        if cexpr:
+            continue
+        pos = toks[open_k].end
+        out.append(src[last:pos])
+        out.append(" " + CANARY.format(n=n) + " ")
+        last = pos
+    out.append(src[last:])
+    return "".join(out)
+
+
+def selective_sites(path: str, src: str) -> list[tuple[int, int]]:
+    """Byte ranges of a header in which a mutant affects only the objects that hold the
+    file's code (the canaried function bodies)."""
+    if not path.endswith(".hpp"):
+        return []
+    toks = tokenize(src)
+    return [(toks[o].end, toks[c].start) for o, c, cexpr in function_bodies(toks) if not cexpr]
+
+
+def catalogue(repo: Path = REPO) -> list[Mutant]:
+    muts = []
+    for f in CORE_FILES:
+        p = repo / f
+        if not p.exists():
+            continue
+        src = p.read_text()
+        sites = selective_sites(f, src)
+        for m in catalogue_file(f, src):
+            m.selective = any(a <= m.start and m.end <= b for a, b in sites)
+            m.diff = "".join(difflib.unified_diff(
+                src.splitlines(True), m.apply(src).splitlines(True), "a/" + f, "b/" + f, n=2))
+            muts.append(m)
+    return muts
+
+
+def select(muts: list[Mutant], args) -> list[Mutant]:
+    sel = muts
+    if args.file:
+        files = [f.rstrip("/") for f in args.file]
+        sel = [m for m in sel if any(m.file == f or m.file.endswith("/" + f) or fnmatch.fnmatch(m.file, f) for f in files)]
+    if args.operator:
+        sel = [m for m in sel if any(m.operator == o or m.operator.startswith(o + ".") or m.operator.startswith(o) for o in args.operator)]
+    if args.ids:
+        wanted = [i for chunk in args.ids for i in chunk.split(",") if i]
+        byid = {m.id: m for m in sel}
+        missing = [i for i in wanted if i not in byid]
+        if missing:
+            sys.exit("unknown mutant ids: " + ", ".join(missing))
+        sel = [byid[i] for i in wanted]
+    if args.sample:
+        rng = random.Random(args.seed)
+        sel = rng.sample(sel, min(args.sample, len(sel)))
+        sel.sort(key=lambda m: (CORE_FILES.index(m.file), m.start))
+    if args.limit:
+        sel = sel[: args.limit]
+    return sel
+
+
+# --------------------------------------------------------------------------------------------
+# Jobs: a copy of the repository and a build directory each
+# --------------------------------------------------------------------------------------------
+
+SKIP_TOP = {".git", "reports/out"}
+
+
+def _skip(rel: str) -> bool:
+    top = rel.split("/", 1)[0]
+    if top.startswith("build"):
+        return True
+    if rel in SKIP_TOP or any(rel.startswith(s + "/") for s in SKIP_TOP):
+        return True
+    if rel.startswith("reports/mutation/") and not rel.endswith((".py", ".txt", ".json")):
+        return True
+    if rel in ("reports/mutation/results.jsonl",) or rel.endswith(".pyc") or "/__pycache__" in rel:
+        return True
+    return False
+
+
+def sync_tree(src_root: Path, dst_root: Path, sub: str = "", keep=()) -> int:
+    """Makes dst_root/sub a copy of src_root/sub; copies only files whose bytes differ (so their
+    timestamps, and the build, stay), deletes files that are not in the source. Returns changes."""
+    changes = 0
+    base = src_root / sub if sub else src_root
+    wanted = set()
+    for dirpath, dirnames, filenames in os.walk(base):
+        rel_dir = os.path.relpath(dirpath, src_root)
+        rel_dir = "" if rel_dir == "." else rel_dir
+        dirnames[:] = [d for d in dirnames if not _skip(os.path.join(rel_dir, d) if rel_dir else d)]
+        for fn in filenames:
+            rel = os.path.join(rel_dir, fn) if rel_dir else fn
+            if _skip(rel):
+                continue
+            wanted.add(rel)
+            if rel in keep:
+                continue
+            s = src_root / rel
+            d = dst_root / rel
+            try:
+                data = s.read_bytes()
+            except OSError:
+                continue
+            if d.exists() and d.read_bytes() == data:
+                continue
+            d.parent.mkdir(parents=True, exist_ok=True)
+            d.write_bytes(data)
+            shutil.copymode(s, d)
+            changes += 1
+    dbase = dst_root / sub if sub else dst_root
+    if dbase.exists():
+        for dirpath, dirnames, filenames in os.walk(dbase):
+            rel_dir = os.path.relpath(dirpath, dst_root)
+            rel_dir = "" if rel_dir == "." else rel_dir
+            dirnames[:] = [d for d in dirnames if not _skip(os.path.join(rel_dir, d) if rel_dir else d)]
+            for fn in filenames:
+                rel = os.path.join(rel_dir, fn) if rel_dir else fn
+                if not _skip(rel) and rel not in wanted:
+                    (dst_root / rel).unlink()
+                    changes += 1
+    return changes
+
+
+@dataclass
+class TierTest:
+    name: str
+    command: list[str]
+    cwd: str
+    env: dict
+    kind: str  # gtest, property, plain
+    baseline_s: float = 0.0
+
+
+CANARY_FILES = [f for f in CORE_FILES if f.endswith(".hpp")]
+
+
+def compute_sensitivity(opts) -> dict:
+    """Which object files hold code of which core header: one build of the tier's targets with a
+    marker section in every function body of every core header (workdir/deps), then a scan of
+    the objects. A mutant inside a function body of header F then rebuilds only the objects that
+    hold F's code (core/src, the sanitized copies, the reference's double and MPFR
+    instantiations, ...); every other object that includes F is byte-identical to the unmutated
+    one, because the float code is instantiated once in core/src (extern templates)."""
+    job = Job("deps", opts)
+    job.root = Path(opts.workdir) / "deps"
+    job.src = job.root / "src"
+    job.build = job.root / "build"
+    t0 = time.time()
+    job.prepare(run_tests=False, canaries=True)
+    table = {f: [] for f in CANARY_FILES}
+    marks = {f: f".sams_canary_{CORE_FILES.index(f)}\0".encode() for f in CANARY_FILES}
+    for obj in sorted(job.build.rglob("*.o")):
+        data = obj.read_bytes()
+        rel = str(obj.relative_to(job.build))
+        for f, mark in marks.items():
+            if mark in data:
+                table[f].append(rel)
+    (job.root / "sensitivity.json").write_text(json.dumps(table, indent=1) + "\n")
+    job.log(f"sensitivity map in {time.time() - t0:.0f} s: " + ", ".join(f"{Path(f).name} {len(v)}" for f, v in table.items()))
+    return table
+
+
+# Properties of the fast tier (the properties issue): core-only, then reference-judged.
+CORE_PROPERTIES = ["in1", "ovf1", "det1", "hull"]
+REFERENCE_PROPERTIES = ["bm", "sz", "sc", "num"]
+
+
+class Job:
+    def __init__(self, index: int, opts):
+        self.index = index
+        self.opts = opts
+        self.root = Path(opts.workdir) / f"job{index}"
+        self.src = self.root / "src"
+        self.snapshot = Path(opts.workdir) / "snapshot"
+        self.build = self.root / "build"
+        self.tests: list[TierTest] = []
+        self.targets: list[str] = []
+        self.sensitivity = None
+        self.excluded: dict[str, str] = {}
+
+    def log(self, msg):
+        print(f"[job{self.index}] {msg}", file=sys.stderr, flush=True)
+
+    def nice(self, cmd):
+        return ["nice", "-n", str(self.opts.nice)] + cmd
+
+    def prepare(self, run_tests=True, canaries=False):
+        self.root.mkdir(parents=True, exist_ok=True)
+        n = sync_tree(self.snapshot, self.src, keep=CANARY_FILES if canaries else ())
+        if canaries:
+            for f in CANARY_FILES:
+                text = canary_source((self.snapshot / f).read_text(), CORE_FILES.index(f))
+                p = self.src / f
+                if not p.exists() or p.read_text() != text:
+                    p.write_text(text)
+                    n += 1
+        self.log(f"source copy {self.src}: {n} files updated")
+        if not (self.build / "build.ninja").exists():
+            subprocess.run(self.nice(["cmake", "-S", str(self.src), "-B", str(self.build), "-G", "Ninja",
+                                      "-DCMAKE_BUILD_TYPE=Release"]), check=True,
+                           stdout=subprocess.DEVNULL)
+        self.discover()
+        t0 = time.time()
+        r = self.ninja(timeout=None)
+        if r[0] != 0:
+            raise SystemExit(f"job{self.index}: the unmutated tree does not build:\n{r[1][-3000:]}")
+        self.log(f"baseline build {time.time() - t0:.0f} s")
+        if run_tests:
+            self.baseline()
+
+    def discover(self):
+        """The fast tier: unit tests, the eight properties with their fast RC_PARAMS, corpus replay."""
+        out = subprocess.run(["ctest", "--show-only=json-v1"], cwd=self.build, capture_output=True, text=True, check=True)
+        info = json.loads(out.stdout)
+        labels_of = {}
+        tests = []
+        for t in info.get("tests", []):
+            props = {p["name"]: p["value"] for p in t.get("properties", [])}
+            labels = props.get("LABELS", [])
+            env = {}
+            for e in props.get("ENVIRONMENT", []):
+                k, _, v = e.partition("=")
+                env[k] = v
+            labels_of[t["name"]] = labels
+            tests.append((t["name"], t.get("command", []), props.get("WORKING_DIRECTORY", str(self.build)), env, labels))
+        self.tests = []
+        targets = set()
+        # unit: one run of each gtest executable (ctest runs each case as its own process)
+        unit_exes = []
+        for name, cmd, cwd, env, labels in tests:
+            if "unit" in labels and cmd:
+                if cmd[0] not in [u[0] for u in unit_exes]:
+                    unit_exes.append((cmd[0], cwd, env))
+        for exe, cwd, env in sorted(unit_exes):
+            self.tests.append(TierTest(Path(exe).name, [exe, "--gtest_fail_fast", "--gtest_brief=1"], cwd, env, "gtest"))
+            targets.add(Path(exe).name)
+        replay = [(n, c, w, e) for n, c, w, e, l in tests if "replay" in l and c]
+        fuzz_replay = [x for x in replay if x[0].startswith("fuzz_replay_")]
+        other_replay = [x for x in replay if not x[0].startswith("fuzz_replay_")]
+        byname = {n: (c, w, e) for n, c, w, e, l in tests}
+        props = []
+        for g in CORE_PROPERTIES + REFERENCE_PROPERTIES:
+            n = f"properties_{g}"
+            if n in byname:
+                c, w, e = byname[n]
+                e = dict(e)
+                if self.opts.noshrink:
+                    e["RC_PARAMS"] = (e.get("RC_PARAMS", "") + " noshrink=1").strip()
+                props.append(TierTest(n, c + ["--gtest_fail_fast"], w, e, "property"))
+                targets.add(Path(c[0]).name)
+        core_props = [p for p in props if p.name.split("_", 1)[1] in CORE_PROPERTIES]
+        ref_props = [p for p in props if p.name.split("_", 1)[1] in REFERENCE_PROPERTIES]
+        fuzz = []
+        for n, c, w, e in fuzz_replay:
+            target = n[len("fuzz_"):]
+            if self.opts.fuzz_targets and target[len("replay_"):] not in self.opts.fuzz_targets:
+                continue
+            fuzz.append(TierTest(n, c, w, e, "plain"))
+            targets.add(Path(c[0]).name)
+        other = []
+        for n, c, w, e in other_replay:
+            other.append(TierTest(n, c, w, e, "plain"))
+            targets.add(Path(c[0]).name)
+            if "check_replay.py" in " ".join(c) or "sams" in Path(c[0]).name:
+                targets.add("sams")
+        # the CLI test scripts take $<TARGET_FILE:sams> as an argument
+        for tt in other:
+            for a in tt.command[1:]:
+                if a.endswith("/bin/sams"):
+                    targets.add("sams")
+        targets.discard("python3")
+        targets.discard(Path(sys.executable).name)
+        # cheapest first: unit, fuzz replay, core properties, property replays, reference properties
+        self.tests = self.tests + fuzz + core_props + other + ref_props
+        self.targets = sorted(t for t in targets if not t.startswith("python"))
+
+    def ninja(self, timeout):
+        """Builds sams_core first (a mutant that does not compile fails there, in a few seconds:
+        the float instantiations live in core/src), then every target of the tier."""
+        log = ""
+        t0 = time.time()
+        for targets in (["sams_core"], self.targets):
+            cmd = self.nice(["ninja", "-C", str(self.build), f"-j{self.opts.build_jobs}"] + targets)
+            left = None if timeout is None else max(1.0, timeout - (time.time() - t0))
+            try:
+                p = subprocess.run(cmd, capture_output=True, text=True, timeout=left, start_new_session=True)
+            except subprocess.TimeoutExpired as e:
+                return 124, log + str(e)
+            log += p.stdout + p.stderr
+            if p.returncode != 0:
+                return p.returncode, log
+        return 0, log
+
+    def run_test(self, t: TierTest, timeout: float):
+        env = dict(os.environ)
+        env.update(t.env)
+        t0 = time.time()
+        try:
+            p = subprocess.Popen(self.nice(t.command), cwd=t.cwd, env=env, stdout=subprocess.PIPE,
+                                 stderr=subprocess.STDOUT, text=True, errors="replace", start_new_session=True)
+            try:
+                out, _ = p.communicate(timeout=timeout)
+                rc = p.returncode
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
+                out, _ = p.communicate()
+                return "timeout", time.time() - t0, out or ""
+        except OSError as e:
+            return "error", time.time() - t0, str(e)
+        return ("pass" if rc == 0 else "fail"), time.time() - t0, out
+
+    def baseline(self):
+        kept = []
+        total = 0.0
+        for t in self.tests:
+            status, dt, out = self.run_test(t, timeout=self.opts.baseline_timeout)
+            self.restore_corpus()
+            if status != "pass":
+                self.excluded[t.name] = f"{status} on the unmutated tree"
+                self.log(f"baseline: {t.name} {status}, excluded from the tier\n{out[-1500:]}")
+                continue
+            t.baseline_s = dt
+            total += dt
+            kept.append(t)
+        self.tests = kept
+        self.baseline_total = total
+        self.log(f"baseline tests {total:.1f} s: " + ", ".join(f"{t.name} {t.baseline_s:.1f}" for t in kept))
+
+    def restore_corpus(self):
+        sync_tree(self.snapshot, self.src, "corpus")
+
+    def run_mutant(self, m: Mutant, stop_at_first=True) -> dict:
+        path = self.src / m.file
+        original = (self.snapshot / m.file).read_text()
+        assert hashlib.sha256(original.encode()).hexdigest() == m.src_sha, "snapshot differs from catalogue"
+        rec = {"id": m.id, "file": m.file, "line": m.line, "col": m.col, "operator": m.operator,
+               "note": m.note, "src_sha": m.src_sha, "job": self.index}
+        selective = self.opts.rebuild == "selective" and m.selective and self.sensitivity is not None \
+            and m.file in self.sensitivity
+        rec["rebuild"] = "selective" if selective else "full"
+        stamp = path.stat()
+        try:
+            path.write_text(m.apply(original))
+            if selective:
+                # the header keeps its timestamp, so ninja sees no change; the objects that hold its
+                # code are deleted, so exactly those are compiled again (with the mutant)
+                os.utime(path, ns=(stamp.st_atime_ns, stamp.st_mtime_ns))
+                self.drop_objects(m.file)
+            t0 = time.time()
+            rc, log = self.ninja(timeout=self.opts.build_timeout)
+            rec["build_s"] = round(time.time() - t0, 1)
+            rec["rebuilt"] = len(re.findall(r"Building CXX object", log))
+            if rc != 0:
+                rec["status"] = "timeout" if rc == 124 else "build_error"
+                if rc != 124:
+                    err = [l for l in log.splitlines() if "error:" in l]
+                    rec["build_error"] = (err[0] if err else log[-300:])[:300]
+                    rec["status"] = "build_error"
+                else:
+                    rec["status"] = "build_timeout"
+                return rec
+            t1 = time.time()
+            budget = self.opts.mutant_timeout or (4 * self.baseline_total + 120)
+            failures = []
+            status = "survived"
+            for t in self.tests:
+                left = budget - (time.time() - t1)
+                limit = min(max(self.opts.test_timeout_min, self.opts.test_timeout_factor * t.baseline_s), max(left, 1))
+                res, dt, out = self.run_test(t, timeout=limit)
+                if res == "pass":
+                    continue
+                if res == "timeout":
+                    failures.append({"test": t.name, "result": "timeout", "seconds": round(dt, 1)})
+                    if status == "survived":
+                        status = "timeout"
+                else:
+                    f = {"test": t.name, "result": "fail", "seconds": round(dt, 1)}
+                    f.update(parse_failure(t, out))
+                    failures.append(f)
+                    if status in ("survived", "timeout") and not any(x["result"] == "fail" for x in failures[:-1]):
+                        status = "killed"
+                        rec["killed_by"] = f.get("case") and f"{t.name} ({f['case']})" or t.name
+                        if "cases" in f:
+                            rec["cases"] = f["cases"]
+                if stop_at_first:
+                    break
+                if time.time() - t1 > budget:
+                    break
+            rec["test_s"] = round(time.time() - t1, 1)
+            rec["status"] = status
+            rec["failures"] = failures
+            return rec
+        finally:
+            path.write_text(original)
+            if selective:
+                os.utime(path, ns=(stamp.st_atime_ns, stamp.st_mtime_ns))
+                self.drop_objects(m.file)  # they hold the mutant: compiled again on the next build
+            self.restore_corpus()
+
+    def drop_objects(self, f):
+        for rel in self.sensitivity.get(f, []):
+            try:
+                (self.build / rel).unlink()
+            except FileNotFoundError:
+                pass
+
+
+def parse_failure(t: TierTest, out: str) -> dict:
+    info = {}
+    m = re.search(r"^\[  FAILED  \] (\S+)", out, re.M)
+    if m:
+        info["case"] = m.group(1).rstrip(",")
+    m = re.search(r"Falsifiable after (\d+) tests?(?: and (\d+) shrinks?)?", out)
+    if m:
+        info["cases"] = int(m.group(1))
+        if m.group(2):
+            info["shrinks"] = int(m.group(2))
+    m = re.search(r"(ERROR: AddressSanitizer: [\w-]+|runtime error: [^\n]{0,120}|Segmentation fault)", out)
+    if m:
+        info["sanitizer"] = m.group(1)
+    tail = [l for l in out.splitlines() if l.strip()][-6:]
+    info["tail"] = "\n".join(tail)[-600:]
+    return info
+
+
+# --------------------------------------------------------------------------------------------
+# Results, report
+# --------------------------------------------------------------------------------------------
+
+
+def load_results() -> dict:
+    res = {}
+    if RESULTS.exists():
+        for line in RESULTS.read_text().splitlines():
+            line = line.strip()
+            if not line:
+                continue
+            try:
+                r = json.loads(line)
+            except json.JSONDecodeError:
+                continue  # an interrupted write
+            res[(r["id"], r.get("src_sha"))] = r
+    return res
+
+
+def load_equivalent() -> dict:
+    if EQUIVALENT.exists():
+        data = json.loads(EQUIVALENT.read_text())
+        return {k: v for k, v in data.items() if not k.startswith("_")}
+    return {}
+
+
+_lock = threading.Lock()
+
+
+def append_result(rec):
+    with _lock:
+        with RESULTS.open("a") as f:
+            f.write(json.dumps(rec, sort_keys=True) + "\n")
+            f.flush()
+            os.fsync(f.fileno())
+
+
+def cmd_run(args):
+    muts = select(catalogue(), args)
+    done = load_results()
+    todo = [m for m in muts if (m.id, m.src_sha) not in done or args.rerun]
+    print(f"{len(muts)} selected, {len(muts) - len(todo)} already have a result, {len(todo)} to run", file=sys.stderr)
+    if not todo:
+        return 0
+    workdir = Path(args.workdir)
+    workdir.mkdir(parents=True, exist_ok=True)
+    snap = workdir / "snapshot"
+    n = sync_tree(REPO, snap)
+    print(f"snapshot of {REPO} in {snap}: {n} files updated", file=sys.stderr)
+    # the catalogue was made from the repository; the snapshot must hold the same core/
+    for m in todo[:1]:
+        assert hashlib.sha256((snap / m.file).read_bytes()).hexdigest() == m.src_sha
+    jobs = [Job(i, args) for i in range(args.jobs)]
+    sensitivity = compute_sensitivity(args) if args.rebuild == "selective" and any(m.selective for m in todo) else None
+    for j in jobs:
+        j.sensitivity = sensitivity
+        j.prepare()
+    meta = {"kind": "meta", "time": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
+            "git": _git_describe(), "tests": [t.name for t in jobs[0].tests], "targets": jobs[0].targets,
+            "excluded_tests": jobs[0].excluded, "baseline_test_s": round(jobs[0].baseline_total, 1)}
+    (HERE / "last_run_meta.json").write_text(json.dumps(meta, indent=2) + "\n")
+    # group by file so that a job rebuilds the same translation units again and again
+    queues = [[] for _ in jobs]
+    by_file: dict[str, list[Mutant]] = {}
+    for m in todo:
+        by_file.setdefault(m.file, []).append(m)
+    # deal whole files out, largest first, to the least loaded job; split a file if one job would idle
+    chunks = []
+    for f, ms in sorted(by_file.items(), key=lambda kv: -len(kv[1])):
+        size = max(1, (len(todo) + len(jobs) - 1) // len(jobs))
+        for i in range(0, len(ms), size):
+            chunks.append(ms[i : i + size])
+    load = [0] * len(jobs)
+    for c in sorted(chunks, key=len, reverse=True):
+        i = load.index(min(load))
+        queues[i].extend(c)
+        load[i] += len(c)
+    deadline = time.time() + args.time_budget if args.time_budget else None
+    counter = {"done": 0}
+
+    def worker(job: Job, queue: list[Mutant]):
+        for m in queue:
+            if deadline and time.time() > deadline:
+                job.log("time budget used up; stopping (resume with the same command)")
+                return
+            rec = job.run_mutant(m, stop_at_first=not args.all_tests)
+            rec["time"] = _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+            append_result(rec)
+            with _lock:
+                counter["done"] += 1
+                k = counter["done"]
+            job.log(f"{k}/{len(todo)} {m.id}: {rec['status']}"
+                    f"{' by ' + rec['killed_by'] if rec.get('killed_by') else ''}"
+                    f" (build {rec.get('build_s', 0)} s, tests {rec.get('test_s', 0)} s)")
+
+    threads = [threading.Thread(target=worker, args=(j, q)) for j, q in zip(jobs, queues)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    if args.report:
+        return cmd_report(args)
+    return 0
+
+
+def _git_describe():
+    try:
+        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=REPO, capture_output=True, text=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--", "core"], cwd=REPO, capture_output=True, text=True).stdout.strip()
+        return {"commit": head, "core_modified": bool(dirty)}
+    except OSError:
+        return {}
+
+
+COUNTED = ("killed", "survived", "timeout")
+
+
+def cmd_report(args):
+    muts = catalogue()
+    byid = {m.id: m for m in muts}
+    results = load_results()
+    equivalent = load_equivalent()
+    current = {}
+    for (mid, sha), r in results.items():
+        m = byid.get(mid)
+        if m is not None and m.src_sha == sha:
+            current[mid] = r
+    stale = sum(1 for (mid, sha) in results if mid not in current)
+    rows = []
+    for m in muts:
+        r = current.get(m.id)
+        if r is None:
+            continue
+        status = r["status"]
+        if status == "build_timeout":
+            status = "timeout"
+        eq = m.id in equivalent
+        rows.append({"id": m.id, "file": m.file, "operator": m.operator, "family": m.operator.split(".")[0],
+                     "status": status, "equivalent": eq, "equivalent_reason": equivalent.get(m.id),
+                     "killed_by": r.get("killed_by"), "cases": r.get("cases"), "note": m.note,
+                     "build_s": r.get("build_s"), "test_s": r.get("test_s"), "rebuilt": r.get("rebuilt"),
+                     "diff": m.diff, "failures": r.get("failures", []), "build_error": r.get("build_error")})
+
+    def summarize(rs):
+        c = {s: 0 for s in ("killed", "survived", "timeout", "build_error", "equivalent")}
+        for r in rs:
+            if r["equivalent"] and r["status"] != "killed":
+                c["equivalent"] += 1
+            else:
+                c[r["status"]] = c.get(r["status"], 0) + 1
+        counted = c["killed"] + c["survived"] + c["timeout"]
+        c["counted"] = counted
+        c["kill_rate"] = round(c["killed"] / counted, 4) if counted else None
+        c["detection_rate"] = round((c["killed"] + c["timeout"]) / counted, 4) if counted else None
+        return c
+
+    per_file = {}
+    for f in CORE_FILES:
+        rs = [r for r in rows if r["file"] == f]
+        if rs:
+            per_file[f] = summarize(rs)
+    per_op = {}
+    for op in sorted({r["family"] for r in rows}):
+        per_op[op] = summarize([r for r in rows if r["family"] == op])
+    per_variant = {}
+    for op in sorted({r["operator"] for r in rows}):
+        per_variant[op] = summarize([r for r in rows if r["operator"] == op])
+    killers = {}
+    for r in rows:
+        if r["status"] == "killed" and not r["equivalent"]:
+            k = (r["killed_by"] or "?").split(" (")[0]
+            killers[k] = killers.get(k, 0) + 1
+    cat_per_file = {}
+    for m in muts:
+        cat_per_file[m.file] = cat_per_file.get(m.file, 0) + 1
+    cat_per_op = {}
+    for m in muts:
+        fam = m.operator.split(".")[0]
+        cat_per_op[fam] = cat_per_op.get(fam, 0) + 1
+    built = [r for r in rows if r["status"] in COUNTED]
+    cost = {
+        "mutants_run": len(rows),
+        "mean_build_s": round(sum(r["build_s"] or 0 for r in built) / len(built), 1) if built else None,
+        "mean_test_s": round(sum(r["test_s"] or 0 for r in built) / len(built), 1) if built else None,
+        "mean_total_s": round(sum((r["build_s"] or 0) + (r["test_s"] or 0) for r in rows) / len(rows), 1) if rows else None,
+    }
+    if rows:
+        per = cost["mean_total_s"]
+        cost["catalogue_size"] = len(muts)
+        cost["estimated_full_catalogue_hours_1_job"] = round(per * len(muts) / 3600, 1)
+        cost["estimated_full_catalogue_hours_2_jobs"] = round(per * len(muts) / 3600 / 2, 1)
+    survivors = [r for r in rows if r["status"] == "survived" and not r["equivalent"]]
+    eq_killed = [r for r in rows if r["equivalent"] and r["status"] == "killed"]
+    notes = {}
+    notes_path = HERE / "survivor_notes.json"
+    if notes_path.exists():
+        notes = {k: v for k, v in json.loads(notes_path.read_text()).items() if not k.startswith("_")}
+    meta = {}
+    if (HERE / "last_run_meta.json").exists():
+        meta = json.loads((HERE / "last_run_meta.json").read_text())
+    report = {
+        "generated": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
+        "git": _git_describe(),
+        "tier": meta.get("tests"),
+        "excluded_tests": meta.get("excluded_tests"),
+        "catalogue": {"total": len(muts), "per_file": cat_per_file, "per_operator": cat_per_op},
+        "overall": summarize(rows),
+        "per_file": per_file,
+        "per_operator": per_op,
+        "per_variant": per_variant,
+        "killed_by": dict(sorted(killers.items(), key=lambda kv: -kv[1])),
+        "cost": cost,
+        "stale_results": stale,
+        "survivors": [{"id": r["id"], "operator": r["operator"], "note": r["note"], "diff": r["diff"],
+                       "why": notes.get(r["id"])} for r in survivors],
+        "timeouts": [{"id": r["id"], "diff": r["diff"], "failures": r["failures"]} for r in rows if r["status"] == "timeout" and not r["equivalent"]],
+        "equivalent": [{"id": r["id"], "reason": r["equivalent_reason"], "status": r["status"]} for r in rows if r["equivalent"]],
+        "equivalent_but_killed": [r["id"] for r in eq_killed],
+        "mutants": [{k: v for k, v in r.items() if k not in ("diff",)} for r in rows],
+    }
+    sanity = HERE / "sanity.json"
+    if sanity.exists():
+        report["sanity"] = json.loads(sanity.read_text())
+    REPORT_JSON.write_text(json.dumps(report, indent=1) + "\n")
+    REPORT_MD.write_text(render_md(report))
+    print(f"wrote {REPORT_JSON} and {REPORT_MD}: {len(rows)} mutants with results, "
+          f"kill rate {report['overall']['kill_rate']}", file=sys.stderr)
+    if args.fail_under is not None:
+        rate = report["overall"]["kill_rate"] or 0.0
+        if rate < args.fail_under or eq_killed:
+            print(f"kill rate {rate} below {args.fail_under}" if rate < args.fail_under else
+                  f"mutants marked equivalent were killed: {eq_killed}", file=sys.stderr)
+            return 1
+    return 0
+
+
+def _pct(x):
+    return "–" if x is None else f"{100 * x:.1f} %"
+
+
+def render_md(rep) -> str:
+    o = rep["overall"]
+    L = []
+    L.append("# Mutation testing of core/ (issue 7)\n")
+    L.append(f"Generated {rep['generated']} from `{(rep.get('git') or {}).get('commit', '?')[:12]}` by "
+             "`python3 reports/mutation/mutate.py report`. A mutant is one seeded bug in `core/`; it is "
+             "*killed* when a test of the fast tier fails, *survived* when every test passes. Kill rate = "
+             "killed / (killed + survived + timeout); mutants that do not compile and mutants argued "
+             "equivalent (`equivalent.json`) are not counted. Detection rate also counts timeouts.\n")
+    L.append(f"Fast tier: {', '.join('`' + t + '`' for t in (rep.get('tier') or []))}.\n")
+    if rep.get("excluded_tests"):
+        L.append("Excluded (failing on the unmutated tree): " + ", ".join(f"`{k}` ({v})" for k, v in rep["excluded_tests"].items()) + ".\n")
+    L.append(f"**{o['killed']} killed of {o['counted']} counted mutants: kill rate {_pct(o['kill_rate'])}** "
+             f"(detection {_pct(o['detection_rate'])}; {o['survived']} survived, {o['timeout']} timeout, "
+             f"{o['equivalent']} equivalent, {o['build_error']} build errors). Catalogue: "
+             f"{rep['catalogue']['total']} mutants, {o['counted'] + o['build_error'] + o['equivalent']} with a result.\n")
+    L.append("## Per file\n")
+    L.append("| file | catalogue | run | killed | survived | timeout | equivalent | build error | kill rate |")
+    L.append("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    for f, n in rep["catalogue"]["per_file"].items():
+        c = rep["per_file"].get(f)
+        if c:
+            run = c["counted"] + c["build_error"] + c["equivalent"]
+            L.append(f"| `{f}` | {n} | {run} | {c['killed']} | {c['survived']} | {c['timeout']} | {c['equivalent']} | {c['build_error']} | {_pct(c['kill_rate'])} |")
+        else:
+            L.append(f"| `{f}` | {n} | 0 | | | | | | – |")
+    L.append("\n## Per operator\n")
+    L.append("| operator | catalogue | run | killed | survived | timeout | equivalent | build error | kill rate |")
+    L.append("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    for op, c in rep["per_variant"].items():
+        fam_total = sum(1 for _ in [0])
+        run = c["counted"] + c["build_error"] + c["equivalent"]
+        L.append(f"| `{op}` | | {run} | {c['killed']} | {c['survived']} | {c['timeout']} | {c['equivalent']} | {c['build_error']} | {_pct(c['kill_rate'])} |")
+    for fam, n in rep["catalogue"]["per_operator"].items():
+        c = rep["per_operator"].get(fam)
+        if c:
+            run = c["counted"] + c["build_error"] + c["equivalent"]
+            L.append(f"| **{fam}** | {n} | {run} | {c['killed']} | {c['survived']} | {c['timeout']} | {c['equivalent']} | {c['build_error']} | {_pct(c['kill_rate'])} |")
+        else:
+            L.append(f"| **{fam}** | {n} | 0 | | | | | | – |")
+    L.append("\n## First killing test\n")
+    L.append("| test | mutants killed first |")
+    L.append("| --- | ---: |")
+    for k, v in rep["killed_by"].items():
+        L.append(f"| `{k}` | {v} |")
+    if rep.get("sanity"):
+        L.append("\n## Sanity mutations of the properties issue\n")
+        L.append("Each run with every test of the tier (no stop at the first failure).\n")
+        L.append("| mutation | id | result | first killer | every failing test (cases until the failure) |")
+        L.append("| --- | --- | --- | --- | --- |")
+        for s in rep["sanity"]:
+            fails = "; ".join(
+                f"`{f['test']}`" + (f" {f['case']}" if f.get("case") else "") + (f" after {f['cases']} cases" if f.get("cases") else "")
+                + (" (timeout)" if f["result"] == "timeout" else "")
+                for f in s.get("failures", []))
+            L.append(f"| {s['name']} | `{s['id']}` | {s['status']} | {s.get('killed_by') or '–'} | {fails or '–'} |")
+    c = rep["cost"]
+    L.append("\n## Cost\n")
+    L.append(f"{c['mutants_run']} mutants run; mean build {c['mean_build_s']} s, mean tests {c['mean_test_s']} s "
+             f"(compiling mutants only), mean total {c['mean_total_s']} s per mutant on one job. The full catalogue "
+             f"({c.get('catalogue_size')} mutants) takes about {c.get('estimated_full_catalogue_hours_1_job')} h on one job, "
+             f"{c.get('estimated_full_catalogue_hours_2_jobs')} h with `--jobs 2` on a free machine.\n")
+    L.append("\n## Survivors\n")
+    if not rep["survivors"]:
+        L.append("None.\n")
+    for s in rep["survivors"]:
+        L.append(f"### `{s['id']}`\n")
+        if s.get("note"):
+            L.append(f"{s['note']}.\n")
+        L.append(f"Why it survives: {s.get('why') or 'not analysed'}\n")
+        L.append("```diff\n" + s["diff"] + "```\n")
+    if rep["timeouts"]:
+        L.append("\n## Timeouts\n")
+        for s in rep["timeouts"]:
+            L.append(f"- `{s['id']}` ({', '.join(f['test'] for f in s['failures'])})")
+        L.append("")
+    if rep["equivalent"]:
+        L.append("\n## Equivalent mutants (equivalent.json)\n")
+        L.append("| id | reason | result |")
+        L.append("| --- | --- | --- |")
+        for e in rep["equivalent"]:
+            L.append(f"| `{e['id']}` | {e['reason']} | {e['status']} |")
+    return "\n".join(L) + "\n"
+
+
+# --------------------------------------------------------------------------------------------
+
+
+# The six sanity mutations of the properties issue, found by what they change (ids move with
+# the code): (name, file, operator, a removed line contains, an added line contains).
+SANITY = [
+    ("q_A dropped (q = q_B + q_num)", "core/include/sams/detail/safety_zone_impl.hpp", "delete.term",
+     "radius->q = q_a + q_b + q_num;", "radius->q = q_b + q_num;"),
+    ("0 candidate dropped from step 1* (interval_candidates)", "core/include/sams/detail/braking_model_impl.hpp",
+     "delete.if", "if (lo < S(0) && S(0) < hi) {", None),
+    ("cos for sin in T (make_motion)", "core/include/sams/detail/safety_zone_impl.hpp", "call.swap",
+     "const S sh = sin(half);", "const S sh = cos(half);"),
+    ("tan(beta/2) -> tan(beta) (emit_motion_points)", "core/include/sams/detail/safety_zone_impl.hpp",
+     "special.tan_full_angle", "first.sin_half / first.cos_half", None),
+    ("sector maximum rounded down (store_sector's ++whole removed)", "core/include/sams/detail/sampling_impl.hpp",
+     "delete.incdec", "++whole;", None),
+    ("s_j/v_j check removed (braking_time_too_long)", "core/include/sams/detail/vehicle_impl.hpp", "delete.if",
+     "if (static_cast<W>(s) > W(kMaxCharacteristicTime) * static_cast<W>(v)) {", None),
+]
+
+
+def sanity_mutants(muts):
+    found = []
+    for name, f, op, removed, added in SANITY:
+        hits = []
+        for m in muts:
+            if m.file != f or m.operator != op:
+                continue
+            minus = [l[1:] for l in m.diff.splitlines() if l.startswith("-") and not l.startswith("---")]
+            plus = [l[1:] for l in m.diff.splitlines() if l.startswith("+") and not l.startswith("+++")]
+            if any(removed in l for l in minus) and (added is None or any(added in l for l in plus)):
+                hits.append(m)
+        if len(hits) != 1:
+            sys.exit(f"sanity mutant '{name}': {len(hits)} matches in the catalogue")
+        found.append((name, hits[0]))
+    return found
+
+
+def cmd_sanity(args):
+    """The six sanity mutants with every test of the tier (no stop at the first failure)."""
+    pairs = sanity_mutants(catalogue())
+    args.ids = [",".join(m.id for _, m in pairs)]
+    args.all_tests = True
+    args.rerun = True
+    args.file = args.operator = None
+    args.sample = args.limit = None
+    rc = cmd_run(args)
+    res = load_results()
+    out = []
+    for name, m in pairs:
+        r = res.get((m.id, m.src_sha), {})
+        out.append({"name": name, "id": m.id, "status": r.get("status"), "killed_by": r.get("killed_by"),
+                    "cases": r.get("cases"), "failures": [{k: v for k, v in f.items() if k != "tail"} for f in r.get("failures", [])],
+                    "rebuild": r.get("rebuild"), "diff": m.diff})
+    (HERE / "sanity.json").write_text(json.dumps(out, indent=1) + "\n")
+    for o in out:
+        print(f"{o['name']}: {o['status']} by {o['killed_by']}; failing: "
+              + ", ".join(f"{f['test']}{' ' + f['case'] if f.get('case') else ''}{' after ' + str(f['cases']) + ' cases' if f.get('cases') else ''}" for f in o["failures"]))
+    return rc
+
+
+def _jobs_for(args):
+    workdir = Path(args.workdir)
+    workdir.mkdir(parents=True, exist_ok=True)
+    n = sync_tree(REPO, workdir / "snapshot")
+    print(f"snapshot of {REPO} in {workdir / 'snapshot'}: {n} files updated", file=sys.stderr)
+    return [Job(i, args) for i in range(args.jobs)]
+
+
+def cmd_baseline(args):
+    """Prepares the jobs (copy, configure, build) and runs the tier on the unmutated tree."""
+    for j in _jobs_for(args):
+        j.prepare()
+        print(json.dumps({"job": j.index, "targets": j.targets, "excluded": j.excluded,
+                          "tests": {t.name: round(t.baseline_s, 2) for t in j.tests},
+                          "total_s": round(j.baseline_total, 1)}, indent=1))
+    return 0
+
+
+def cmd_cost(args):
+    """Rebuild cost of each core file: its timestamp is bumped and the tier's targets rebuilt."""
+    job = _jobs_for(args)[0]
+    job.prepare(run_tests=False)
+    rows = {}
+    files = args.file or CORE_FILES
+    for f in files:
+        p = job.src / f
+        os.utime(p, None)
+        t0 = time.time()
+        rc, log = job.ninja(timeout=None)
+        rows[f] = {"seconds": round(time.time() - t0, 1), "rebuilt": len(re.findall(r"Building CXX object", log)),
+                   "linked": len(re.findall(r"Linking CXX", log))}
+        print(f, rows[f], file=sys.stderr, flush=True)
+    (HERE / "rebuild_cost.json").write_text(json.dumps(rows, indent=1) + "\n")
+    return 0
+
+
+def cmd_list(args):
+    muts = select(catalogue(), args)
+    for m in muts:
+        print(f"{m.id}\t{m.note}")
+        if args.verbose:
+            print(m.diff)
+    fam = {}
+    for m in muts:
+        fam[m.operator] = fam.get(m.operator, 0) + 1
+    print(f"{len(muts)} mutants: " + ", ".join(f"{k} {v}" for k, v in sorted(fam.items())), file=sys.stderr)
+    return 0
+
+
+def cmd_show(args):
+    byid = {m.id: m for m in catalogue()}
+    for i in args.id:
+        m = byid.get(i)
+        if m is None:
+            sys.exit(f"unknown id {i}")
+        print(m.id, m.note)
+        print(m.diff)
+    return 0
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+
+    def selection(p):
+        p.add_argument("--file", action="append", help="a core/ file (repeatable)")
+        p.add_argument("--operator", action="append", help="operator family or family.variant (repeatable)")
+        p.add_argument("--ids", action="append", help="comma-separated mutant ids (repeatable)")
+        p.add_argument("--limit", type=int, help="at most N mutants (after --sample)")
+        p.add_argument("--sample", type=int, help="a random sample of N mutants of the selection")
+        p.add_argument("--seed", type=int, default=7, help="seed of --sample")
+
+    p = sub.add_parser("list")
+    selection(p)
+    p.add_argument("-v", "--verbose", action="store_true")
+    p = sub.add_parser("show")
+    p.add_argument("id", nargs="+")
+
+    def job_options(p):
+        p.add_argument("--jobs", type=int, default=1, help="parallel jobs, each with its own copy and build dir")
+        p.add_argument("--build-jobs", type=int, default=1, help="ninja -j of each job")
+        p.add_argument("--nice", type=int, default=10)
+        p.add_argument("--workdir", default=str(DEFAULT_WORKDIR))
+        p.add_argument("--baseline-timeout", type=float, default=900)
+        p.add_argument("--fuzz-targets", nargs="*", default=None,
+                       help="fuzz replay targets of the tier, e.g. braking hull (default: every replay_* test)")
+        p.add_argument("--shrink", dest="noshrink", action="store_false",
+                       help="let RapidCheck shrink a counterexample (default noshrink=1: a kill needs no shrinking)")
+
+    p = sub.add_parser("baseline")
+    job_options(p)
+    p = sub.add_parser("cost")
+    job_options(p)
+    p.add_argument("--file", action="append")
+    p = sub.add_parser("run")
+    selection(p)
+    job_options(p)
+    p.add_argument("--build-timeout", type=float, default=1800)
+    p.add_argument("--rebuild", choices=("selective", "full"), default="selective",
+                   help="selective: a mutant in a header function body recompiles only the objects that "
+                        "hold that header's code (found with marker sections, see compute_sensitivity); "
+                        "full: every object that includes the file")
+    p.add_argument("--mutant-timeout", type=float, default=0, help="test time per mutant; default 4 x baseline + 120 s")
+    p.add_argument("--test-timeout-factor", type=float, default=6.0)
+    p.add_argument("--test-timeout-min", type=float, default=30.0)
+    p.add_argument("--all-tests", action="store_true", help="run every test of the tier, do not stop at the first failure")
+    p.add_argument("--time-budget", type=float, default=0, help="stop taking new mutants after this many seconds")
+    p.add_argument("--rerun", action="store_true", help="run mutants that already have a result")
+    p.add_argument("--report", action="store_true", help="write the report afterwards")
+    p.add_argument("--fail-under", type=float, default=None)
+    p = sub.add_parser("sanity")
+    job_options(p)
+    p.add_argument("--build-timeout", type=float, default=1800)
+    p.add_argument("--rebuild", choices=("selective", "full"), default="selective")
+    p.add_argument("--mutant-timeout", type=float, default=0)
+    p.add_argument("--test-timeout-factor", type=float, default=6.0)
+    p.add_argument("--test-timeout-min", type=float, default=30.0)
+    p.add_argument("--time-budget", type=float, default=0)
+    p.add_argument("--report", action="store_true")
+    p.add_argument("--fail-under", type=float, default=None)
+    p = sub.add_parser("report")
+    p.add_argument("--fail-under", type=float, default=None, help="exit 1 when the kill rate is lower")
+    args = ap.parse_args(argv)
+    return {"list": cmd_list, "run": cmd_run, "report": cmd_report, "show": cmd_show,
+            "baseline": cmd_baseline, "cost": cmd_cost, "sanity": cmd_sanity}[args.cmd](args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
