@@ -7,13 +7,14 @@ find_package(rapidcheck REQUIRED)
 find_package(GTest REQUIRED)
 
 set(SAMS_PROPERTY_GROUPS in1 ovf1 det1 hull)
-set(SAMS_REFERENCE_PROPERTY_GROUPS bm sz sc num bm3)  # judged by reference/ (MPFR and oracles)
+set(SAMS_REFERENCE_PROPERTY_GROUPS bm sz sc num bm3 av1)  # judged by reference/ (MPFR and oracles)
 set(SAMS_PROPERTY_SEED 20261212 CACHE STRING "RapidCheck seed of the fast tier")
 foreach(group IN LISTS SAMS_PROPERTY_GROUPS SAMS_REFERENCE_PROPERTY_GROUPS)
   add_executable(properties_${group} ${group}_props.cpp)
   target_include_directories(properties_${group} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(properties_${group} PRIVATE
-    SAMS_PROPERTY_REGRESSIONS="${PROJECT_SOURCE_DIR}/corpus/regressions/properties")
+    SAMS_PROPERTY_REGRESSIONS="${PROJECT_SOURCE_DIR}/corpus/regressions/properties"
+    SAMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(properties_${group} PRIVATE sams_core rapidcheck rapidcheck_gtest GTest::gtest GTest::gtest_main)
   # An oracle check costs ~15 ms, a core run ~20 us: the fast tier sizes each group to seconds.
   set(cases 300)

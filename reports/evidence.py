@@ -114,7 +114,7 @@ PROPERTY_RE = re.compile(r"^\[ RUN      \] (\S+)\.(\S+)$")
 def step_properties(build: Path, tier: str, seed: int) -> dict:
     """Every property executable at the tier; cases, seed, verdict and classification per property."""
     exes = sorted((build / "bin").glob("properties_*"))
-    heavy = {"properties_bm", "properties_sz", "properties_sc", "properties_num", "properties_bm3"}
+    heavy = {"properties_bm", "properties_sz", "properties_sc", "properties_num", "properties_bm3", "properties_av1"}
     results = {}
     for exe in exes:
         cases = (2000 if exe.name in heavy else 100000) if tier == "nightly" else (60 if exe.name in heavy else 300)
@@ -354,8 +354,8 @@ def build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed) -> list
                  "property + unit + CLI tests", ["IN1"], ["unit", "cli"], None, None),
         "DET-1": ("allocation counter (replaced operator new), bit-identical reruns, golden hashes",
                   "property + unit tests", ["DET1"], ["unit"], None, None),
-        "AV-1": ("zone area / simulated braking area over a (v, w) grid, 1, 2 and 9 measurements",
-                 "availability study", [], [], None, None),
+        "AV-1": ("zone area / simulated braking area over a (v, w) grid and at random (v, w), 1, 2 and 9 measurements",
+                 "availability study + property", ["AV1"], [], None, None),
     }
     for rid, text in REQUIREMENTS:
         what, method, pprefixes, labels, _, bound = rows[rid]

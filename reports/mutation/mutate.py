@@ -709,7 +709,7 @@ def function_bodies(toks: list[Tok]) -> list[tuple[int, int, bool]]:
                 stack.append(("ns", k, False))
             elif any(w in ("struct", "class", "union", "enum") for w in words[:3]):
                 stack.append(("class", k, False))
-            elif "(" in words and "=" not in words:
+            elif "(" in words and "=" not in words and k > 0 and toks[k - 1].text in (")", "const", "noexcept", "override", "final"):
                 stack.append(("func", k, "constexpr" in words or "consteval" in words))
             else:
                 stack.append(("other", k, False))
@@ -922,6 +922,7 @@ class Job:
                 text = canary_source((self.snapshot / f).read_text(), CORE_FILES.index(f))
                 p = self.src / f
                 if not p.exists() or p.read_text() != text:
+                    p.parent.mkdir(parents=True, exist_ok=True)
                     p.write_text(text)
                     n += 1
         self.log(f"source copy {self.src}: {n} files updated")
@@ -929,11 +930,12 @@ class Job:
             subprocess.run(self.nice(["cmake", "-S", str(self.src), "-B", str(self.build), "-G", "Ninja",
                                       "-DCMAKE_BUILD_TYPE=Release"]), check=True,
                            stdout=subprocess.DEVNULL)
-        self.discover()
         t0 = time.time()
-        r = self.ninja(timeout=None)
-        if r[0] != 0:
-            raise SystemExit(f"job{self.index}: the unmutated tree does not build:\n{r[1][-3000:]}")
+        for _ in range(2):  # a fresh build dir lists gtest cases and $<TARGET_FILE> only once built
+            self.discover()
+            r = self.ninja(timeout=None)
+            if r[0] != 0:
+                raise SystemExit(f"job{self.index}: the unmutated tree does not build:\n{r[1][-3000:]}")
         self.log(f"baseline build {time.time() - t0:.0f} s")
         if run_tests:
             self.baseline()
@@ -964,6 +966,13 @@ class Job:
         for exe, cwd, env in sorted(unit_exes):
             self.tests.append(TierTest(Path(exe).name, [exe, "--gtest_fail_fast", "--gtest_brief=1"], cwd, env, "gtest"))
             targets.add(Path(exe).name)
+        if any(n.endswith("_NOT_BUILT") for n, *_ in tests):
+            targets.add("sams_unit_tests")  # tests/CMakeLists.txt: builds every unit test
+        if any("replay" in l and not c for n, c, w, e, l in tests):
+            targets.add("sams")  # replay.properties.*: $<TARGET_FILE:sams> before it is built
+        for n, c, w, e, l in tests:
+            if "replay" in l and not c and n.startswith("fuzz_replay_"):
+                targets.add(n[len("fuzz_"):])
         replay = [(n, c, w, e) for n, c, w, e, l in tests if "replay" in l and c]
         fuzz_replay = [x for x in replay if x[0].startswith("fuzz_replay_")]
         other_replay = [x for x in replay if not x[0].startswith("fuzz_replay_")]
@@ -971,7 +980,9 @@ class Job:
         props = []
         for g in CORE_PROPERTIES + REFERENCE_PROPERTIES:
             n = f"properties_{g}"
-            if n in byname:
+            if n in byname and not byname[n][0]:
+                targets.add(n)  # not built yet: its command appears after the first build
+            elif n in byname:
                 c, w, e = byname[n]
                 e = dict(e)
                 if self.opts.noshrink:
@@ -1197,7 +1208,7 @@ def cmd_run(args):
     todo = [m for m in muts if (m.id, m.src_sha) not in done or args.rerun]
     print(f"{len(muts)} selected, {len(muts) - len(todo)} already have a result, {len(todo)} to run", file=sys.stderr)
     if not todo:
-        return 0
+        return cmd_report(args) if args.report else 0
     workdir = Path(args.workdir)
     workdir.mkdir(parents=True, exist_ok=True)
     snap = workdir / "snapshot"
