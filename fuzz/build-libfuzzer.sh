@@ -1,25 +1,113 @@
 #!/usr/bin/env bash
-# Builds every fuzz target with clang + libFuzzer + ASan + UBSan into ${OUT:-build-fuzz/bin}.
-# Usage: fuzz/build-libfuzzer.sh [target ...]   (default: all targets)
+# Builds the fuzz targets with clang + libFuzzer + ASan + UBSan into ${OUT:-build-fuzz/bin}.
+# Usage: fuzz/build-libfuzzer.sh [target ...]   (default: every target of fuzz/targets.txt)
+#
+# What is instrumented (coverage + sanitizers): core/, cli/config_json.cpp (the code under test)
+# and each target's own file. reference/ (the double/MPFR reference and the oracles) and
+# fuzz/zone_harness.cpp (the fast oracles) are compiled -O2 with the same strict FP flags but
+# without sanitizers or coverage: they are the judge, not the subject; their coverage would only
+# add noise to the corpus and their instrumentation costs most of the time of an execution.
+#
+# Environment (defaults in brackets; .clusterfuzzlite/build.sh sets them from OSS-Fuzz's):
+#   CXX_FUZZ [clang++-14]  compiler
+#   FUZZ_CXXFLAGS [-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all]
+#                          instrumentation of core, cli and harness objects (also used to link)
+#   FUZZ_ENGINE [-fsanitize=fuzzer]  the fuzzing engine, link only
+#   FUZZ_OPT [-O2]         optimisation of the instrumented objects
+#   OUT [build-fuzz/bin]   binaries; OBJ [build-fuzz/obj] objects; JOBS [2] parallel compiles
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 out="${OUT:-$root/build-fuzz/bin}"
-obj="$root/build-fuzz/obj"
+obj="${OBJ:-$root/build-fuzz/obj}"
+jobs="${JOBS:-2}"
 mkdir -p "$out" "$obj"
 cxx="${CXX_FUZZ:-clang++-14}"
-flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-       -ffp-exception-behavior=strict -ffp-contract=off -DSAMS_LIBFUZZER -I"$root/core/include" -I"$root")
+read -r -a instrument <<<"${FUZZ_CXXFLAGS:--fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all}"
+read -r -a engine <<<"${FUZZ_ENGINE:--fsanitize=fuzzer}"
+common=(-std=c++20 -g -ffp-exception-behavior=strict -ffp-contract=off -DSAMS_LIBFUZZER
+        -I"$root/core/include" -I"$root" -I"$root/cli")
+# -O2 as production builds the core (top-level CMakeLists.txt); UBSan and ASan checks are
+# inserted before optimisation, so they stay. FUZZ_OPT overrides (OSS-Fuzz's CFLAGS carry -O1).
+read -r -a opt <<<"${FUZZ_OPT--O2}"
+instrumented=("${opt[@]}" "${common[@]}" "${instrument[@]}")
+# The judge's objects share the C++ library of the instrumented ones (OSS-Fuzz builds with
+# -stdlib=libc++ in CXXFLAGS): any -stdlib= flag of FUZZ_CXXFLAGS is passed to them too.
+stdlib=()
+for f in "${instrument[@]}"; do [[ "$f" == -stdlib=* ]] && stdlib+=("$f"); done
+plain=(-O2 "${common[@]}" "${stdlib[@]}" -Wno-unused-command-line-argument)
+
 targets=("$@")
-if ((${#targets[@]} == 0)); then targets=(braking hull); fi
-core_objs=()
+if ((${#targets[@]} == 0)); then
+  mapfile -t targets < <(grep -v '^\s*#' "$root/fuzz/targets.txt" | awk 'NF {print $1}')
+fi
+
+# Whether object $1 must be rebuilt with the flags $2: missing, built with other flags (the
+# .flags stamp), or older than a dependency of its .d file.
+stale() {
+  local o="$1" d="${1%.o}.d"
+  [[ -f "$o" && -f "$d" && -f "$o.flags" ]] || return 0
+  [[ "$(cat "$o.flags")" == "$2" ]] || return 0
+  local f
+  for f in $(sed -e 's/^[^:]*://' -e 's/\\$//' "$d"); do
+    [[ "$f" -nt "$o" ]] && return 0
+  done
+  return 1
+}
+pending=0
+compile() {  # compile SRC OBJ FLAGS...
+  local src="$1" o="$2"
+  shift 2
+  if stale "$o" "$cxx $*"; then
+    echo "compile $(basename "$src") -> $(basename "$o")"
+    ( "$cxx" "$@" -MMD -MF "${o%.o}.d" -c "$src" -o "$o" && echo "$cxx $*" >"$o.flags" ||
+      { rm -f "$o" "$o.flags"; touch "$obj/.failed"; } ) &
+    pending=$((pending + 1))
+    if ((pending >= jobs)); then wait -n || true; pending=$((pending - 1)); fi
+  fi
+}
+
+rm -f "$obj/.failed"
+needs_reference=0 needs_config=0
+for t in "${targets[@]}"; do
+  case "$t" in
+    zone_diff|zone_diff_mpfr|sampling) needs_reference=1 ;;
+    config_json) needs_config=1 ;;
+  esac
+done
+core_objs=() ref_objs=() config_objs=()
 for src in "$root"/core/src/*.cpp; do
   o="$obj/core_$(basename "${src%.cpp}").o"
-  if [[ ! -f "$o" || "$src" -nt "$o" || -n "$(find "$root/core/include" -newer "$o" -print -quit)" ]]; then
-    "$cxx" "${flags[@]/-fsanitize=fuzzer,/-fsanitize=fuzzer-no-link,}" -c "$src" -o "$o"
-  fi
+  compile "$src" "$o" "${instrumented[@]}"
   core_objs+=("$o")
 done
+if ((needs_reference)); then
+  # The reference sources the targets use (the rest of reference/, e.g. the simulator, is not needed).
+  for name in reference_double reference_mpfr compare oracle_geometry oracle_braking oracle_swept oracle_scan oracle_suite; do
+    src="$root/reference/$name.cpp"
+    o="$obj/reference_$name.o"
+    compile "$src" "$o" "${plain[@]}"
+    ref_objs+=("$o")
+  done
+  compile "$root/fuzz/zone_harness.cpp" "$obj/fuzz_zone_harness.o" "${plain[@]}"
+  ref_objs+=("$obj/fuzz_zone_harness.o")
+fi
+if ((needs_config)); then
+  o="$obj/cli_config_json.o"
+  compile "$root/cli/config_json.cpp" "$o" "${instrumented[@]}"
+  config_objs+=("$o")
+fi
 for t in "${targets[@]}"; do
-  "$cxx" "${flags[@]}" "$root/fuzz/fuzz_$t.cpp" "${core_objs[@]}" -o "$out/$t"
+  compile "$root/fuzz/fuzz_$t.cpp" "$obj/fuzz_$t.o" "${instrumented[@]}"
+done
+wait
+if [[ -f "$obj/.failed" ]]; then echo "build-libfuzzer.sh: a compile failed" >&2; exit 1; fi
+for t in "${targets[@]}"; do
+  objs=("$obj/fuzz_$t.o" "${core_objs[@]}")
+  libs=()
+  case "$t" in
+    zone_diff|zone_diff_mpfr|sampling) objs+=("${ref_objs[@]}"); libs=(-lmpfr -lgmp) ;;
+    config_json) objs+=("${config_objs[@]}") ;;
+  esac
+  "$cxx" "${instrument[@]}" "${engine[@]}" "${objs[@]}" "${libs[@]}" ${LDFLAGS:-} -o "$out/$t"
   echo "built $out/$t"
 done

@@ -1,16 +1,46 @@
 // SPDX-License-Identifier: MIT
 // SPEC §3 restated independently of core/ (long double, its own loops), so that a domain check
 // dropped or weakened in core/ shows up as "out of domain, answered safe" (IN-1).
+//
+// Rules on computed quantities (u <= 1.5 v_m, |alpha| / L < pi/2, alpha_max - alpha_min <= 2 pi,
+// d_j <= 2^20 units) and rules decided by float arithmetic in core/ (the scanner on the boundary
+// of conv(R), fov = +-pi written as the float nearest pi) are "borderline" within a relative
+// margin of their limit: there the float core may go either way, and the targets judge nothing.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "sams/types.hpp"
 
 namespace sams::fuzz {
 
 enum class Domain { inside, outside, borderline };
+
+/// The verdict of two rules together: outside beats borderline beats inside.
+inline Domain combine(Domain a, Domain b) {
+  if (a == Domain::outside || b == Domain::outside) return Domain::outside;
+  if (a == Domain::borderline || b == Domain::borderline) return Domain::borderline;
+  return Domain::inside;
+}
+
+inline const char* domain_name(Domain d) {
+  return d == Domain::inside ? "inside" : (d == Domain::outside ? "outside" : "borderline");
+}
+
+/// x against a limit x <= limit (or x < limit: the same with a relative margin): inside below
+/// limit (1 - margin), outside above limit (1 + margin), borderline between.
+inline Domain at_most(long double x, long double limit, long double margin) {
+  if (x > limit * (1 + margin)) return Domain::outside;
+  if (x >= limit * (1 - margin)) return Domain::borderline;
+  return Domain::inside;
+}
+
+inline constexpr long double kPiL = 3.141592653589793238462643383279502884L;
+/// The float nearest pi (above pi): the core and the reference accept fov = +-3.14159274f.
+inline constexpr long double kFloatPiL = static_cast<long double>(3.14159265358979323846f);
 
 inline bool finite_box(const VelocityBox& b) {
   return std::isfinite(b.v_min) && std::isfinite(b.v_max) && std::isfinite(b.w_min) && std::isfinite(b.w_max);
@@ -59,7 +89,7 @@ inline bool table_and_shape_in_domain(const VehicleConfig& c) {
   return c.arc_segments >= 5 && c.arc_segments <= 64;
 }
 
-/// D^2 = max |R_i|^2 in long double.
+/// D^2 = max |R_i|^2 in long double (exact: float squares fit long double's 64 bits).
 inline long double radius_squared(const VehicleConfig& c) {
   long double d2 = 0;
   for (const Vec2& p : c.shape) {
@@ -88,6 +118,164 @@ inline Domain velocity_in_domain(const VehicleConfig& c, const VelocityBox& b) {
     }
   }
   return verdict;
+}
+
+}  // namespace sams::fuzz
+
+namespace sams::fuzz {
+
+/// BM from SPEC §2 in long double, written from the formulas, not from core/.
+inline void bm_long_double(const VehicleConfig& c, long double v, long double w, long double* s, long double* a) {
+  using LD = long double;
+  const LD d = std::sqrt(radius_squared(c));
+  const LD u = std::sqrt(v * v + d * d * w * w);
+  const auto& t = c.braking;
+  LD tau;
+  if (u <= t[0].v) {
+    tau = static_cast<LD>(t[0].s) / t[0].v;
+  } else if (u > t.back().v) {
+    tau = static_cast<LD>(t.back().s) * u * u / (static_cast<LD>(t.back().v) * t.back().v * t.back().v);
+  } else {
+    std::size_t j = 1;
+    while (u > t[j].v) ++j;
+    const LD v0 = t[j - 1].v, s0 = t[j - 1].s, v1 = t[j].v, s1 = t[j].s;
+    tau = (s0 + (s1 - s0) * (u - v0) / (v1 - v0)) / u;
+  }
+  const LD time = tau + static_cast<LD>(c.latency);
+  *s = time * v;
+  *a = time * w;
+}
+
+/// Orientation of (a, b, p) in long double, with a band |o| <= *band outside which its sign is
+/// certain for the core as well: the core decides in double (error ~2^-52 (|t1| + |t2|)), so the
+/// band is 2^-40 (|t1| + |t2|), wide enough for both and zero when a factor is exactly zero (a
+/// scanner on a vertex, or on an axis-parallel edge, is decided exactly).
+inline long double orientation_ld(const Vec2& a, const Vec2& b, const Vec2& p, long double* band) {
+  using LD = long double;
+  const LD t1 = (static_cast<LD>(b.x) - a.x) * (static_cast<LD>(p.y) - a.y);
+  const LD t2 = (static_cast<LD>(b.y) - a.y) * (static_cast<LD>(p.x) - a.x);
+  *band = (std::fabs(t1) + std::fabs(t2)) * 0x1p-40L;
+  return t1 - t2;
+}
+
+/// Whether p lies in conv(pts) or on its boundary: own monotone chain in long double (its
+/// rounding errs far inside the band), then p against every hull edge with the band of
+/// orientation_ld. One point: exact equality. Two hull vertices (a collinear set): on the segment.
+inline Domain point_in_hull(std::vector<Vec2> pts, const Vec2& p) {
+  using LD = long double;
+  const auto less = [](const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); };
+  const auto same = [](const Vec2& a, const Vec2& b) { return a.x == b.x && a.y == b.y; };
+  std::sort(pts.begin(), pts.end(), less);
+  pts.erase(std::unique(pts.begin(), pts.end(), same), pts.end());
+  for (const Vec2& q : pts) {
+    if (same(q, p)) return Domain::inside;  // the scanner on a footprint point
+  }
+  if (pts.size() == 1) return Domain::outside;
+  std::vector<Vec2> h(2 * pts.size());
+  std::size_t k = 0;
+  LD band;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && orientation_ld(h[k - 2], h[k - 1], pts[i], &band) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && orientation_ld(h[k - 2], h[k - 1], pts[i], &band) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  h.resize(k - 1);
+  if (h.size() < 2) h = {pts.front(), pts.back()};
+  if (h.size() == 2) {
+    const Vec2& a = pts.front();
+    const Vec2& b = pts.back();
+    const LD o = orientation_ld(a, b, p, &band);
+    if (std::fabs(o) > band) return Domain::outside;
+    const bool between = !less(p, a) && !less(b, p);
+    if (o == 0 && band == 0) return between ? Domain::inside : Domain::outside;
+    const LD ex = static_cast<LD>(b.x) - a.x, ey = static_cast<LD>(b.y) - a.y;
+    const LD t = ((static_cast<LD>(p.x) - a.x) * ex + (static_cast<LD>(p.y) - a.y) * ey) / (ex * ex + ey * ey);
+    return (t < -1e-9L || t > 1 + 1e-9L) ? Domain::outside : Domain::borderline;
+  }
+  Domain verdict = Domain::inside;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    const LD o = orientation_ld(h[i], h[(i + 1) % h.size()], p, &band);
+    if (o < -band) return Domain::outside;
+    if (o <= band && !(o == 0 && band == 0)) verdict = Domain::borderline;
+  }
+  return verdict;
+}
+
+/// The scanner rules of SPEC §3 (config finite and its shape in the domain): unit in [1e-6, 1],
+/// 1 <= N <= 4096, -pi <= phi_0 < phi_1 <= pi (|phi| up to the float nearest pi is borderline),
+/// the position in conv(R) or on its boundary.
+inline Domain scanner_in_domain(const VehicleConfig& c) {
+  if (!c.has_scanner) return Domain::inside;
+  const ScannerConfig& s = c.scanner;
+  if (!(s.unit >= 1e-6f) || !(s.unit <= 1.0f)) return Domain::outside;
+  if (s.sectors < 1 || s.sectors > 4096) return Domain::outside;
+  Domain verdict = Domain::inside;
+  for (const float phi : {s.fov_min, s.fov_max}) {
+    const long double a = std::fabs(static_cast<long double>(phi));
+    if (a > kFloatPiL) return Domain::outside;
+    if (a > kPiL) verdict = Domain::borderline;
+  }
+  if (!(s.fov_min < s.fov_max)) return Domain::outside;
+  return combine(verdict, point_in_hull(std::vector<Vec2>(c.shape.begin(), c.shape.end()), Vec2{s.x, s.y}));
+}
+
+/// The configuration as a whole: finite, shape, table, latency, L, scanner.
+inline Domain config_in_domain(const VehicleConfig& c) {
+  if (!finite_config(c) || !table_and_shape_in_domain(c)) return Domain::outside;
+  return scanner_in_domain(c);
+}
+
+/// The rules on the braking box (SPEC §3 and the core's extension, both on alpha): |alpha| / L <
+/// pi/2 at alpha_min and alpha_max, and alpha_max - alpha_min <= 2 pi (braking_angle_range_too_wide).
+/// alpha is taken from BM in long double at the candidates, where its extremes are (tau is
+/// non-decreasing in u for a convex table, oracle_braking.hpp); the core's float box is an outward
+/// rounding of the same values, so both rules are borderline within 1e-5 relative. Call with a
+/// velocity box that is not outside.
+inline Domain braking_box_in_domain(const VehicleConfig& c, const VelocityBox& b) {
+  using LD = long double;
+  const auto candidates = [](LD lo, LD hi) {
+    std::vector<LD> out{lo, hi};
+    if (lo < 0 && hi > 0) out.push_back(0);
+    return out;
+  };
+  LD a_lo = 0, a_hi = 0;
+  bool first = true;
+  for (const LD v : candidates(b.v_min, b.v_max)) {
+    for (const LD w : candidates(b.w_min, b.w_max)) {
+      LD s, a;
+      bm_long_double(c, v, w, &s, &a);
+      a_lo = first ? a : std::fmin(a_lo, a);
+      a_hi = first ? a : std::fmax(a_hi, a);
+      first = false;
+    }
+  }
+  const LD limit = static_cast<LD>(c.arc_segments) * (kPiL / 2);
+  Domain verdict = at_most(std::fmax(std::fabs(a_lo), std::fabs(a_hi)), limit, 1e-5L);
+  // The core compares |alpha| with L * float(pi/2) in float, itself within 1e-7 of L pi/2.
+  return combine(verdict, at_most(a_hi - a_lo, 2 * kPiL, 1e-5L));
+}
+
+/// The zone's coordinates fit 2^20 units (scan_overflow, field scan.coordinates, a core rule
+/// since c15529b): max |W_k.x|, |W_k.y| (C0) / unit <= 2^20; W is computed, so the rule is
+/// borderline within 1e-6 relative of its limit.
+inline Domain scan_coordinates_in_domain(long double largest_coordinate, float unit) {
+  return at_most(largest_coordinate / static_cast<long double>(unit), 1048576.0L, 1e-6L);
+}
+
+/// Every d_j fits 2^20 units (scan_overflow): from the exact sector extents (m) of the zone. The
+/// core's d_j may exceed the exact extent by 0.2 % + 1 unit (SC-1), so the rule is borderline
+/// between 2^20 / 1.003 - 2 units and 2^20 (1 + 1e-6) units.
+inline Domain scan_in_domain(const std::vector<long double>& extents, float unit) {
+  long double largest = 0;
+  for (const long double e : extents) largest = std::fmax(largest, e);
+  const long double units = largest / static_cast<long double>(unit);
+  constexpr long double kLimit = 1048576.0L;
+  if (units > kLimit * (1 + 1e-6L)) return Domain::outside;
+  if (units > kLimit / 1.003L - 2) return Domain::borderline;
+  return Domain::inside;
 }
 
 }  // namespace sams::fuzz

@@ -18,26 +18,8 @@ namespace {
 
 using LD = long double;
 
-// BM from SPEC §2 in long double, written from the formulas, not from core/.
-void reference_bm(const sams::VehicleConfig& c, LD v, LD w, LD* s, LD* a) {
-  const LD d = std::sqrt(sams::fuzz::radius_squared(c));
-  const LD u = std::sqrt(v * v + d * d * w * w);
-  const auto& t = c.braking;
-  LD tau;
-  if (u <= t[0].v) {
-    tau = static_cast<LD>(t[0].s) / t[0].v;
-  } else if (u > t.back().v) {
-    tau = static_cast<LD>(t.back().s) * u * u / (static_cast<LD>(t.back().v) * t.back().v * t.back().v);
-  } else {
-    std::size_t j = 1;
-    while (u > t[j].v) ++j;
-    const LD v0 = t[j - 1].v, s0 = t[j - 1].s, v1 = t[j].v, s1 = t[j].s;
-    tau = (s0 + (s1 - s0) * (u - v0) / (v1 - v0)) / u;
-  }
-  const LD time = tau + static_cast<LD>(c.latency);
-  *s = time * v;
-  *a = time * w;
-}
+// BM from SPEC §2 in long double, written from the formulas, not from core/ (domain_oracle.hpp).
+void reference_bm(const sams::VehicleConfig& c, LD v, LD w, LD* s, LD* a) { sams::fuzz::bm_long_double(c, v, w, s, a); }
 
 }  // namespace
 
@@ -45,6 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace sams;
   fuzz::ZoneInput in;
   fuzz::decode_zone(data, size, &in);
+  fuzz::g_current_input = &in;
   in.config.has_scanner = false;  // the scanner rules have their own target
   static auto vehicle = std::make_unique<Vehicle>();
   Status prepared;

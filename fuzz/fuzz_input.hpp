@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cfenv>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstdlib>
 #include <cstddef>
@@ -139,10 +141,49 @@ class FpTrap {
   FpTrap& operator=(const FpTrap&) = delete;
 };
 
-/// A finding: print the requirement and what broke, then abort, so that libFuzzer keeps the
-/// input as a crash file and the replay test fails.
+/// The spacing of float32 at x (x rounded to float, then to the next float away from zero):
+/// no float32 output can be closer to an exact value x than half of it. NUM-1's bounds (0.1 % of
+/// the zone's largest coordinate) fall below it only for zones of subnormal size (< ~1e-35 m), or
+/// for q when q_num sits at its floor kMinNumericalMargin far above 0.1 % of the zone; there the
+/// harness judges against this resolution instead, since no float32 core could meet the bound.
+inline double float_resolution(double x) {
+  const float f = std::fabs(static_cast<float>(x));
+  if (!std::isfinite(f)) return 0;
+  return static_cast<double>(std::nextafter(f, std::numeric_limits<float>::infinity())) - static_cast<double>(f);
+}
+
+/// The input being judged, printed with a finding (set by the zone targets; may stay null).
+inline const ZoneInput* g_current_input = nullptr;
+
+/// The decoded input as a SPEC §5 vehicle file plus the velocity box, so that a finding can be
+/// replayed with the CLI (`sams zone|compare --config FILE --v a:b --w c:d`). Floats with 9
+/// significant digits (they round-trip).
+inline void print_input(const ZoneInput& in, std::FILE* out) {
+  const VehicleConfig& c = in.config;
+  std::fprintf(out, "input: {\"shape\": [");
+  for (std::size_t i = 0; i < c.shape.size(); ++i) {
+    std::fprintf(out, "%s[%.9g, %.9g]", i ? ", " : "", static_cast<double>(c.shape[i].x), static_cast<double>(c.shape[i].y));
+  }
+  std::fprintf(out, "], \"braking\": [");
+  for (std::size_t j = 0; j < c.braking.size(); ++j) {
+    std::fprintf(out, "%s[%.9g, %.9g]", j ? ", " : "", static_cast<double>(c.braking[j].v), static_cast<double>(c.braking[j].s));
+  }
+  std::fprintf(out, "], \"latency\": %.9g, \"arc_segments\": %d", static_cast<double>(c.latency), c.arc_segments);
+  if (c.has_scanner) {
+    const ScannerConfig& s = c.scanner;
+    std::fprintf(out, ", \"scanner\": {\"pose\": [%.9g, %.9g, %.9g], \"fov\": [%.9g, %.9g], \"sectors\": %d, \"unit\": %.9g}",
+                 static_cast<double>(s.x), static_cast<double>(s.y), static_cast<double>(s.theta),
+                 static_cast<double>(s.fov_min), static_cast<double>(s.fov_max), s.sectors, static_cast<double>(s.unit));
+  }
+  std::fprintf(out, "}\nvelocity: --v %.9g:%.9g --w %.9g:%.9g\n", static_cast<double>(in.box.v_min),
+               static_cast<double>(in.box.v_max), static_cast<double>(in.box.w_min), static_cast<double>(in.box.w_max));
+}
+
+/// A finding: print the requirement, what broke and the input, then abort, so that libFuzzer
+/// keeps the input as a crash file and the replay test fails.
 [[noreturn]] inline void report_finding(const char* requirement, const char* what) {
   std::fprintf(stderr, "FINDING %s: %s\n", requirement, what);
+  if (g_current_input != nullptr) print_input(*g_current_input, stderr);
   std::abort();
 }
 

@@ -767,6 +767,8 @@ def catalogue(repo: Path = REPO) -> list[Mutant]:
 
 def select(muts: list[Mutant], args) -> list[Mutant]:
     sel = muts
+    if getattr(args, "exclude_file", None):
+        sel = [m for m in sel if not any(m.file == f or m.file.endswith("/" + f) for f in args.exclude_file)]
     if args.file:
         files = [f.rstrip("/") for f in args.file]
         sel = [m for m in sel if any(m.file == f or m.file.endswith("/" + f) or fnmatch.fnmatch(m.file, f) for f in files)]
@@ -916,6 +918,7 @@ class Job:
 
     def prepare(self, run_tests=True, canaries=False):
         self.root.mkdir(parents=True, exist_ok=True)
+        self.recover()
         n = sync_tree(self.snapshot, self.src, keep=CANARY_FILES if canaries else ())
         if canaries:
             for f in CANARY_FILES:
@@ -964,7 +967,7 @@ class Job:
                 if cmd[0] not in [u[0] for u in unit_exes]:
                     unit_exes.append((cmd[0], cwd, env))
         for exe, cwd, env in sorted(unit_exes):
-            self.tests.append(TierTest(Path(exe).name, [exe, "--gtest_fail_fast", "--gtest_brief=1"], cwd, env, "gtest"))
+            self.tests.append(TierTest(Path(exe).name, [exe, "--gtest_brief=1"], cwd, env, "gtest"))
             targets.add(Path(exe).name)
         if any(n.endswith("_NOT_BUILT") for n, *_ in tests):
             targets.add("sams_unit_tests")  # tests/CMakeLists.txt: builds every unit test
@@ -987,7 +990,7 @@ class Job:
                 e = dict(e)
                 if self.opts.noshrink:
                     e["RC_PARAMS"] = (e.get("RC_PARAMS", "") + " noshrink=1").strip()
-                props.append(TierTest(n, c + ["--gtest_fail_fast"], w, e, "property"))
+                props.append(TierTest(n, c, w, e, "property"))
                 targets.add(Path(c[0]).name)
         core_props = [p for p in props if p.name.split("_", 1)[1] in CORE_PROPERTIES]
         ref_props = [p for p in props if p.name.split("_", 1)[1] in REFERENCE_PROPERTIES]
@@ -1080,6 +1083,9 @@ class Job:
             and m.file in self.sensitivity
         rec["rebuild"] = "selective" if selective else "full"
         stamp = path.stat()
+        state = self.root / "mutant_in_progress.json"
+        state.write_text(json.dumps({"file": m.file, "mtime_ns": stamp.st_mtime_ns, "atime_ns": stamp.st_atime_ns,
+                                     "selective": selective}))
         try:
             path.write_text(m.apply(original))
             if selective:
@@ -1130,6 +1136,7 @@ class Job:
             rec["test_s"] = round(time.time() - t1, 1)
             rec["status"] = status
             rec["failures"] = failures
+            rec["all_tests"] = not stop_at_first
             return rec
         finally:
             path.write_text(original)
@@ -1137,6 +1144,25 @@ class Job:
                 os.utime(path, ns=(stamp.st_atime_ns, stamp.st_mtime_ns))
                 self.drop_objects(m.file)  # they hold the mutant: compiled again on the next build
             self.restore_corpus()
+            state.unlink()
+
+    def recover(self):
+        """After an interrupted run: the file a mutant was written into gets its text and, for a
+        selective mutant, its timestamp back, and the objects compiled from the mutant go."""
+        state = self.root / "mutant_in_progress.json"
+        if not state.exists():
+            return
+        st = json.loads(state.read_text())
+        path = self.src / st["file"]
+        path.write_text((self.snapshot / st["file"]).read_text())
+        if st["selective"]:
+            os.utime(path, ns=(st["atime_ns"], st["mtime_ns"]))
+            if self.sensitivity:
+                self.drop_objects(st["file"])
+            else:  # no map: make ninja rebuild everything that includes the file
+                os.utime(path, None)
+        self.log(f"restored {st['file']} after an interrupted mutant")
+        state.unlink()
 
     def drop_objects(self, f):
         for rel in self.sensitivity.get(f, []):
@@ -1148,14 +1174,27 @@ class Job:
 
 def parse_failure(t: TierTest, out: str) -> dict:
     info = {}
-    m = re.search(r"^\[  FAILED  \] (\S+)", out, re.M)
-    if m:
-        info["case"] = m.group(1).rstrip(",")
+    failed = []
+    for m in re.finditer(r"^\[  FAILED  \] ([A-Za-z_0-9/.]+\.[A-Za-z_0-9/]+)(?: \(|,|$)", out, re.M):
+        if m.group(1) not in failed:
+            failed.append(m.group(1))
+    if failed:
+        info["case"] = failed[0]
+        info["cases_failed"] = failed
+    # RapidCheck: "Falsifiable after N tests" inside the [ RUN ] block of each property
+    per = {}
+    for block in re.split(r"^\[ RUN      \] ", out, flags=re.M)[1:]:
+        name = block.split("\n", 1)[0].strip()
+        m = re.search(r"Falsifiable after (\d+) tests?(?: and (\d+) shrinks?)?", block)
+        if m:
+            per[name] = int(m.group(1))
+    if per:
+        info["falsified_after"] = per
+        first = failed[0] if failed and failed[0] in per else next(iter(per))
+        info["cases"] = per[first]
     m = re.search(r"Falsifiable after (\d+) tests?(?: and (\d+) shrinks?)?", out)
-    if m:
+    if m and "cases" not in info:
         info["cases"] = int(m.group(1))
-        if m.group(2):
-            info["shrinks"] = int(m.group(2))
     m = re.search(r"(ERROR: AddressSanitizer: [\w-]+|runtime error: [^\n]{0,120}|Segmentation fault)", out)
     if m:
         info["sanitizer"] = m.group(1)
@@ -1203,6 +1242,9 @@ def append_result(rec):
 
 
 def cmd_run(args):
+    global RESULTS
+    if getattr(args, "results", None):
+        RESULTS = Path(args.results)
     muts = select(catalogue(), args)
     done = load_results()
     todo = [m for m in muts if (m.id, m.src_sha) not in done or args.rerun]
@@ -1231,14 +1273,24 @@ def cmd_run(args):
     by_file: dict[str, list[Mutant]] = {}
     for m in todo:
         by_file.setdefault(m.file, []).append(m)
-    # deal whole files out, largest first, to the least loaded job; split a file if one job would idle
+    # deal whole files out, largest first, to the least loaded job; split a file if one job would idle.
+    # --interleave N: blocks of N mutants per file in turn, so that a time-boxed run samples every file.
     chunks = []
-    for f, ms in sorted(by_file.items(), key=lambda kv: -len(kv[1])):
+    if args.interleave:
+        order = []
+        lists = [list(v) for _, v in sorted(by_file.items(), key=lambda kv: CORE_FILES.index(kv[0]))]
+        while any(lists):
+            for ms in lists:
+                order.extend(ms[: args.interleave])
+                del ms[: args.interleave]
+        share = (len(order) + len(jobs) - 1) // len(jobs)
+        chunks = [order[i : i + share] for i in range(0, len(order), share)]
+    for f, ms in ([] if args.interleave else sorted(by_file.items(), key=lambda kv: -len(kv[1]))):
         size = max(1, (len(todo) + len(jobs) - 1) // len(jobs))
         for i in range(0, len(ms), size):
             chunks.append(ms[i : i + size])
     load = [0] * len(jobs)
-    for c in sorted(chunks, key=len, reverse=True):
+    for c in (chunks if args.interleave else sorted(chunks, key=len, reverse=True)):
         i = load.index(min(load))
         queues[i].extend(c)
         load[i] += len(c)
@@ -1280,6 +1332,21 @@ def _git_describe():
 
 
 COUNTED = ("killed", "survived", "timeout")
+# Change detectors: tests that compare outputs with stored hashes. They kill any mutant that
+# changes a bit of the demo vehicle's zones, including harmless ones; the report gives the kill
+# rate with and without them (without: some test that checks a requirement fails).
+GOLDEN = {"test_determinism": {"Determinism.GoldenHashes"}}
+
+
+def semantic_failures(failures):
+    out = []
+    for f in failures or []:
+        golden = GOLDEN.get(f["test"])
+        cases = f.get("cases_failed")
+        if golden and cases and set(cases) <= golden:
+            continue
+        out.append(f)
+    return out
 
 
 def cmd_report(args):
@@ -1306,7 +1373,9 @@ def cmd_report(args):
                      "status": status, "equivalent": eq, "equivalent_reason": equivalent.get(m.id),
                      "killed_by": r.get("killed_by"), "cases": r.get("cases"), "note": m.note,
                      "build_s": r.get("build_s"), "test_s": r.get("test_s"), "rebuilt": r.get("rebuilt"),
-                     "diff": m.diff, "failures": r.get("failures", []), "build_error": r.get("build_error")})
+                     "diff": m.diff, "failures": r.get("failures", []), "build_error": r.get("build_error"),
+                     "all_tests": r.get("all_tests", False),
+                     "killed_without_golden": status == "killed" and bool(semantic_failures(r.get("failures")))})
 
     def summarize(rs):
         c = {s: 0 for s in ("killed", "survived", "timeout", "build_error", "equivalent")}
@@ -1317,6 +1386,8 @@ def cmd_report(args):
                 c[r["status"]] = c.get(r["status"], 0) + 1
         counted = c["killed"] + c["survived"] + c["timeout"]
         c["counted"] = counted
+        c["killed_without_golden"] = sum(1 for r in rs if r["killed_without_golden"] and not r["equivalent"])
+        c["kill_rate_without_golden"] = round(c["killed_without_golden"] / counted, 4) if counted else None
         c["kill_rate"] = round(c["killed"] / counted, 4) if counted else None
         c["detection_rate"] = round((c["killed"] + c["timeout"]) / counted, 4) if counted else None
         return c
@@ -1337,13 +1408,22 @@ def cmd_report(args):
         if r["status"] == "killed" and not r["equivalent"]:
             k = (r["killed_by"] or "?").split(" (")[0]
             killers[k] = killers.get(k, 0) + 1
+    kills_any = {}
+    for r in rows:
+        if r["status"] == "killed" and not r["equivalent"] and r["all_tests"]:
+            for f in r["failures"]:
+                if f["result"] == "fail":
+                    kills_any[f["test"]] = kills_any.get(f["test"], 0) + 1
+    only_golden = [r["id"] for r in rows if r["status"] == "killed" and not r["equivalent"] and not r["killed_without_golden"]]
     cat_per_file = {}
     for m in muts:
         cat_per_file[m.file] = cat_per_file.get(m.file, 0) + 1
     cat_per_op = {}
+    cat_per_variant = {}
     for m in muts:
         fam = m.operator.split(".")[0]
         cat_per_op[fam] = cat_per_op.get(fam, 0) + 1
+        cat_per_variant[m.operator] = cat_per_variant.get(m.operator, 0) + 1
     built = [r for r in rows if r["status"] in COUNTED]
     cost = {
         "mutants_run": len(rows),
@@ -1370,12 +1450,15 @@ def cmd_report(args):
         "git": _git_describe(),
         "tier": meta.get("tests"),
         "excluded_tests": meta.get("excluded_tests"),
-        "catalogue": {"total": len(muts), "per_file": cat_per_file, "per_operator": cat_per_op},
+        "catalogue": {"total": len(muts), "per_file": cat_per_file, "per_operator": cat_per_op,
+                      "per_variant": dict(sorted(cat_per_variant.items()))},
         "overall": summarize(rows),
         "per_file": per_file,
         "per_operator": per_op,
         "per_variant": per_variant,
         "killed_by": dict(sorted(killers.items(), key=lambda kv: -kv[1])),
+        "kills_per_test": dict(sorted(kills_any.items(), key=lambda kv: -kv[1])),
+        "killed_only_by_golden_hashes": [{"id": i, "diff": byid[i].diff} for i in only_golden],
         "cost": cost,
         "stale_results": stale,
         "survivors": [{"id": r["id"], "operator": r["operator"], "note": r["note"], "diff": r["diff"],
@@ -1421,35 +1504,46 @@ def render_md(rep) -> str:
              f"(detection {_pct(o['detection_rate'])}; {o['survived']} survived, {o['timeout']} timeout, "
              f"{o['equivalent']} equivalent, {o['build_error']} build errors). Catalogue: "
              f"{rep['catalogue']['total']} mutants, {o['counted'] + o['build_error'] + o['equivalent']} with a result.\n")
+    L.append(f"Without the golden hashes (`Determinism.GoldenHashes`, a change detector that fails on any bit of "
+             f"the demo zones): {o['killed_without_golden']} killed, **kill rate {_pct(o['kill_rate_without_golden'])}**; "
+             f"{len(rep['killed_only_by_golden_hashes'])} mutants are killed by the golden hashes alone.\n")
     L.append("## Per file\n")
-    L.append("| file | catalogue | run | killed | survived | timeout | equivalent | build error | kill rate |")
-    L.append("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    L.append("| file | catalogue | run | killed | survived | timeout | equivalent | build error | kill rate | without golden |")
+    L.append("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
     for f, n in rep["catalogue"]["per_file"].items():
         c = rep["per_file"].get(f)
         if c:
             run = c["counted"] + c["build_error"] + c["equivalent"]
-            L.append(f"| `{f}` | {n} | {run} | {c['killed']} | {c['survived']} | {c['timeout']} | {c['equivalent']} | {c['build_error']} | {_pct(c['kill_rate'])} |")
+            L.append(f"| `{f}` | {n} | {run} | {c['killed']} | {c['survived']} | {c['timeout']} | {c['equivalent']} | {c['build_error']} | {_pct(c['kill_rate'])} | {_pct(c['kill_rate_without_golden'])} |")
         else:
-            L.append(f"| `{f}` | {n} | 0 | | | | | | – |")
+            L.append(f"| `{f}` | {n} | 0 | | | | | | – | – |")
     L.append("\n## Per operator\n")
-    L.append("| operator | catalogue | run | killed | survived | timeout | equivalent | build error | kill rate |")
-    L.append("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
-    for op, c in rep["per_variant"].items():
-        fam_total = sum(1 for _ in [0])
-        run = c["counted"] + c["build_error"] + c["equivalent"]
-        L.append(f"| `{op}` | | {run} | {c['killed']} | {c['survived']} | {c['timeout']} | {c['equivalent']} | {c['build_error']} | {_pct(c['kill_rate'])} |")
+    L.append("| operator | catalogue | run | killed | survived | timeout | equivalent | build error | kill rate | without golden |")
+    L.append("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
     for fam, n in rep["catalogue"]["per_operator"].items():
         c = rep["per_operator"].get(fam)
         if c:
             run = c["counted"] + c["build_error"] + c["equivalent"]
-            L.append(f"| **{fam}** | {n} | {run} | {c['killed']} | {c['survived']} | {c['timeout']} | {c['equivalent']} | {c['build_error']} | {_pct(c['kill_rate'])} |")
+            L.append(f"| **{fam}** | {n} | {run} | {c['killed']} | {c['survived']} | {c['timeout']} | {c['equivalent']} | {c['build_error']} | {_pct(c['kill_rate'])} | {_pct(c['kill_rate_without_golden'])} |")
         else:
-            L.append(f"| **{fam}** | {n} | 0 | | | | | | – |")
-    L.append("\n## First killing test\n")
-    L.append("| test | mutants killed first |")
-    L.append("| --- | ---: |")
-    for k, v in rep["killed_by"].items():
-        L.append(f"| `{k}` | {v} |")
+            L.append(f"| **{fam}** | {n} | 0 | | | | | | – | – |")
+        for op, v in rep["catalogue"].get("per_variant", {}).items():
+            if op.split(".")[0] != fam:
+                continue
+            c = rep["per_variant"].get(op)
+            if c:
+                run = c["counted"] + c["build_error"] + c["equivalent"]
+                L.append(f"| `{op}` | {v} | {run} | {c['killed']} | {c['survived']} | {c['timeout']} | {c['equivalent']} | {c['build_error']} | {_pct(c['kill_rate'])} | {_pct(c['kill_rate_without_golden'])} |")
+            else:
+                L.append(f"| `{op}` | {v} | 0 | | | | | | – | – |")
+    L.append("\n## Killing tests\n")
+    L.append("First killer: the first failing test in the tier's order (unit, fuzz replay, core-only properties, "
+             "property replays, reference-judged properties). Kills: mutants the test fails on at all.\n")
+    L.append("| test | first killer of | kills |")
+    L.append("| --- | ---: | ---: |")
+    names = list(dict.fromkeys(list(rep["killed_by"]) + list(rep["kills_per_test"])))
+    for k in names:
+        L.append(f"| `{k}` | {rep['killed_by'].get(k, 0)} | {rep['kills_per_test'].get(k, 0)} |")
     if rep.get("sanity"):
         L.append("\n## Sanity mutations of the properties issue\n")
         L.append("Each run with every test of the tier (no stop at the first failure).\n")
@@ -1622,6 +1716,7 @@ def main(argv=None):
         p.add_argument("--limit", type=int, help="at most N mutants (after --sample)")
         p.add_argument("--sample", type=int, help="a random sample of N mutants of the selection")
         p.add_argument("--seed", type=int, default=7, help="seed of --sample")
+        p.add_argument("--exclude-file", action="append", help="leave out mutants of this file (repeatable)")
 
     p = sub.add_parser("list")
     selection(p)
@@ -1656,9 +1751,13 @@ def main(argv=None):
     p.add_argument("--mutant-timeout", type=float, default=0, help="test time per mutant; default 4 x baseline + 120 s")
     p.add_argument("--test-timeout-factor", type=float, default=6.0)
     p.add_argument("--test-timeout-min", type=float, default=30.0)
-    p.add_argument("--all-tests", action="store_true", help="run every test of the tier, do not stop at the first failure")
+    p.add_argument("--stop-at-first", dest="all_tests", action="store_false",
+                   help="stop at the first failing test (default: run the whole tier, ~10 s, so that every killer is known)")
     p.add_argument("--time-budget", type=float, default=0, help="stop taking new mutants after this many seconds")
     p.add_argument("--rerun", action="store_true", help="run mutants that already have a result")
+    p.add_argument("--results", help="append to this file instead of reports/mutation/results.jsonl")
+    p.add_argument("--interleave", type=int, default=0,
+                   help="take N mutants of each file in turn (a time-boxed run then samples every file)")
     p.add_argument("--report", action="store_true", help="write the report afterwards")
     p.add_argument("--fail-under", type=float, default=None)
     p = sub.add_parser("sanity")
@@ -1669,6 +1768,7 @@ def main(argv=None):
     p.add_argument("--test-timeout-factor", type=float, default=6.0)
     p.add_argument("--test-timeout-min", type=float, default=30.0)
     p.add_argument("--time-budget", type=float, default=0)
+    p.add_argument("--interleave", type=int, default=0)
     p.add_argument("--report", action="store_true")
     p.add_argument("--fail-under", type=float, default=None)
     p = sub.add_parser("report")

@@ -248,8 +248,11 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
     const W ex = next.x - p.x;
     const W ey = next.y - p.y;
     const W length = sqrt(ex * ex + ey * ey);
-    p.nx = ey / length;
-    p.ny = -ex / length;
+    // A zero-length edge (a vertex repeated by the hull at mixed magnitudes, a fuzz finding) has
+    // no direction: its normal stays 0, so edge_extent falls back to the support bound instead of
+    // dividing by zero, and the disks of its end points still cover it.
+    p.nx = length > W(0) ? ey / length : W(0);
+    p.ny = length > W(0) ? -ex / length : W(0);
     p.support = p.nx * p.x + p.ny * p.y + q;
   }
   for (std::int32_t i = 0; i < ng; ++i) {

@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: MIT
+// Target `zone_diff_mpfr` (nightly): the zone record -> the float32 core (FP traps on) -> the MPFR
+// reference (reference_zone_mpfr, 30 digits) -> reference::compare_zones (NUM-1 with the bounds of
+// compare.hpp, NUM-2: A(W_ref; q_A,ref + q_B,ref) inside A(W_f32; q_f32)) -> oracle::check_zone
+// (BM-2 in MPFR with its analytic extremes, SZ-1 on the reference's step 2, SZ-2 on the float zone
+// and on the margin-free reference zone, SZ-3, SC-1 on every sector).
+// Findings: as `zone_diff` (crash, UB, FP trap, IN-1 against domain_oracle.hpp), plus every
+// requirement of the suite; a status different from the reference's is NUM-1 unless the input is
+// borderline. Slow (MPFR): run nightly; the ctest replay of its corpus stays small.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "fuzz/zone_harness.hpp"
+#include "reference/compare.hpp"
+#include "reference/oracle_suite.hpp"
+#ifdef SAMS_LIBFUZZER
+#include "fuzz/zone_mutator.hpp"
+#endif
+
+namespace {
+
+/// compare.hpp's NUM-1 verdict again with each bound raised to float32's resolution at the
+/// reference value (fuzz::float_resolution; d_j keeps its 1 unit): true when every output holds.
+bool within_float_resolution(const sams::reference::ReferenceZone<float>& f, const sams::reference::ReferenceZone<sams::reference::Mp>& r,
+                             const sams::reference::Comparison& c) {
+  const auto holds = [](double fv, const sams::reference::Mp& rv, double bound) {
+    const double ref = static_cast<double>(rv);
+    const double allowed = std::fmax(bound, sams::fuzz::float_resolution(ref));
+    return static_cast<double>(abs(sams::reference::Mp(fv) - rv)) <= allowed;
+  };
+  const double pb = c.point_bound, ab = c.alpha_bound;
+  if (!holds(f.box.s_min, r.box.s_min, pb) || !holds(f.box.s_max, r.box.s_max, pb) ||
+      !holds(f.box.alpha_min, r.box.alpha_min, ab) || !holds(f.box.alpha_max, r.box.alpha_max, ab) ||
+      !holds(f.radius.q, r.radius.q, pb) || f.points.size() != r.points.size() || f.scan.size() != r.scan.size()) {
+    return false;
+  }
+  for (std::size_t k = 0; k < r.points.size(); ++k) {
+    if (!holds(f.points[k].x, r.points[k].x, pb) || !holds(f.points[k].y, r.points[k].y, pb)) return false;
+  }
+  for (std::size_t j = 0; j < r.scan.size(); ++j) {
+    if (std::abs(static_cast<long>(f.scan[j]) - r.scan[j]) > 1) return false;
+  }
+  return true;
+}
+
+/// A failure of the oracle suite is a finding when its own worst witness fails on the harness's
+/// exact hull too (fuzz::FastZone, fuzz::sector_extent); a witness that holds there came from
+/// oracle::gift_wrap_hull dropping a vertex (zone_harness.hpp) and is only reported on stderr.
+void confirm_suite(const sams::VehicleConfig& config, const sams::reference::ReferenceZone<float>& zone,
+                   const sams::reference::ReferenceZone<sams::reference::Mp>& ref, const sams::oracle::SuiteReport& suite) {
+  using namespace sams;
+  using oracle::P2;
+  using oracle::Real;
+  using reference::Mp;
+  if (!suite.bm2.holds) fuzz::report_finding("BM-2", "BM(v, w) outside the float32 braking box (oracle suite, MPFR BM)");
+  const auto witness = [](const char* what, const oracle::SweepReport& r) {
+    std::fprintf(stderr, "%s witness: s=%.12Lg alpha=%.12Lg lambda=%.6Lg p=(%.9Lg, %.9Lg) -> (%.12Lg, %.12Lg)\n", what, r.s,
+                 r.alpha, r.lambda, r.footprint_point.x, r.footprint_point.y, r.image.x, r.image.y);
+  };
+  const fuzz::FastZone a = fuzz::float_zone(zone);
+  const std::vector<P2> w_ref = oracle::to_oracle_points(ref.points);
+  if (!suite.sz1.holds) {
+    witness("SZ-1", suite.sz1);
+    // The block of the witness's configuration: a corner of the reference box, or its centre.
+    const std::size_t n = config.shape.size();
+    const std::size_t per_motion = n * static_cast<std::size_t>(config.arc_segments + 1);
+    const Real corners[4][2] = {{static_cast<Real>(ref.box.s_min), static_cast<Real>(ref.box.alpha_min)},
+                                {static_cast<Real>(ref.box.s_min), static_cast<Real>(ref.box.alpha_max)},
+                                {static_cast<Real>(ref.box.s_max), static_cast<Real>(ref.box.alpha_min)},
+                                {static_cast<Real>(ref.box.s_max), static_cast<Real>(ref.box.alpha_max)}};
+    std::vector<P2> points = oracle::to_oracle_points(config.shape);
+    bool found = false;
+    for (std::size_t b = 0; b < 4 && !found; ++b) {
+      if (corners[b][0] == suite.sz1.s && corners[b][1] == suite.sz1.alpha) {
+        points.insert(points.end(), w_ref.begin() + static_cast<std::ptrdiff_t>(n + b * per_motion),
+                      w_ref.begin() + static_cast<std::ptrdiff_t>(n + (b + 1) * per_motion));
+        found = true;
+      }
+    }
+    if (!found) {  // the box centre
+      VehicleConfig no_scanner = config;
+      no_scanner.has_scanner = false;
+      std::vector<Vec2T<Mp>> mid;
+      (void)reference::reference_motion_points_mpfr(no_scanner, (ref.box.s_min + ref.box.s_max) / 2,
+                                                    (ref.box.alpha_min + ref.box.alpha_max) / 2, &mid);
+      const std::vector<P2> m = oracle::to_oracle_points(mid);
+      points.insert(points.end(), m.begin(), m.end());
+    }
+    if (fuzz::FastZone(points, 0).excess(suite.sz1.image) > 0) fuzz::report_finding("SZ-1", "a motion leaves conv(R u its step-2 points)");
+  }
+  if (!suite.sz2.holds) {
+    witness("SZ-2", suite.sz2);
+    if (a.excess(suite.sz2.image) > 0) fuzz::report_finding("SZ-2", "a motion of the braking box leaves A(W; q)");
+  }
+  if (!suite.sz2_margin_free.holds) {
+    witness("SZ-2 (margin-free)", suite.sz2_margin_free);
+    const fuzz::FastZone mf(w_ref, static_cast<Real>(Mp(ref.radius.q_a + ref.radius.q_b)));
+    if (mf.excess(suite.sz2_margin_free.image) > 0) {
+      fuzz::report_finding("SZ-2", "a motion of the reference box leaves the margin-free reference zone A(W_ref; q_A + q_B)");
+    }
+  }
+  if (!suite.sz3.holds) {
+    witness("SZ-3", suite.sz3);
+    if (a.excess(suite.sz3.image) > 0) fuzz::report_finding("SZ-3", "the area swept while braking leaves A(W; q)");
+  }
+  if (suite.has_scan && !suite.sc1.holds()) {
+    fuzz::ScanGeometry g = fuzz::scan_geometry(zone.points, zone.radius.q, config.scanner);
+    for (const int j : {suite.sc1.worst_short_sector, suite.sc1.worst_excess_sector}) {
+      if (j >= 0) fuzz::judge_scan(g, zone.scan, config.scanner, static_cast<std::size_t>(j), zone.scan.size());
+    }
+  }
+  std::fprintf(stderr, "the suite's witnesses hold on the exact hull: an oracle::gift_wrap_hull artefact, not a finding\n");
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace sams;
+  using fuzz::Domain;
+  fuzz::ZoneInput in;
+  fuzz::decode_zone(data, size, &in);
+  fuzz::g_current_input = &in;
+  const fuzz::CoreZone core = fuzz::run_core(in.config, in.box);
+  const Domain domain = fuzz::input_domain(in.config, in.box);
+  fuzz::judge_domain(in.config, in.box, core, domain);
+  if (core.prepared != Status::safe) {
+    // The reference prepares the same configuration (and must refuse it too); skip the MPFR cost
+    // of a configuration that is plainly outside.
+    if (!fuzz::finite_config(in.config)) return 0;
+  }
+  const reference::ReferenceZone<reference::Mp> ref = reference::reference_zone_mpfr(in.config, in.box);
+  if (ref.status != core.status) {
+    if (domain == Domain::borderline || ref.status == Status::scan_overflow || core.status == Status::scan_overflow) {
+      // scan_overflow is decided on d_j, which may differ by one unit; zone_diff judges that rule.
+      if (domain != Domain::inside || ref.status == Status::scan_overflow || core.status == Status::scan_overflow) return 0;
+    }
+    std::fprintf(stderr, "float32 %s, MPFR %s (domain: %s)\n", status_name(core.status), status_name(ref.status),
+                 fuzz::domain_name(domain));
+    static std::string what;
+    what = std::string("the float32 status differs from the MPFR reference's (") + status_name(core.status) + " vs " +
+           status_name(ref.status) + ")";
+    fuzz::report_finding("NUM-1", what.c_str());
+  }
+  if (core.status != Status::safe) return 0;
+  reference::Comparison cmp = reference::compare_zones(core.zone, ref);
+  if (!cmp.num1_holds && cmp.worst_name != "status" && within_float_resolution(core.zone, ref, cmp)) {
+    cmp.num1_holds = true;  // only bounds below float32's resolution were missed (fuzz_input.hpp)
+  }
+  if (!cmp.num1_holds) {
+    std::fprintf(stderr, "%s\n", reference::comparison_json(cmp).substr(0, 2000).c_str());
+    std::fprintf(stderr, "worst %s: normalised error %.4g\n", cmp.worst_name.c_str(), cmp.worst_error);
+    const std::string kind = cmp.worst_name.substr(0, cmp.worst_name.find('['));
+    if (kind == "d") {
+      // A reference d_j beyond 0.2 % + 1 unit of its own zone's exact extent: SC-1 of the
+      // core's algorithm in MPFR, not a float32 error.
+      const std::size_t j = static_cast<std::size_t>(cmp.worst_index);
+      std::vector<oracle::P2> wr = oracle::to_oracle_points(ref.points);
+      fuzz::ScanGeometry g = fuzz::scan_geometry_of_hull(fuzz::exact_hull(wr), static_cast<oracle::Real>(ref.radius.q), in.config.scanner);
+      const oracle::Real e = fuzz::sector_extent(g, j) / in.config.scanner.unit;
+      std::fprintf(stderr, "sector %zu: exact extent of the MPFR zone %.9Lg units, reference d %d\n", j, e, ref.scan[j]);
+      if (static_cast<oracle::Real>(ref.scan[j]) > e * 1.002L + 1 + 1e-6L * e) {
+        fuzz::report_finding("SC-1", "d_j of the MPFR instantiation exceeds its zone's exact extent by more than 0.2 % + 1 unit");
+      }
+    }
+    static std::string what;
+    what = "a float32 output (" + (kind == "W" ? std::string("W") : kind) + ") is beyond the NUM-1 bound of the MPFR reference";
+    fuzz::report_finding("NUM-1", what.c_str());
+  }
+  if (!cmp.num2_holds) {
+    std::fprintf(stderr, "NUM-2: worst excess %.6g m (inner q %.9g, %zu points)\n", cmp.num2_worst_excess,
+                 cmp.num2_inner_q, cmp.num2_points);
+    // Confirmed on the harness's exact hull (oracle::gift_wrap_hull can drop a vertex, see
+    // zone_harness.hpp), with the same boundary samples.
+    const std::vector<oracle::P2> inner = oracle::to_oracle_points(ref.points);
+    oracle::P2 worst{};
+    const oracle::Real excess = fuzz::containment_excess(fuzz::float_zone(core.zone), inner,
+                                                         static_cast<oracle::Real>(reference::Mp(ref.radius.q_a + ref.radius.q_b)), &worst);
+    if (excess > 0) {
+      std::fprintf(stderr, "exact hull: (%.12Lg, %.12Lg) is %.6Lg m outside\n", worst.x, worst.y, excess);
+      fuzz::report_finding("NUM-2", "the margin-free reference zone is not inside the float32 zone");
+    }
+    std::fprintf(stderr, "NUM-2 not confirmed on the exact hull (worst %.6Lg m): an oracle::gift_wrap_hull artefact\n", excess);
+  }
+  oracle::SuiteOptions options;
+  options.bm_grid = 9;
+  options.bm_random = 16;
+  options.sweep.lambdas = 9;
+  options.sweep.random_lambdas = 2;
+  options.sweep.per_edge = 2;
+  options.sweep.grid = 3;
+  options.sweep.random_configs = 4;
+  options.scan_sampling = 0;
+  const oracle::SuiteReport suite = oracle::check_zone(in.config, in.box, core.zone, ref, options);
+  if (!suite.holds()) {
+    std::fprintf(stderr, "%s", suite.summary().c_str());
+    confirm_suite(in.config, core.zone, ref, suite);
+  }
+  return 0;
+}
