@@ -1078,7 +1078,8 @@ class Job:
         original = (self.snapshot / m.file).read_text()
         assert hashlib.sha256(original.encode()).hexdigest() == m.src_sha, "snapshot differs from catalogue"
         rec = {"id": m.id, "file": m.file, "line": m.line, "col": m.col, "operator": m.operator,
-               "note": m.note, "src_sha": m.src_sha, "job": self.index}
+               "note": m.note, "src_sha": m.src_sha, "job": self.index,
+               "excluded_tests": sorted(self.excluded)}
         selective = self.opts.rebuild == "selective" and m.selective and self.sensitivity is not None \
             and m.file in self.sensitivity
         rec["rebuild"] = "selective" if selective else "full"
@@ -1433,9 +1434,21 @@ def cmd_report(args):
     }
     if rows:
         per = cost["mean_total_s"]
+        # mutants outside a header function body (limits.hpp constants, default member
+        # initialisers, constexpr functions, core/src) rebuild every object that includes the file
+        full = [m for m in muts if not m.selective and m.file.endswith(".hpp")]
+        full_s = 300.0
+        rc_path = HERE / "rebuild_cost.json"
+        if rc_path.exists():
+            vals = [v["seconds"] for k, v in json.loads(rc_path.read_text()).items() if not k.startswith("_") and k.endswith(".hpp")]
+            if vals:
+                full_s = max(vals)
         cost["catalogue_size"] = len(muts)
-        cost["estimated_full_catalogue_hours_1_job"] = round(per * len(muts) / 3600, 1)
-        cost["estimated_full_catalogue_hours_2_jobs"] = round(per * len(muts) / 3600 / 2, 1)
+        cost["full_rebuild_mutants"] = len(full)
+        cost["full_rebuild_s"] = full_s
+        total = per * (len(muts) - len(full)) + full_s * len(full)
+        cost["estimated_full_catalogue_hours_1_job"] = round(total / 3600, 1)
+        cost["estimated_full_catalogue_hours_2_jobs"] = round(total / 3600 / 2, 1)
     survivors = [r for r in rows if r["status"] == "survived" and not r["equivalent"]]
     eq_killed = [r for r in rows if r["equivalent"] and r["status"] == "killed"]
     notes = {}
@@ -1458,7 +1471,7 @@ def cmd_report(args):
         "per_variant": per_variant,
         "killed_by": dict(sorted(killers.items(), key=lambda kv: -kv[1])),
         "kills_per_test": dict(sorted(kills_any.items(), key=lambda kv: -kv[1])),
-        "killed_only_by_golden_hashes": [{"id": i, "diff": byid[i].diff} for i in only_golden],
+        "killed_only_by_golden_hashes": [{"id": i, "diff": byid[i].diff, "why": None} for i in only_golden],
         "cost": cost,
         "stale_results": stale,
         "survivors": [{"id": r["id"], "operator": r["operator"], "note": r["note"], "diff": r["diff"],
@@ -1468,6 +1481,8 @@ def cmd_report(args):
         "equivalent_but_killed": [r["id"] for r in eq_killed],
         "mutants": [{k: v for k, v in r.items() if k not in ("diff",)} for r in rows],
     }
+    for s in report["killed_only_by_golden_hashes"]:
+        s["why"] = notes.get(s["id"])
     sanity = HERE / "sanity.json"
     if sanity.exists():
         report["sanity"] = json.loads(sanity.read_text())
@@ -1558,9 +1573,15 @@ def render_md(rep) -> str:
     c = rep["cost"]
     L.append("\n## Cost\n")
     L.append(f"{c['mutants_run']} mutants run; mean build {c['mean_build_s']} s, mean tests {c['mean_test_s']} s "
-             f"(compiling mutants only), mean total {c['mean_total_s']} s per mutant on one job. The full catalogue "
-             f"({c.get('catalogue_size')} mutants) takes about {c.get('estimated_full_catalogue_hours_1_job')} h on one job, "
-             f"{c.get('estimated_full_catalogue_hours_2_jobs')} h with `--jobs 2` on a free machine.\n")
+             f"(compiling mutants only), mean total {c['mean_total_s']} s per mutant (build errors included) on one job, "
+             f"measured on the shared machine (ninja -j1, nice 10). A mutant inside a function body of a header recompiles "
+             f"only the objects that hold that header's code (selective rebuild, 2-18 objects); the "
+             f"{c.get('full_rebuild_mutants')} mutants outside function bodies (limits.hpp constants, default member "
+             f"initialisers, constexpr functions) recompile every object that includes the file, ~{c.get('full_rebuild_s'):.0f} s each. "
+             f"The full catalogue ({c.get('catalogue_size')} mutants) takes about {c.get('estimated_full_catalogue_hours_1_job')} h on one job, "
+             f"{c.get('estimated_full_catalogue_hours_2_jobs')} h with `--jobs 2` (less on a free machine).\n")
+    if rep.get("stale_results"):
+        L.append(f"{rep['stale_results']} older results are for an earlier text of their file and are not counted.\n")
     L.append("\n## Survivors\n")
     if not rep["survivors"]:
         L.append("None.\n")
@@ -1570,6 +1591,14 @@ def render_md(rep) -> str:
             L.append(f"{s['note']}.\n")
         L.append(f"Why it survives: {s.get('why') or 'not analysed'}\n")
         L.append("```diff\n" + s["diff"] + "```\n")
+    if rep.get("killed_only_by_golden_hashes"):
+        L.append("\n## Killed by the golden hashes alone\n")
+        L.append("Every requirement-checking test passes on these mutants; only the change detector fails.\n")
+        for s in rep["killed_only_by_golden_hashes"]:
+            L.append(f"### `{s['id']}`\n")
+            if s.get("why"):
+                L.append(f"{s['why']}\n")
+            L.append("```diff\n" + s["diff"] + "```\n")
     if rep["timeouts"]:
         L.append("\n## Timeouts\n")
         for s in rep["timeouts"]:
