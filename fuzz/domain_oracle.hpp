@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "sams/types.hpp"
@@ -158,9 +159,68 @@ inline long double orientation_ld(const Vec2& a, const Vec2& b, const Vec2& p, l
   return t1 - t2;
 }
 
-/// Whether p lies in conv(pts) or on its boundary: own monotone chain in long double (its
-/// rounding errs far inside the band), then p against every hull edge with the band of
-/// orientation_ld. One point: exact equality. Two hull vertices (a collinear set): on the segment.
+/// The exact sign of the orientation of three float points (Shewchuk-style expansion arithmetic
+/// in double: every difference of two floats is an exact two-term sum, every product of two
+/// doubles an exact two-term sum via fma, and the sign of the exact sum of the 16 terms is the
+/// sign of its largest component). Floats as doubles never underflow here (products >= 2^-596).
+inline int orientation_sign_exact(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const auto two_sum = [](double x, double y, double* s, double* e) {
+    *s = x + y;
+    const double bv = *s - x;
+    const double av = *s - bv;
+    *e = (x - av) + (y - bv);
+  };
+  double d[4][2];  // bx - ax, cy - ay, by - ay, cx - ax, each as (sum, error)
+  two_sum(b.x, -static_cast<double>(a.x), &d[0][0], &d[0][1]);
+  two_sum(c.y, -static_cast<double>(a.y), &d[1][0], &d[1][1]);
+  two_sum(b.y, -static_cast<double>(a.y), &d[2][0], &d[2][1]);
+  two_sum(c.x, -static_cast<double>(a.x), &d[3][0], &d[3][1]);
+  double expansion[40];
+  int n = 0;
+  const auto grow = [&](double t) {  // adds t to the nonoverlapping expansion, exactly
+    double q = t;
+    for (int i = 0; i < n; ++i) {
+      double s, e;
+      two_sum(q, expansion[i], &s, &e);
+      expansion[i] = e;
+      q = s;
+    }
+    expansion[n++] = q;
+  };
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      const double p1 = d[0][i] * d[1][j];
+      grow(p1);
+      grow(std::fma(d[0][i], d[1][j], -p1));
+      const double p2 = d[2][i] * d[3][j];
+      grow(-p2);
+      grow(-std::fma(d[2][i], d[3][j], -p2));
+    }
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    if (expansion[i] != 0) return expansion[i] > 0 ? 1 : -1;
+  }
+  return 0;
+}
+
+/// Distance from p to the segment [a, b] in long double.
+inline long double segment_distance_ld(const Vec2& a, const Vec2& b, const Vec2& p) {
+  using LD = long double;
+  const LD ex = static_cast<LD>(b.x) - a.x, ey = static_cast<LD>(b.y) - a.y;
+  const LD px = static_cast<LD>(p.x) - a.x, py = static_cast<LD>(p.y) - a.y;
+  const LD len2 = ex * ex + ey * ey;
+  const LD t = len2 > 0 ? std::clamp((px * ex + py * ey) / len2, 0.0L, 1.0L) : 0.0L;
+  return std::hypot(px - t * ex, py - t * ey);
+}
+
+/// Whether p lies in conv(pts) or on its boundary. The truth comes from an own monotone chain
+/// with the exact orientation (a long double chain once dropped a true vertex, (0, 0) next to
+/// (2^-119, 2^-126): a harness finding) and exact edge tests. The core decides with double
+/// orientations, which err for points within ~2^-50 M of the boundary (M the largest coordinate)
+/// and, at mixed magnitudes, build a hull that differs from the true one by that much; so a
+/// position within 2^-40 M of the boundary is borderline, inside or outside, unless it is decided
+/// exactly: a footprint point is inside, and so is a point on an edge whose orientation terms are
+/// exactly zero (an axis-parallel edge through it).
 inline Domain point_in_hull(std::vector<Vec2> pts, const Vec2& p) {
   using LD = long double;
   const auto less = [](const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); };
@@ -170,38 +230,45 @@ inline Domain point_in_hull(std::vector<Vec2> pts, const Vec2& p) {
   for (const Vec2& q : pts) {
     if (same(q, p)) return Domain::inside;  // the scanner on a footprint point
   }
-  if (pts.size() == 1) return Domain::outside;
+  LD scale = std::fmax(std::fabs(static_cast<LD>(p.x)), std::fabs(static_cast<LD>(p.y)));
+  for (const Vec2& q : pts) scale = std::fmax(scale, std::fmax(std::fabs(static_cast<LD>(q.x)), std::fabs(static_cast<LD>(q.y))));
+  const LD tol = scale * 0x1p-40L;
+  if (pts.size() == 1) {
+    return std::hypot(static_cast<LD>(p.x) - pts[0].x, static_cast<LD>(p.y) - pts[0].y) <= tol ? Domain::borderline
+                                                                                                 : Domain::outside;
+  }
   std::vector<Vec2> h(2 * pts.size());
   std::size_t k = 0;
-  LD band;
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && orientation_ld(h[k - 2], h[k - 1], pts[i], &band) <= 0) --k;
+    while (k >= 2 && orientation_sign_exact(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
     h[k++] = pts[i];
   }
   for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
-    while (k >= lower && orientation_ld(h[k - 2], h[k - 1], pts[i], &band) <= 0) --k;
+    while (k >= lower && orientation_sign_exact(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
     h[k++] = pts[i];
   }
   h.resize(k - 1);
   if (h.size() < 2) h = {pts.front(), pts.back()};
-  if (h.size() == 2) {
-    const Vec2& a = pts.front();
-    const Vec2& b = pts.back();
-    const LD o = orientation_ld(a, b, p, &band);
-    if (std::fabs(o) > band) return Domain::outside;
-    const bool between = !less(p, a) && !less(b, p);
-    if (o == 0 && band == 0) return between ? Domain::inside : Domain::outside;
-    const LD ex = static_cast<LD>(b.x) - a.x, ey = static_cast<LD>(b.y) - a.y;
-    const LD t = ((static_cast<LD>(p.x) - a.x) * ex + (static_cast<LD>(p.y) - a.y) * ey) / (ex * ex + ey * ey);
-    return (t < -1e-9L || t > 1 + 1e-9L) ? Domain::outside : Domain::borderline;
+  LD band;
+  LD nearest = std::numeric_limits<LD>::infinity();  // distance to the boundary
+  bool outside = false, exactly_on_edge = false;
+  const std::size_t edges = h.size() == 2 ? 1 : h.size();
+  for (std::size_t i = 0; i < edges; ++i) {
+    const Vec2& a = h[i];
+    const Vec2& b = h[(i + 1) % h.size()];
+    (void)orientation_ld(a, b, p, &band);
+    const int sign = orientation_sign_exact(a, b, p);
+    if (h.size() == 2) {
+      outside = sign != 0 || less(p, a) || less(b, p);
+    } else if (sign < 0) {
+      outside = true;
+    }
+    if (sign == 0 && band == 0 && !less(p, std::min(a, b, less)) && !less(std::max(a, b, less), p)) exactly_on_edge = true;
+    nearest = std::fmin(nearest, segment_distance_ld(a, b, p));
   }
-  Domain verdict = Domain::inside;
-  for (std::size_t i = 0; i < h.size(); ++i) {
-    const LD o = orientation_ld(h[i], h[(i + 1) % h.size()], p, &band);
-    if (o < -band) return Domain::outside;
-    if (o <= band && !(o == 0 && band == 0)) verdict = Domain::borderline;
-  }
-  return verdict;
+  if (exactly_on_edge && !outside) return Domain::inside;
+  if (nearest <= tol) return Domain::borderline;
+  return outside ? Domain::outside : Domain::inside;
 }
 
 /// The scanner rules of SPEC §3 (config finite and its shape in the domain): unit in [1e-6, 1],

@@ -134,7 +134,7 @@ std::uint32_t input_hash(const std::uint8_t* data, std::size_t size);
 /// same tolerance 1e-15 max(1, |coordinates|, q)), decided by signed distances to the edge lines
 /// (unit normals precomputed; a first pass in double) and falling back to exact segment
 /// distances (long double) only for the edges a point is near or beyond. exact_hull of P;
-/// agrees with oracle::ConvexZone (cross_check_zone).
+/// agrees with oracle::hull_distance on that hull (cross_check_zone).
 class FastZone {
  public:
   FastZone(std::span<const P2> points, Real q);
@@ -211,7 +211,8 @@ RigidMotion rigid_motion(Real s, Real alpha);
 /// rigid_motion against oracle::motion (a self-check; aborts on disagreement).
 void cross_check_motion(std::span<const P2> footprint, Real s, Real alpha);
 
-/// FastZone against oracle::ConvexZone on the given points (a self-check; aborts on disagreement).
+/// FastZone against oracle::hull_distance on its own hull, with oracle::ConvexZone's tolerance for
+/// the points `w` and q (a self-check; aborts on disagreement).
 void cross_check_zone(const FastZone& fast, std::span<const P2> w, Real q, std::span<const P2> queries);
 
 }  // namespace sams::fuzz
