@@ -13,3 +13,56 @@ target_compile_features(sams_core PUBLIC cxx_std_20)
 target_compile_options(sams_core PRIVATE
   -Wall -Wextra -Wconversion -Wdouble-promotion -Wswitch-enum -Wshadow -Werror
   -fno-exceptions -fno-rtti)
+
+# Mutation testing (issue 7, reports/mutation/mutate.py): SAMS_CORE_OVERLAY names a full copy of
+# core/include into which the tool writes one mutant at a time. Every target that compiles
+# core/src (sams_core and its sanitized copy, fuzz/sams_core_sanitized) then reads its core
+# headers from the copy (BEFORE PRIVATE, so ninja's depfiles point at the copy and only those
+# translation units depend on it); tests, properties, fuzz harnesses and the double/MPFR
+# reference keep compiling against the unmutated core/include: the system under test is
+# mutated, the oracle stays intact. The core's TUs are also compiled with
+# -Ddetail=${SAMS_CORE_OVERLAY_DETAIL}: the helpers of namespace sams::detail are templates and
+# inline functions, emitted as weak (COMDAT) symbols by every TU that uses them (the reference's
+# double instantiations, which the float core also uses as its Wide type), and the linker keeps
+# the first copy it sees; with their own namespace the mutated core can only call its own copies.
+# Empty (the default): off, an ordinary build.
+set(SAMS_CORE_OVERLAY "" CACHE PATH "Mutation testing: a copy of core/include that the core's own sources compile against (empty: off)")
+set(SAMS_CORE_OVERLAY_DETAIL "sams_mutant_detail" CACHE STRING
+    "Mutation testing: the name namespace sams::detail gets in the overlay build (empty: no rename)")
+if(SAMS_CORE_OVERLAY)
+  if(NOT EXISTS "${SAMS_CORE_OVERLAY}/sams/pipeline.hpp")
+    message(FATAL_ERROR "SAMS_CORE_OVERLAY=${SAMS_CORE_OVERLAY} is not a copy of core/include")
+  endif()
+  # Runs at the end of the top-level CMakeLists.txt, when fuzz/ has defined its sanitized copy.
+  function(sams_apply_core_overlay)
+    set(dirs "${PROJECT_SOURCE_DIR}")
+    set(applied "")
+    while(dirs)
+      list(POP_FRONT dirs dir)
+      get_property(subdirs DIRECTORY "${dir}" PROPERTY SUBDIRECTORIES)
+      list(APPEND dirs ${subdirs})
+      get_property(targets DIRECTORY "${dir}" PROPERTY BUILDSYSTEM_TARGETS)
+      foreach(target IN LISTS targets)
+        get_target_property(sources ${target} SOURCES)
+        get_target_property(target_dir ${target} SOURCE_DIR)
+        set(compiles_core OFF)
+        foreach(source IN LISTS sources)
+          cmake_path(ABSOLUTE_PATH source BASE_DIRECTORY "${target_dir}" NORMALIZE)
+          cmake_path(IS_PREFIX CMAKE_CURRENT_FUNCTION_LIST_DIR "${source}" NORMALIZE in_core)
+          if(in_core AND source MATCHES "/src/[^/]+\\.cpp$")
+            set(compiles_core ON)
+          endif()
+        endforeach()
+        if(compiles_core)
+          target_include_directories(${target} BEFORE PRIVATE "${SAMS_CORE_OVERLAY}")
+          if(SAMS_CORE_OVERLAY_DETAIL)
+            target_compile_definitions(${target} PRIVATE detail=${SAMS_CORE_OVERLAY_DETAIL})
+          endif()
+          list(APPEND applied ${target})
+        endif()
+      endforeach()
+    endwhile()
+    message(STATUS "Core overlay ${SAMS_CORE_OVERLAY} (namespace detail -> '${SAMS_CORE_OVERLAY_DETAIL}'): ${applied}")
+  endfunction()
+  cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL sams_apply_core_overlay)
+endif()

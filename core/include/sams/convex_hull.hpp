@@ -12,10 +12,9 @@ namespace sams {
 
 /// Counter-clockwise hull vertices of `points`, starting at the lexicographically smallest;
 /// duplicates and collinear points are dropped, so 1 point or 2 points are valid results for
-/// degenerate input. The orientation predicate runs in Wide precision: exact for float points
-/// whose coordinates are within a factor 2^29 of each other, otherwise its sign can be wrong only
-/// for points within ~2^-50 M of a hull edge (M the largest |coordinate|), which the numerical
-/// margin q_num = 1e-3 M absorbs many times over. Needs scratch of points.size() and hull of hull_capacity(points.size())
+/// degenerate input. For float points the orientation predicate is exact (orientation_sign), so
+/// the result is the exact hull of the input, whatever the spread of magnitudes; for wider S it
+/// runs in S. Needs scratch of points.size() and hull of hull_capacity(points.size())
 /// elements. Fails with shape_empty (no points) or capacity_exceeded (nothing written).
 template <class S>
 [[nodiscard]] Status convex_hull(std::span<const Vec2T<S>> points, std::span<Vec2T<S>> scratch,

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <utility>
 
 #include "sams/detail/common.hpp"
@@ -11,9 +12,7 @@
 
 namespace sams::detail {
 
-/// Twice the signed area of (a, b, c), in Wide precision: > 0 when c is left of a->b. For float
-/// input the coordinate differences and products are exact in double for coordinates of similar
-/// magnitude, so the sign is right even for nearly collinear points.
+/// Twice the signed area of (a, b, c), in Wide precision: > 0 when c is left of a->b.
 template <class S>
 WideOf<S> orientation(const Vec2T<S>& a, const Vec2T<S>& b, const Vec2T<S>& c) {
   using W = WideOf<S>;
@@ -22,6 +21,84 @@ WideOf<S> orientation(const Vec2T<S>& a, const Vec2T<S>& b, const Vec2T<S>& c) {
   const W acx = static_cast<W>(c.x) - static_cast<W>(a.x);
   const W acy = static_cast<W>(c.y) - static_cast<W>(a.y);
   return abx * acy - aby * acx;
+}
+
+/// Error-free a + b = s + e (Knuth's two-sum), for the exact predicate below.
+inline void two_sum(double a, double b, double& s, double& e) {
+  s = a + b;
+  const double bv = s - a;
+  e = (a - (s - bv)) + (b - bv);
+}
+
+/// The exact sign (-1, 0, 1) of orientation(a, b, c) for float points. Coordinate differences
+/// are exact in double only within an exponent gap of 2^29, and the fuzzer found hulls that
+/// repeat a vertex where points mix 1e-22 m and subnormal coordinates. So this is Shewchuk's
+/// orient2d filter and, when it cannot decide, the determinant expanded into six products of
+/// floats (each exact in double) summed without error.
+inline int orientation_sign_exact(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double left = (static_cast<double>(a.x) - static_cast<double>(c.x)) *
+                      (static_cast<double>(b.y) - static_cast<double>(c.y));
+  const double right = (static_cast<double>(a.y) - static_cast<double>(c.y)) *
+                       (static_cast<double>(b.x) - static_cast<double>(c.x));
+  const double det = left - right;
+  // orient2d's bound (3 + 16 eps) eps (|left| + |right|), eps = 2^-53; nothing underflows:
+  // every value is a multiple of 2^-149 and every nonzero product at least 2^-298.
+  constexpr double kBound = (3.0 + 16.0 * 0x1p-53) * 0x1p-53;
+  const double bound = kBound * ((left < 0 ? -left : left) + (right < 0 ? -right : right));
+  if (det > bound) {
+    return 1;
+  }
+  if (-det > bound) {
+    return -1;
+  }
+  // det = ax by - ax cy - cx by - ay bx + ay cx + cy bx.
+  const double ax = a.x, ay = a.y, bx = b.x, by = b.y, cx = c.x, cy = c.y;
+  const double terms[6] = {ax * by, -(ax * cy), -(cx * by), -(ay * bx), ay * cx, cy * bx};
+  // Grow a nonoverlapping expansion term by term; its sign is that of its largest component.
+  double expansion[6];
+  std::int32_t length = 0;
+  for (const double t : terms) {
+    double q = t;
+    for (std::int32_t i = 0; i < length; ++i) {
+      double sum;
+      double error;
+      two_sum(q, expansion[i], sum, error);
+      expansion[i] = error;
+      q = sum;
+    }
+    expansion[length++] = q;
+  }
+  for (std::int32_t i = length - 1; i >= 0; --i) {
+    if (expansion[i] != 0.0) {
+      return expansion[i] > 0.0 ? 1 : -1;
+    }
+  }
+  return 0;
+}
+
+/// The sign of orientation(a, b, c): exact when every coordinate is a float (the core, and the
+/// reference on a configuration's own points, so that both decide a scanner on the footprint's
+/// boundary alike); otherwise the sign of the Wide value.
+template <class S>
+int orientation_sign(const Vec2T<S>& a, const Vec2T<S>& b, const Vec2T<S>& c) {
+  if constexpr (std::is_same_v<S, float>) {
+    return orientation_sign_exact(a, b, c);
+  } else {
+    const auto as_float = [](const S& x, float* f) {
+      *f = static_cast<float>(x);
+      return S(*f) == x;
+    };
+    Vec2 fa;
+    Vec2 fb;
+    Vec2 fc;
+    if (as_float(a.x, &fa.x) && as_float(a.y, &fa.y) && as_float(b.x, &fb.x) &&
+        as_float(b.y, &fb.y) && as_float(c.x, &fc.x) && as_float(c.y, &fc.y)) {
+      return orientation_sign_exact(fa, fb, fc);
+    }
+    const WideOf<S> o = orientation(a, b, c);
+    const WideOf<S> zero(0);
+    return o > zero ? 1 : (o < zero ? -1 : 0);
+  }
 }
 
 template <class S>
@@ -105,7 +182,6 @@ void natural_merge_sort(Vec2T<S>* a, Vec2T<S>* temp, std::int32_t count) {
 /// inside the hull; repeated vertices are dropped so that no edge has zero length.
 template <class S>
 std::int32_t akl_toussaint_filter(std::span<const Vec2T<S>> points, Vec2T<S>* out) {
-  using W = WideOf<S>;
   // Counter-clockwise support directions: -x, -x-y, -y, x-y, x, x+y, y, y-x; each is the
   // maximum or the minimum of x, x+y, y or x-y.
   std::int32_t arg[8] = {0, 0, 0, 0, 0, 0, 0, 0};
@@ -166,29 +242,15 @@ std::int32_t akl_toussaint_filter(std::span<const Vec2T<S>> points, Vec2T<S>* ou
   const S box_x_hi = min_of(min_of(corner(4).x, corner(5).x), corner(7).x);
   const S box_y_lo = max_of(max_of(corner(1).y, corner(2).y), corner(7).y);
   const S box_y_hi = min_of(min_of(corner(5).y, corner(6).y), corner(3).y);
-  W ax[8];
-  W ay[8];
-  W ex[8];
-  W ey[8];
-  for (std::int32_t i = 0; i < corners; ++i) {
-    const Vec2T<S>& a = polygon[i];
-    const Vec2T<S>& b = polygon[i + 1 < corners ? i + 1 : 0];
-    ax[i] = static_cast<W>(a.x);
-    ay[i] = static_cast<W>(a.y);
-    ex[i] = static_cast<W>(b.x) - ax[i];
-    ey[i] = static_cast<W>(b.y) - ay[i];
-  }
-  const W zero(0);
   std::int32_t kept = 0;
   for (const Vec2T<S>& p : points) {
     if (p.x > box_x_lo && p.x < box_x_hi && p.y > box_y_lo && p.y < box_y_hi) {
       continue;
     }
-    const W x = static_cast<W>(p.x);
-    const W y = static_cast<W>(p.y);
+    // Exact: a hull vertex judged inside would be lost from the hull.
     bool inside = true;
     for (std::int32_t i = 0; inside && i < corners; ++i) {
-      inside = ex[i] * (y - ay[i]) - ey[i] * (x - ax[i]) > zero;
+      inside = orientation_sign(polygon[i], polygon[i + 1 < corners ? i + 1 : 0], p) > 0;
     }
     if (!inside) {
       out[kept] = p;
@@ -226,12 +288,11 @@ Status convex_hull(std::span<const Vec2T<S>> points, std::span<Vec2T<S>> scratch
     *hull_count = 1;
     return Status::safe;
   }
-  const WideOf<S> zero(0);
   const Vec2T<S>* p = scratch.data();
   Vec2T<S>* h = hull.data();
   std::int32_t k = 0;
   for (std::int32_t i = 0; i < m; ++i) {  // lower chain, left to right
-    while (k >= 2 && orientation(h[k - 2], h[k - 1], p[i]) <= zero) {
+    while (k >= 2 && orientation_sign(h[k - 2], h[k - 1], p[i]) <= 0) {
       --k;
     }
     h[k] = p[i];
@@ -239,7 +300,7 @@ Status convex_hull(std::span<const Vec2T<S>> points, std::span<Vec2T<S>> scratch
   }
   const std::int32_t lower = k + 1;
   for (std::int32_t i = m - 2; i >= 0; --i) {  // upper chain, right to left
-    while (k >= lower && orientation(h[k - 2], h[k - 1], p[i]) <= zero) {
+    while (k >= lower && orientation_sign(h[k - 2], h[k - 1], p[i]) <= 0) {
       --k;
     }
     h[k] = p[i];

@@ -150,15 +150,14 @@ Status check_scanner(const ScannerConfigT<S>& sc, std::span<const Vec2T<S>> shap
   (void)detail::convex_hull(shape, std::span<Vec2T<S>>(scratch), std::span<Vec2T<S>>(hull), &count);
   const Vec2T<S> s{sc.x, sc.y};
   bool inside = true;
-  const WideOf<S> zero(0);
   if (count == 1) {
     inside = same_point(hull[0], s);
   } else if (count == 2) {
-    inside = orientation(hull[0], hull[1], s) == zero &&
+    inside = orientation_sign(hull[0], hull[1], s) == 0 &&
              !lexicographic_less(s, hull[0]) && !lexicographic_less(hull[1], s);
   } else {
     for (std::int32_t i = 0; i < count; ++i) {
-      if (orientation(hull[i], hull[(i + 1) % count], s) < zero) {
+      if (orientation_sign(hull[i], hull[(i + 1) % count], s) < 0) {
         inside = false;
       }
     }
