@@ -29,7 +29,8 @@ common=(-std=c++20 -g -ffp-exception-behavior=strict -ffp-contract=off -DSAMS_LI
 # -O2 as production builds the core (top-level CMakeLists.txt); UBSan and ASan checks are
 # inserted before optimisation, so they stay. FUZZ_OPT overrides (OSS-Fuzz's CFLAGS carry -O1).
 read -r -a opt <<<"${FUZZ_OPT--O2}"
-instrumented=("${opt[@]}" "${common[@]}" "${instrument[@]}")
+instrumented=("${opt[@]}" "${common[@]}" "${instrument[@]}"
+              -fsanitize-coverage-ignorelist="$root/fuzz/coverage-ignorelist.txt")
 # The judge's objects share the C++ library of the instrumented ones (OSS-Fuzz builds with
 # -stdlib=libc++ in CXXFLAGS): any -stdlib= flag of FUZZ_CXXFLAGS is passed to them too.
 stdlib=()
@@ -47,6 +48,7 @@ stale() {
   local o="$1" d="${1%.o}.d"
   [[ -f "$o" && -f "$d" && -f "$o.flags" ]] || return 0
   [[ "$(cat "$o.flags")" == "$2" ]] || return 0
+  [[ "$root/fuzz/coverage-ignorelist.txt" -nt "$o" ]] && return 0
   local f
   for f in $(sed -e 's/^[^:]*://' -e 's/\\$//' "$d"); do
     [[ "$f" -nt "$o" ]] && return 0

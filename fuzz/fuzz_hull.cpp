@@ -168,29 +168,49 @@ kOracle Failure judge(const sams::Vec2* points, std::size_t n, const sams::Vec2*
   return {};
 }
 
-}  // namespace
-
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using sams::Vec2;
-  if (size < 2) return -1;
+// Decoding, sentinels and their checks stay out of the coverage instrumentation too: their
+// size_t loops cost a traced 64-bit compare per element and add no feature of the core.
+kOracle std::size_t decode(const std::uint8_t* data, std::size_t size, sams::Vec2* points, LD* scale) {
   const std::size_t count = std::min<std::size_t>(data[0] | (data[1] << 8), kMaxPoints);
-  Vec2 points[kMaxPoints];
   std::size_t n = 0;
   for (std::size_t i = 0; i < count; ++i) {
-    const Vec2 p{sams::fuzz::float_at(data, size, 2 + 8 * i), sams::fuzz::float_at(data, size, 2 + 8 * i + 4)};
+    const sams::Vec2 p{sams::fuzz::float_at(data, size, 2 + 8 * i), sams::fuzz::float_at(data, size, 2 + 8 * i + 4)};
     // |coordinate| <= 1e18 keeps the long double check free of overflow; zone points are < 1e4.
     if (std::isfinite(p.x) && std::isfinite(p.y) && std::fabs(p.x) < 1e18f && std::fabs(p.y) < 1e18f) {
       points[n++] = p;
     }
   }
-  if (n == 0) return -1;
+  *scale = 0;
+  for (std::size_t i = 0; i < n; ++i) *scale = std::fmax(*scale, std::fmax(std::fabs(points[i].x), std::fabs(points[i].y)));
+  return n;
+}
+
+constexpr float kSentinel = -12345.0f;
+
+kOracle void fill_sentinels(sams::Vec2* a, std::size_t count) {
+  for (std::size_t i = 0; i < count; ++i) a[i] = sams::Vec2{kSentinel, kSentinel};
+}
+
+kOracle bool sentinels_intact(const sams::Vec2* a, std::size_t from, std::size_t to) {
+  for (std::size_t i = from; i < to; ++i) {
+    if (a[i].x != kSentinel) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using sams::Vec2;
+  if (size < 2) return -1;
+  Vec2 points[kMaxPoints];
   LD scale = 0;
-  for (std::size_t i = 0; i < n; ++i) scale = std::fmax(scale, std::fmax(std::fabs(points[i].x), std::fabs(points[i].y)));
-  constexpr float kSentinel = -12345.0f;
+  const std::size_t n = decode(data, size, points, &scale);
+  if (n == 0) return -1;
   Vec2 scratch[kMaxPoints + 4];
   Vec2 hull[2 * kMaxPoints + 4];
-  std::fill(std::begin(scratch), std::end(scratch), Vec2{kSentinel, kSentinel});
-  std::fill(std::begin(hull), std::end(hull), Vec2{kSentinel, kSentinel});
+  fill_sentinels(scratch, n + 4);
+  fill_sentinels(hull, 2 * n + 4);
   std::int32_t k = 0;
   sams::Status st;
   {
@@ -198,12 +218,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     st = sams::convex_hull(std::span<const Vec2>(points, n), std::span<Vec2>(scratch, n), std::span<Vec2>(hull, 2 * n), &k);
   }
   if (st != sams::Status::safe) sams::fuzz::report_finding("hull", "a non-empty point set was refused");
-  for (std::size_t i = n; i < n + 4; ++i) {
-    if (scratch[i].x != kSentinel) sams::fuzz::report_finding("IN-1", "scratch written past its capacity");
-  }
-  for (std::size_t i = 2 * n; i < 2 * n + 4; ++i) {
-    if (hull[i].x != kSentinel) sams::fuzz::report_finding("IN-1", "hull written past its capacity");
-  }
+  if (!sentinels_intact(scratch, n, n + 4)) sams::fuzz::report_finding("IN-1", "scratch written past its capacity");
+  if (!sentinels_intact(hull, 2 * n, 2 * n + 4)) sams::fuzz::report_finding("IN-1", "hull written past its capacity");
   const Failure f = judge(points, n, hull, k, scale);
   if (f.requirement != nullptr) {
     if (f.distance > 0) {
