@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 
+#include "reference/oracle_tangent.hpp"
 #include "reference/compare.hpp"
 #include "reference/oracle_braking.hpp"
 #include "reference/oracle_geometry.hpp"
@@ -654,6 +655,13 @@ ReplayResult run_replay_checks(const VehicleConfig& config, const VelocityBox& b
                                                        std::to_string(first.points().size()) +
                                                        " points: counter-clockwise, convex, complete")
                                     : fail("HULL", hull));
+  // SZ-1's construction: containment passes a zone too large, this pins W to Fig. 8.
+  const oracle::TangentReport tangent = oracle::check_tangent_points(config.shape, config.arc_segments, f32.box, f32.points);
+  out.checks.push_back(verdict("SZ-1", tangent.holds,
+                               "step 2*'s points on the exact tangent polygon (Fig. 8): worst " +
+                                   num(static_cast<double>(tangent.worst)) + " of the allowed distance, at W[" +
+                                   std::to_string(tangent.worst_index) + "]",
+                               static_cast<double>(tangent.worst)));
   const reference::Comparison c = reference::compare_zones(f32, ref);
   if (!c.compared) {
     out.checks.push_back(fail("NUM-1", std::string("float32 core safe, MPFR reference ") + out.reference_status));

@@ -24,7 +24,7 @@ rc::Gen<Broken> broken_case() {
   return rc::gen::exec([] {
     const Case original = *sams::gen::valid_case();
     Case c = original;
-    const int pick = *sams::gen::in_range(0, 12);
+    const int pick = *sams::gen::in_range(0, 13);
     const char* field = "";
     std::vector<Status> expected{Status::value_not_finite};
     const auto out_of = [&](float lo, float hi) {  // a value outside [lo, hi]
@@ -73,6 +73,24 @@ rc::Gen<Broken> broken_case() {
         field = "scanner.unit";
         expected = {Status::scanner_unit_out_of_range};
         break;
+      case 11: {
+        // s_j / v_j one float step above kMaxCharacteristicTime: v_j lowered to the largest float
+        // with s_j > 1000 v_j (exact in double); below the valid v_j >= s_j / 1000 and above 0 (s_j >=
+        // 1e-6 m); the speeds stay increasing and positive, and this
+        // rule is checked before convexity, so it is the first one broken.
+        const auto lowered = [&c](std::size_t j) {
+          const double s_j = c.braking[j].s;
+          float v = static_cast<float>(s_j / 1000.0);
+          while (!(s_j > 1000.0 * static_cast<double>(v))) v = std::nextafter(v, 0.0f);
+          return v;
+        };
+        std::size_t j = static_cast<std::size_t>(*sams::gen::in_range<int>(0, static_cast<int>(c.braking.size())));
+        if (j > 0 && !(lowered(j) > c.braking[j - 1].v)) j = 0;  // keep the speeds increasing
+        c.braking[j].v = lowered(j);
+        field = "braking.s/v";
+        expected = {Status::braking_time_too_long};
+        break;
+      }
       default:
         c.has_scanner = true;
         c.scanner = *sams::gen::scanner(c.shape);

@@ -3,6 +3,7 @@
 // sampled lambda, footprint boundary points and configurations, T(lambda s, lambda alpha) p lies in
 // the zone.
 #include "properties/support_reference.hpp"
+#include "reference/oracle_tangent.hpp"
 
 namespace {
 
@@ -28,4 +29,20 @@ RC_GTEST_PROP(SZ2, intervalZoneContainsEveryArcOfTheBrakingBox, ()) {
 RC_GTEST_PROP(SZ3, zoneContainsTheSweptAreaOfEveryVelocity, ()) {
   check(*sams::gen::valid_case(), "SZ3_zoneContainsTheSweptAreaOfEveryVelocity",
         [](const sams::oracle::SuiteReport& r) { return r.sz3.holds; });
+}
+
+// Containment (SZ-1, SZ-2) passes a zone that is too large; this pins step 2*'s points to the
+// paper's tangent construction (reference/oracle_tangent.hpp), independently of the reference.
+RC_GTEST_PROP(SZ1, tangentPointsLieOnTheExactTangentPolygon, ()) {
+  const sams::gen::Case c = *sams::gen::valid_case();
+  sams::props::classify(c);
+  const sams::props::CoreRun run(c);
+  RC_PRE(run.status == sams::Status::safe);
+  const sams::Zone& z = run.zone;
+  const std::span<const sams::Vec2> w(run.storage->points.data(), static_cast<std::size_t>(z.point_count));
+  const sams::oracle::TangentReport r = sams::oracle::check_tangent_points(c.shape, c.arc_segments, z.box, w);
+  RC_CLASSIFY(z.box.alpha_min != z.box.alpha_max, "turning");
+  sams::props::keep_if_failing(r.holds, c, "SZ1_tangentPointsLieOnTheExactTangentPolygon",
+                               "W[" + std::to_string(r.worst_index) + "] is " + std::to_string(static_cast<double>(r.worst)) +
+                                   " times its allowed distance from the tangent polygon");
 }

@@ -17,6 +17,7 @@ add_library(sams_reference
   oracle_geometry.cpp
   oracle_braking.cpp
   oracle_swept.cpp
+  oracle_tangent.cpp
   oracle_scan.cpp
   oracle_suite.cpp
   inputs.cpp)
