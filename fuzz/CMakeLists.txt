@@ -17,7 +17,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_library(SAMS_FUZZ_MPFR mpfr REQUIRED)
 find_library(SAMS_FUZZ_GMP gmp REQUIRED)
 set(SAMS_FUZZ_REFERENCE_SOURCES reference_double reference_mpfr compare oracle_geometry oracle_braking
-                                oracle_swept oracle_scan oracle_suite)
+                                oracle_swept oracle_tangent oracle_scan oracle_suite)
 list(TRANSFORM SAMS_FUZZ_REFERENCE_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/reference/)
 list(TRANSFORM SAMS_FUZZ_REFERENCE_SOURCES APPEND .cpp)
 add_library(sams_fuzz_reference STATIC ${SAMS_FUZZ_REFERENCE_SOURCES} zone_harness.cpp)

@@ -84,7 +84,7 @@ for src in "$root"/core/src/*.cpp; do
 done
 if ((needs_reference)); then
   # The reference sources the targets use (the rest of reference/, e.g. the simulator, is not needed).
-  for name in reference_double reference_mpfr compare oracle_geometry oracle_braking oracle_swept oracle_scan oracle_suite; do
+  for name in reference_double reference_mpfr compare oracle_geometry oracle_braking oracle_swept oracle_tangent oracle_scan oracle_suite; do
     src="$root/reference/$name.cpp"
     o="$obj/reference_$name.o"
     compile "$src" "$o" "${plain[@]}"

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "fuzz/zone_harness.hpp"
+#include "reference/oracle_tangent.hpp"
 #ifdef SAMS_LIBFUZZER
 #include "fuzz/zone_mutator.hpp"
 #endif
@@ -155,6 +156,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const reference::ReferenceZone<float>& zone = core.zone;
   judge_num1(zone, ref, in.config.scanner);
   fuzz::judge_bm2(in.config, in.box, zone.box, 4);
+  // Step 2*'s points against the exact tangent polygon: the reference shares the template, so
+  // only this sees a construction that is too large (containment still holds).
+  if (const oracle::TangentReport t = oracle::check_tangent_points(in.config.shape, in.config.arc_segments, zone.box,
+                                                                   zone.points);
+      !t.holds) {
+    std::fprintf(stderr, "W[%d] = (%a, %a), exact (%La, %La): %Lg of the allowed distance\n", t.worst_index,
+                 t.worst_point.x, t.worst_point.y, t.exact_x, t.exact_y, t.worst);
+    fuzz::report_finding("SZ-1", "a point of step 2* is off the exact tangent polygon (Fig. 8)");
+  }
   const std::uint32_t hash = fuzz::input_hash(data, size);
   const fuzz::FastZone a = fuzz::float_zone(zone);
   judge_num2(a, ref, hash % 16 == 0, hash);

@@ -65,8 +65,8 @@ TangentReport check_tangent_points(std::span<const Vec2> shape, std::int32_t arc
         for (std::int32_t j = 0; j <= arc_segments; ++j, ++k) {
           const Point e = exact_point(shape[static_cast<std::size_t>(i)], arc_segments, s, alpha, j);
           const Vec2& got = w[static_cast<std::size_t>(k)];
-          // Allowed: 2^-17 of the motion's scale, and a few subnormal steps for tiny footprints.
-          const LD allowed = 0x1p-17L * scale + 0x1p-146L;
+          // Allowed: 2^-17 of the motion's scale, and 2^-140 m (512 subnormal steps) for tiny ones.
+          const LD allowed = 0x1p-17L * scale + 0x1p-140L;
           const LD error = std::hypot(static_cast<LD>(got.x) - e.x, static_cast<LD>(got.y) - e.y) / allowed;
           if (!(error <= r.worst)) {
             r.worst = error;

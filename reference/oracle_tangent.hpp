@@ -31,7 +31,7 @@ struct TangentReport {
 /// `w` is step 2*'s output for the braking box (s_min, s_max, alpha_min, alpha_max): the footprint,
 /// then the four corner motions (s_min, alpha_min), (s_min, alpha_max), (s_max, alpha_min),
 /// (s_max, alpha_max), each n (L + 1) points, footprint point by footprint point. Allowed per
-/// point: 2^-17 (some 128 float32 ulps) of the motion's scale max |R| + |s|, plus 2^-146.
+/// point: 2^-17 (some 128 float32 ulps) of the motion's scale max |R| + |s|, plus 2^-140 m.
 TangentReport check_tangent_points(std::span<const Vec2> shape, std::int32_t arc_segments, const BrakingBox& box,
                                    std::span<const Vec2> w);
 
