@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
-// DET-1 for `sams replay`: the global operator new of the sams executable counts its calls (per
-// thread), so that replay can assert that prepare_vehicle + compute_zone allocate nothing. The
-// counting costs one increment per allocation and changes nothing else.
+// DET-1 for `sams replay` and properties_det1: the global operator new of the executable counts
+// its calls (per thread), so that they can assert that prepare_vehicle + compute_zone allocate
+// nothing. The counting costs one increment per allocation and changes nothing else.
 #include <cstdlib>
 #include <new>
 
-#include "replay_checks.hpp"
+#include "alloc_count.hpp"
 
 namespace {
 thread_local long g_allocations = 0;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "config_json.hpp"
+#include "json_numbers.hpp"
 #include "json_text.hpp"
 
 #include <algorithm>
@@ -222,46 +223,13 @@ class Reader {
   }
 
   bool number(const json& j, const std::string& path, float* out) {
-    if (!j.is_number()) {
-      return fail(status::kFieldWrongType, path + " must be a number, but it is " + what_is(j));
-    }
-    const double v = j.get<double>();
-    if (!std::isfinite(v)) {  // unreachable through the parser, kept for robustness
-      return fail(status_name(Status::value_not_finite), path + " = " + format_number(v) + " is not finite");
-    }
-    if (std::fabs(v) > kFloatMax) {
-      return fail(status::kValueNotFloat32,
-                  path + " = " + format_number(v) + " is beyond the float32 range of +/-3.40282347e+38");
-    }
-    *out = static_cast<float>(v);
-    return true;
+    const std::optional<ReadError> e = read_float32(j, path, out, false);
+    return !e || fail(e->status, e->text);
   }
 
   bool int32(const json& j, const std::string& path, std::int32_t* out) {
-    constexpr auto lo = std::numeric_limits<std::int32_t>::min();
-    constexpr auto hi = std::numeric_limits<std::int32_t>::max();
-    if (!j.is_number()) {
-      return fail(status::kFieldWrongType, path + " must be an integer, but it is " + what_is(j));
-    }
-    const std::string text = j.is_number_float() ? format_number(j.get<double>()) : j.dump();
-    bool in_range = false;
-    if (j.is_number_unsigned()) {
-      in_range = j.get<std::uint64_t>() <= static_cast<std::uint64_t>(hi);
-    } else if (j.is_number_integer()) {
-      const auto v = j.get<std::int64_t>();
-      in_range = v >= lo && v <= hi;
-    } else {
-      const double v = j.get<double>();
-      if (v != std::trunc(v)) {
-        return fail(status::kValueNotInteger, path + " = " + text + " must be an integer");
-      }
-      in_range = v >= lo && v <= hi;  // an integral 8.0 or 1e3 is accepted
-    }
-    if (!in_range) {
-      return fail(status::kValueNotInt32, path + " = " + text + " is outside the int32 range");
-    }
-    *out = static_cast<std::int32_t>(j.get<double>());
-    return true;
+    const std::optional<ReadError> e = read_int32(j, path, out);
+    return !e || fail(e->status, e->text);
   }
 
   bool vehicle(const json& root, VehicleFile* out) {

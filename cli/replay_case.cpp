@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "replay_case.hpp"
+#include "json_numbers.hpp"
 #include "json_text.hpp"
 
 #include <cerrno>
@@ -98,54 +99,13 @@ class Reader {
   }
 
   bool number(const json& j, const std::string& path, float* out) {
-    if (j.is_string()) {
-      const std::string& s = j.get_ref<const std::string&>();
-      if (s == "NaN") {
-        *out = std::numeric_limits<float>::quiet_NaN();
-        return true;
-      }
-      if (s == "inf" || s == "-inf") {
-        *out = s == "inf" ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity();
-        return true;
-      }
-    }
-    if (!j.is_number()) {
-      return fail(status::kFieldWrongType,
-                  path + " must be a number (or \"NaN\", \"inf\", \"-inf\"), but it is " + what_is(j));
-    }
-    const double v = j.get<double>();
-    if (std::fabs(v) > kFloatMax) {
-      return fail(status::kValueNotFloat32,
-                  path + " = " + format_number(v) + " is beyond the float32 range of +/-3.40282347e+38");
-    }
-    *out = static_cast<float>(v);
-    return true;
+    const std::optional<ReadError> e = read_float32(j, path, out, true);
+    return !e || fail(e->status, e->text);
   }
 
   bool int32(const json& j, const std::string& path, std::int32_t* out) {
-    constexpr auto lo = std::numeric_limits<std::int32_t>::min();
-    constexpr auto hi = std::numeric_limits<std::int32_t>::max();
-    if (!j.is_number()) {
-      return fail(status::kFieldWrongType, path + " must be an integer, but it is " + what_is(j));
-    }
-    bool in_range = false;
-    if (j.is_number_unsigned()) {
-      in_range = j.get<std::uint64_t>() <= static_cast<std::uint64_t>(hi);
-    } else if (j.is_number_integer()) {
-      const auto v = j.get<std::int64_t>();
-      in_range = v >= lo && v <= hi;
-    } else {
-      const double v = j.get<double>();
-      if (v != std::trunc(v)) {
-        return fail(status::kValueNotInteger, path + " = " + format_number(v) + " must be an integer");
-      }
-      in_range = v >= lo && v <= hi;
-    }
-    if (!in_range) {
-      return fail(status::kValueNotInt32, path + " = " + j.dump() + " is outside the int32 range");
-    }
-    *out = static_cast<std::int32_t>(j.get<double>());
-    return true;
+    const std::optional<ReadError> e = read_int32(j, path, out);
+    return !e || fail(e->status, e->text);
   }
 
   bool pair(const json& j, const std::string& path, float* a, float* b) {

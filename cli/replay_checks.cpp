@@ -618,10 +618,16 @@ ReplayResult run_replay_checks(const VehicleConfig& config, const VelocityBox& b
   }
   out.checks.push_back(check_bm1(config, box, *first.vehicle));
   const std::vector<oracle::P2> w = oracle::to_oracle_points(f32.points);
+  // SZ-1's construction too: containment passes a zone too large, this pins W to Fig. 8.
+  const oracle::TangentReport tangent = oracle::check_tangent_points(config.shape, config.arc_segments, f32.box, f32.points);
+  const std::string tangent_detail = "step 2*'s points on the exact tangent polygon (Fig. 8): worst " +
+                                     num(static_cast<double>(tangent.worst)) + " of the allowed distance, at W[" +
+                                     std::to_string(tangent.worst_index) + "]";
   if (ref.status == Status::safe) {
     const oracle::SuiteReport s = oracle::check_zone(config, box, f32, ref);
     out.checks.push_back(bm2_check(s.bm2));
-    out.checks.push_back(verdict("SZ-1", s.sz1.holds, sweep_detail(s.sz1, "the reference's step 2, q = 0"),
+    out.checks.push_back(verdict("SZ-1", s.sz1.holds && tangent.holds,
+                                 sweep_detail(s.sz1, "the reference's step 2, q = 0") + "; " + tangent_detail,
                                  static_cast<double>(s.sz1.worst_excess)));
     const bool sz2 = s.sz2.holds && s.sz2_margin_free.holds;
     out.checks.push_back(verdict("SZ-2", sz2,
@@ -636,7 +642,9 @@ ReplayResult run_replay_checks(const VehicleConfig& config, const VelocityBox& b
     // only the float zone still run, as oracle::check_zone composes them.
     const oracle::SuiteOptions o;
     out.checks.push_back(bm2_check(oracle::check_braking_box(config, box, f32.box, o.bm_grid, o.bm_random, o.sweep.seed)));
-    out.checks.push_back(not_run("SZ-1", std::string("the reference rejected the input (") + out.reference_status + ")"));
+    out.checks.push_back(verdict("SZ-1", tangent.holds,
+                                 tangent_detail + "; the sweep of the reference's step 2 not run (the reference "
+                                                  "rejected the input: " + out.reference_status + ")"));
     const oracle::ConvexZone a(w, f32.radius.q);
     const std::vector<oracle::P2> footprint = oracle::footprint_samples(config.shape, o.sweep.per_edge);
     const BrakingBoxT<oracle::Real> b{f32.box.s_min, f32.box.s_max, f32.box.alpha_min, f32.box.alpha_max};
@@ -655,13 +663,6 @@ ReplayResult run_replay_checks(const VehicleConfig& config, const VelocityBox& b
                                                        std::to_string(first.points().size()) +
                                                        " points: counter-clockwise, convex, complete")
                                     : fail("HULL", hull));
-  // SZ-1's construction: containment passes a zone too large, this pins W to Fig. 8.
-  const oracle::TangentReport tangent = oracle::check_tangent_points(config.shape, config.arc_segments, f32.box, f32.points);
-  out.checks.push_back(verdict("SZ-1", tangent.holds,
-                               "step 2*'s points on the exact tangent polygon (Fig. 8): worst " +
-                                   num(static_cast<double>(tangent.worst)) + " of the allowed distance, at W[" +
-                                   std::to_string(tangent.worst_index) + "]",
-                               static_cast<double>(tangent.worst)));
   const reference::Comparison c = reference::compare_zones(f32, ref);
   if (!c.compared) {
     out.checks.push_back(fail("NUM-1", std::string("float32 core safe, MPFR reference ") + out.reference_status));

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "alloc_count.hpp"
 #include "sams/types.hpp"
 #include "sams/vehicle.hpp"
 
@@ -51,8 +52,5 @@ ReplayResult run_replay_checks(const VehicleConfig& config, const VelocityBox& b
 /// BM-1 (replay_bm1.cpp, the one TU that instantiates braking_model for MPFR): float32
 /// braking_model against the MPFR instantiation at the analytic extremes and a 5 x 5 grid of the box.
 ReplayCheck check_bm1(const VehicleConfig& config, const VelocityBox& box, const Vehicle& vehicle);
-
-/// Global operator new calls in this thread so far (cli/alloc_count.cpp), for DET-1.
-long allocation_count() noexcept;
 
 }  // namespace sams::cli

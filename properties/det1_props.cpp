@@ -1,31 +1,11 @@
 // SPDX-License-Identifier: MIT
-// DET-1: the production path allocates nothing (global operator new and malloc are counted in
-// this executable) and gives bit-identical results for identical inputs.
-#include <cstdlib>
+// DET-1: the production path allocates nothing (global operator new is counted in this
+// executable, cli/alloc_count.cpp; tests/test_no_allocation also counts malloc) and gives
+// bit-identical results for identical inputs.
 #include <cstring>
-#include <new>
 
+#include "cli/alloc_count.hpp"
 #include "properties/support.hpp"
-
-namespace {
-thread_local long g_allocations = 0;
-}  // namespace
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  ++g_allocations;
-  return std::malloc(n == 0 ? 1 : n);
-}
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 RC_GTEST_PROP(DET1, productionPathAllocatesNothing, ()) {
   const sams::gen::Case c = *sams::gen::valid_case();
@@ -35,10 +15,10 @@ RC_GTEST_PROP(DET1, productionPathAllocatesNothing, ()) {
   const sams::VehicleConfig config = c.config();
   const sams::ZoneBuffers buffers = storage->buffers();
   sams::Zone zone;
-  const long before = g_allocations;
+  const long before = sams::cli::allocation_count();
   const sams::Status prepared = sams::prepare_vehicle(config, vehicle.get());
   const sams::Status st = prepared == sams::Status::safe ? sams::compute_zone(*vehicle, c.box, buffers, &zone) : prepared;
-  const long allocations = g_allocations - before;
+  const long allocations = sams::cli::allocation_count() - before;
   RC_CLASSIFY(st == sams::Status::safe, "safe");
   sams::props::keep_if_failing(allocations == 0, c, "DET1_productionPathAllocatesNothing",
                                std::to_string(allocations) + " allocations in prepare_vehicle + compute_zone");

@@ -1,0 +1,11 @@
+// SPDX-License-Identifier: MIT
+// DET-1's allocation counter (cli/alloc_count.cpp): an executable that links it has a global
+// operator new that counts its calls per thread. Linked by `sams` (replay) and properties_det1.
+#pragma once
+
+namespace sams::cli {
+
+/// Global operator new calls in this thread so far.
+long allocation_count() noexcept;
+
+}  // namespace sams::cli
