@@ -2,17 +2,16 @@
 // Target `hull`: the convex hull alone. Input: u16 count (at most 64: the footprint's limit; the
 // zone's hulls of up to 16,704 points come through zone_diff and sampling), then count
 // (f32 x, f32 y) raw bit pairs; non-finite points are dropped (the pipeline never passes them).
-// Findings: a point outside the hull, a vertex not from the input, a non-convex or clockwise
-// turn, a duplicate vertex, a write past a buffer (sentinels), a crash or trapped FP exception.
+// Findings: a point outside the hull, a vertex not from the input, a collinear, clockwise or
+// reflex turn, a duplicate vertex, a first vertex that is not the lexicographically smallest, a
+// write past a buffer (sentinels), a crash or trapped FP exception. The core's predicate is exact
+// for float points, so every check is exact too: an orientation in long double with Shewchuk's
+// error bound, and when that cannot decide, an exact expansion of the determinant (no core code).
 //
 // Cost (>= 50,000 exec/s on one core): the oracle runs without coverage or sanitizer
-// instrumentation (kOracle; no std:: algorithm, no allocation), the duplicate check sorts
-// instead of comparing all pairs, every
-// distance test compares squares (no hypot), and, when every turn of the hull is certainly
-// convex, an input point strictly inside a fan triangle (hull[0], hull[i], hull[i+1]) of the
-// hull's own vertices (then inside the polygon) is accepted after a binary search;
-// only points on or near the boundary (and the hull's vertices, found by binary search) get the
-// full winding-number and point-to-polygon distance test. What is checked is unchanged.
+// instrumentation (kOracle; no std:: algorithm, no allocation), the vertex checks sort instead of
+// comparing all pairs, and each input point is located in the hull's fan around hull[0] by a
+// binary search: O(n log k) orientations.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -33,41 +32,35 @@ namespace {
 using LD = long double;
 constexpr std::size_t kMaxPoints = 64;
 
-// Orientation in long double: products of floats are exact (48 bits), so only the final
-// difference rounds.
-kOracle LD orientation(const sams::Vec2& a, const sams::Vec2& b, const sams::Vec2& c) {
-  return (static_cast<LD>(b.x) - a.x) * (static_cast<LD>(c.y) - a.y) -
-         (static_cast<LD>(b.y) - a.y) * (static_cast<LD>(c.x) - a.x);
-}
-
-// What the double predicate of core/ may get wrong: its coordinate differences and products
-// round at ~2^-53 of the largest coordinate M of the input, so a chain decision can misjudge a
-// point lying within ~2^-50 M of a hull line. Every check is therefore a distance and allows
-// delta = 2^-45 M (far below q_num = 1e-3 M, which absorbs it in the zone): a vertex may dent the
-// polygon by at most delta from the chord of its neighbours, and an input point may lie outside
-// the polygon by at most delta.
-kOracle LD segment_distance2(const sams::Vec2& a, const sams::Vec2& b, const sams::Vec2& p) {
-  const LD ex = static_cast<LD>(b.x) - a.x, ey = static_cast<LD>(b.y) - a.y;
-  const LD px = static_cast<LD>(p.x) - a.x, py = static_cast<LD>(p.y) - a.y;
-  const LD len2 = ex * ex + ey * ey;
-  const LD t = len2 > 0 ? std::clamp((px * ex + py * ey) / len2, 0.0L, 1.0L) : 0.0L;
-  const LD dx = px - t * ex, dy = py - t * ey;
-  return dx * dx + dy * dy;
-}
-
-// Winding number of the closed polygon around p (0 outside).
-kOracle int winding(const sams::Vec2* h, std::int32_t k, const sams::Vec2& p) {
-  int w = 0;
-  for (std::int32_t i = 0; i < k; ++i) {
-    const sams::Vec2& a = h[i];
-    const sams::Vec2& b = h[(i + 1) % k];
-    if (a.y <= p.y) {
-      if (b.y > p.y && orientation(a, b, p) > 0) ++w;
-    } else if (b.y <= p.y && orientation(a, b, p) < 0) {
-      --w;
+/// Exact sign of the orientation of (a, b, c): long double first (Shewchuk's bound
+/// (3 + 16 eps) eps (|l| + |r|), eps = 2^-64, covers the rounding of the differences, products
+/// and subtraction), then the determinant expanded into six products of floats, each exact in
+/// long double's 64-bit significand, summed as a nonoverlapping expansion (two-sum, no fma).
+kOracle int orientation(const sams::Vec2& a, const sams::Vec2& b, const sams::Vec2& c) {
+  const LD l = (static_cast<LD>(a.x) - c.x) * (static_cast<LD>(b.y) - c.y);
+  const LD r = (static_cast<LD>(a.y) - c.y) * (static_cast<LD>(b.x) - c.x);
+  const LD det = l - r;
+  const LD bound = (3.0L + 16.0L * 0x1p-64L) * 0x1p-64L * (std::fabs(l) + std::fabs(r));
+  if (det > bound) return 1;
+  if (-det > bound) return -1;
+  const LD ax = a.x, ay = a.y, bx = b.x, by = b.y, cx = c.x, cy = c.y;
+  const LD terms[6] = {ax * by, -(ax * cy), -(cx * by), -(ay * bx), ay * cx, cy * bx};
+  LD expansion[6];
+  int n = 0;
+  for (const LD t : terms) {
+    LD q = t;
+    for (int i = 0; i < n; ++i) {
+      const LD sum = q + expansion[i];
+      const LD bv = sum - q;
+      expansion[i] = (q - (sum - bv)) + (expansion[i] - bv);
+      q = sum;
     }
+    expansion[n++] = q;
   }
-  return w;
+  for (int i = n - 1; i >= 0; --i) {
+    if (expansion[i] != 0) return expansion[i] > 0 ? 1 : -1;
+  }
+  return 0;
 }
 
 kOracle bool less(const sams::Vec2& a, const sams::Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
@@ -96,32 +89,31 @@ kOracle bool contains_point(const sams::Vec2* a, std::size_t n, const sams::Vec2
   return lo < n && !less(x, a[lo]);
 }
 
-/// Whether p lies strictly inside the fan triangle (h[0], h[i], h[i+1]) that the binary search
-/// on orientations about h[0] picks; `band` is an absolute orientation margin.
-kOracle bool strictly_in_fan(const sams::Vec2* h, std::int32_t k, const sams::Vec2& p, LD band) {
-  if (k < 3) return false;
-  if (!(orientation(h[0], h[1], p) > band) || !(orientation(h[0], h[k - 1], p) < -band)) return false;
-  std::int32_t lo = 1, hi = k - 1;  // orientation(h0, h[lo], p) > 0 >= orientation(h0, h[hi], p)
+/// Whether p lies in the strictly convex, counter-clockwise polygon h (k >= 3) or on its
+/// boundary: p must be in the cone at h[0], then on the inner side of the edge that closes the
+/// fan wedge (h[0], h[lo], h[hi]) it falls in.
+kOracle bool in_convex_polygon(const sams::Vec2* h, std::int32_t k, const sams::Vec2& p) {
+  if (orientation(h[0], h[1], p) < 0 || orientation(h[0], h[k - 1], p) > 0) return false;
+  std::int32_t lo = 1, hi = k - 1;  // orientation(h0, h[lo], p) >= 0, and p is not beyond h[hi]
   while (hi - lo > 1) {
     const std::int32_t mid = (lo + hi) / 2;
-    if (orientation(h[0], h[mid], p) > 0) {
+    if (orientation(h[0], h[mid], p) >= 0) {
       lo = mid;
     } else {
       hi = mid;
     }
   }
-  return orientation(h[0], h[lo], p) > band && orientation(h[lo], h[hi], p) > band && orientation(h[hi], h[0], p) > band;
+  return orientation(h[lo], h[hi], p) >= 0;
 }
 
 struct Failure {
   const char* requirement = nullptr;
   const char* what = nullptr;
   sams::Vec2 point{};
-  LD distance = 0;
 };
 
 /// Every check on the result; the first failure, or requirement == nullptr.
-kOracle Failure judge(const sams::Vec2* points, std::size_t n, const sams::Vec2* hull, std::int32_t k, LD scale) {
+kOracle Failure judge(const sams::Vec2* points, std::size_t n, const sams::Vec2* hull, std::int32_t k) {
   using sams::Vec2;
   if (k < 1 || static_cast<std::size_t>(k) > n) return {"hull", "vertex count out of range"};
   Vec2 sorted[kMaxPoints];
@@ -132,56 +124,48 @@ kOracle Failure judge(const sams::Vec2* points, std::size_t n, const sams::Vec2*
   sort_points(vertices, static_cast<std::size_t>(k));
   for (std::int32_t i = 0; i < k; ++i) {
     if (!contains_point(sorted, n, vertices[i])) {
-      return {"hull", "a hull vertex is not an input point"};
+      return {"hull", "a hull vertex is not an input point", vertices[i]};
     }
     if (i > 0 && vertices[i].x == vertices[i - 1].x && vertices[i].y == vertices[i - 1].y) {
-      return {"hull", "duplicate vertex"};
+      return {"hull", "duplicate vertex", vertices[i]};
     }
   }
-  const LD delta = scale * 0x1p-45L;
-  // A fan triangle's orientations are twice its area; 2^-40 M^2 is far above the rounding of
-  // long double (~2^-59 M^2) and keeps the shortcut away from any decision a dent could change.
-  const LD band = scale * scale * 0x1p-40L;
-  bool strictly_convex = k >= 3;  // every turn certainly left: the fan triangles lie in the polygon
-  if (k >= 3) {
-    for (std::int32_t i = 0; i < k; ++i) {
-      const Vec2& a = hull[i];
-      const Vec2& b = hull[(i + 1) % k];
-      const Vec2& c = hull[(i + 2) % k];
-      const LD o = orientation(a, b, c);  // o < -delta |ac|  <=>  o < 0 and o^2 > delta^2 |ac|^2
-      const LD cx = static_cast<LD>(c.x) - a.x, cy = static_cast<LD>(c.y) - a.y;
-      if (o < 0 && o * o > delta * delta * (cx * cx + cy * cy)) return {"hull", "a clockwise turn"};
-      if (!(o > band)) strictly_convex = false;
+  if (hull[0].x != sorted[0].x || hull[0].y != sorted[0].y) {
+    return {"hull", "the first vertex is not the lexicographically smallest point", hull[0]};
+  }
+  for (std::int32_t i = 0; k >= 3 && i < k; ++i) {
+    if (orientation(hull[i], hull[(i + 1) % k], hull[(i + 2) % k]) <= 0) {
+      return {"hull", "a collinear, clockwise or reflex turn", hull[(i + 1) % k]};
     }
   }
   for (std::size_t j = 0; j < n; ++j) {
     const Vec2& p = points[j];
-    if (contains_point(vertices, static_cast<std::size_t>(k), p)) continue;  // a vertex: distance 0
-    if (strictly_convex && strictly_in_fan(hull, k, p, band)) continue;
-    if (k >= 3 && winding(hull, k, p) != 0) continue;
-    LD nearest = std::numeric_limits<LD>::infinity();
-    for (std::int32_t i = 0; i < k && nearest > delta * delta; ++i) {
-      nearest = std::fmin(nearest, segment_distance2(hull[i], hull[(i + 1) % k], p));
+    bool inside;
+    if (k == 1) {
+      inside = p.x == hull[0].x && p.y == hull[0].y;
+    } else if (k == 2) {  // on the segment from the smallest point to the largest
+      inside = orientation(hull[0], hull[1], p) == 0 && !less(p, hull[0]) && !less(hull[1], p);
+    } else {
+      inside = in_convex_polygon(hull, k, p);
     }
-    if (nearest > delta * delta) return {"hull", "an input point outside the hull", p, std::sqrt(nearest)};
+    if (!inside) return {"hull", "an input point outside the hull", p};
   }
   return {};
 }
 
 // Decoding, sentinels and their checks stay out of the coverage instrumentation too: their
 // size_t loops cost a traced 64-bit compare per element and add no feature of the core.
-kOracle std::size_t decode(const std::uint8_t* data, std::size_t size, sams::Vec2* points, LD* scale) {
+kOracle std::size_t decode(const std::uint8_t* data, std::size_t size, sams::Vec2* points) {
   const std::size_t count = std::min<std::size_t>(data[0] | (data[1] << 8), kMaxPoints);
   std::size_t n = 0;
   for (std::size_t i = 0; i < count; ++i) {
     const sams::Vec2 p{sams::fuzz::float_at(data, size, 2 + 8 * i), sams::fuzz::float_at(data, size, 2 + 8 * i + 4)};
-    // |coordinate| <= 1e18 keeps the long double check free of overflow; zone points are < 1e4.
+    // |coordinate| < 1e18: the Akl-Toussaint keys x + y and x - y are float sums, which overflow
+    // beyond 1.7e38 (the pipeline's points are below 1e4: SPEC §3 bounds them).
     if (std::isfinite(p.x) && std::isfinite(p.y) && std::fabs(p.x) < 1e18f && std::fabs(p.y) < 1e18f) {
       points[n++] = p;
     }
   }
-  *scale = 0;
-  for (std::size_t i = 0; i < n; ++i) *scale = std::fmax(*scale, std::fmax(std::fabs(points[i].x), std::fabs(points[i].y)));
   return n;
 }
 
@@ -204,8 +188,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using sams::Vec2;
   if (size < 2) return -1;
   Vec2 points[kMaxPoints];
-  LD scale = 0;
-  const std::size_t n = decode(data, size, points, &scale);
+  const std::size_t n = decode(data, size, points);
   if (n == 0) return -1;
   Vec2 scratch[kMaxPoints + 4];
   Vec2 hull[2 * kMaxPoints + 4];
@@ -220,12 +203,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (st != sams::Status::safe) sams::fuzz::report_finding("hull", "a non-empty point set was refused");
   if (!sentinels_intact(scratch, n, n + 4)) sams::fuzz::report_finding("IN-1", "scratch written past its capacity");
   if (!sentinels_intact(hull, 2 * n, 2 * n + 4)) sams::fuzz::report_finding("IN-1", "hull written past its capacity");
-  const Failure f = judge(points, n, hull, k, scale);
+  const Failure f = judge(points, n, hull, k);
   if (f.requirement != nullptr) {
-    if (f.distance > 0) {
-      std::fprintf(stderr, "point (%a, %a) is %Lg outside the hull (allowed %Lg)\n", f.point.x, f.point.y, f.distance,
-                   scale * 0x1p-45L);
-    }
+    std::fprintf(stderr, "at (%a, %a)\n", f.point.x, f.point.y);
     std::fprintf(stderr, "%zu points, hull of %d:", n, k);
     for (std::int32_t i = 0; i < k && i < 2 * static_cast<std::int32_t>(n); ++i) std::fprintf(stderr, " (%a, %a)", hull[i].x, hull[i].y);
     std::fprintf(stderr, "\n");
