@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -114,7 +115,8 @@ def main() -> int:
                 row["finding"] = finding or next((l for l in p.stderr.splitlines() if "ERROR" in l), "")
                 if crashes:
                     crash = crashes[0]
-                    kept = ROOT / "reports/fuzz/time_to_find" / f"{target}-{name.split()[0]}-{crash.name}"
+                    slug = re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_")
+                    kept = ROOT / "reports/fuzz/time_to_find" / f"{target}-{slug}-{crash.name}"
                     kept.parent.mkdir(parents=True, exist_ok=True)
                     shutil.copy(crash, kept)
                     row["crash_file"] = str(kept.relative_to(ROOT))

@@ -632,7 +632,27 @@ def write_page(out: Path, ev: dict) -> None:
              f"540 sectors; difference of 200 and 100 cycles).</p>")
     p.append("<h2 id='fuzzing'>Fuzzing</h2>")
     fz = ev.get("fuzz")
-    p.append(f"<pre id='fuzz-summary'>{html.escape(json.dumps(fz, indent=1)[:6000]) if fz else 'no nightly fuzz run recorded (reports/fuzz/latest.json)'}</pre>")
+    if fz and isinstance(fz.get("targets"), list):
+        p.append(f"<p id='fuzz-summary'>Last nightly run (<code>fuzz/nightly</code>): {html.escape(str(fz.get('started')))} to "
+                 f"{html.escape(str(fz.get('finished')))}, {fz.get('jobs')} job(s); anything found: {fz.get('found_anything')}.</p>")
+        p.append("<table id='fuzz-table'><tr><th>target</th><th>seconds</th><th>executions</th><th>exec/s</th>"
+                 "<th>coverage</th><th>features</th><th>corpus before → after</th><th>new findings</th><th>known open</th></tr>" +
+                 "".join(f"<tr><td>{html.escape(t.get('target', ''))}</td><td>{cell(t.get('seconds'))}</td><td>{cell(t.get('execs'))}</td>"
+                         f"<td>{cell(t.get('exec_per_s'))}</td><td>{cell(t.get('coverage'))}</td><td>{cell(t.get('features'))}</td>"
+                         f"<td>{(t.get('corpus_before') or {}).get('files')} → {(t.get('corpus_after') or {}).get('files')}</td>"
+                         f"<td>{cell(t.get('findings_new'))}</td>"
+                         f"<td>{len(t.get('known_open', []))}</td></tr>" for t in fz["targets"]) + "</table>")
+    else:
+        p.append("<p id='fuzz-summary'>no nightly fuzz run recorded (reports/fuzz/latest.json)</p>")
+    ttf = ev.get("time_to_find")
+    if ttf:
+        p.append(f"<p>Can the targets find bugs? <code>{html.escape(ttf.get('command', ''))}</code> on {html.escape(ttf.get('commit', '')[:12])}: "
+                 "each known bug seeded alone, the target fuzzed from its seeds, the crash file replayed on the unmutated core.</p>")
+        p.append("<table id='time-to-find'><tr><th>bug</th><th>target</th><th>found</th><th>seconds</th><th>finding</th>"
+                 "<th>replay on the fixed core</th></tr>" +
+                 "".join(f"<tr><td>{html.escape(m['mutation'])}</td><td>{html.escape(m['target'])}</td><td>{m.get('found')}</td>"
+                         f"<td>{cell(m.get('seconds'))}</td><td>{html.escape(m.get('finding', ''))}</td>"
+                         f"<td>{html.escape(m.get('replay_on_fixed_core', '-'))}</td></tr>" for m in ttf.get("mutations", [])) + "</table>")
     p.append("<h2 id='coverage'>Coverage of core/</h2>")
     cov = ev.get("coverage") or {}
     if "line_percent" in cov:
@@ -733,6 +753,8 @@ def main() -> int:
     bench = step_bench(build, "callgrind" not in skip) if "bench" not in skip else {"rows": [], "instructions_per_cycle_n8": None}
     fuzz_file = ROOT / "reports" / "fuzz" / "latest.json"
     fuzz = json.loads(fuzz_file.read_text()) if fuzz_file.exists() else None
+    ttf_file = ROOT / "reports" / "fuzz" / "time_to_find.json"
+    time_to_find = json.loads(ttf_file.read_text()) if ttf_file.exists() else None
     coverage = step_coverage(out) if "coverage" not in skip else None
     zones = step_zones(build, Path(a.config), out)
     cases = step_cases(out, props, survey)
@@ -753,7 +775,7 @@ def main() -> int:
     reqs = build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed)
     ev = {"stamp": stamp, "tier": a.tier, "seed": seed, "config_file": a.config, "requirements": reqs,
           "ctest": ct, "properties": props, "survey": survey, "physics": sim, "availability": avail,
-          "bench": bench, "fuzz": fuzz, "coverage": coverage, "zones": zones, "cases": cases,
+          "bench": bench, "fuzz": fuzz, "time_to_find": time_to_find, "coverage": coverage, "zones": zones, "cases": cases,
           "environment": environment(build), "elapsed_s": None}
     ev["elapsed_s"] = round(time.time() - t0, 1)
     ev["plots"] = plots

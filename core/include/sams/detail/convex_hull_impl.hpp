@@ -242,15 +242,42 @@ std::int32_t akl_toussaint_filter(std::span<const Vec2T<S>> points, Vec2T<S>* ou
   const S box_x_hi = min_of(min_of(corner(4).x, corner(5).x), corner(7).x);
   const S box_y_lo = max_of(max_of(corner(1).y, corner(2).y), corner(7).y);
   const S box_y_hi = min_of(min_of(corner(5).y, corner(6).y), corner(3).y);
+  // Edge tests in Wide: ex (y - ay) - ey (x - ax). Each product carries at most three roundings
+  // (the edge vector, the difference, the product), the difference one more, and |x - ax|,
+  // |y - ay| <= 2 M (M the largest |coordinate|), so 16 eps M (|ex| + |ey|) bounds the error
+  // with room. Within that band the sign is decided exactly: a hull vertex judged inside would
+  // be lost from the hull.
+  using W = WideOf<S>;
+  using std::abs;
+  const W largest = static_cast<W>(max_of(max_of(abs(lo_x), abs(hi_x)), max_of(abs(lo_y), abs(hi_y))));
+  const W error_scale = W(16) * static_cast<W>(ScalarTraits<W>::epsilon()) * largest;
+  W ax[8];
+  W ay[8];
+  W ex[8];
+  W ey[8];
+  W band[8];
+  for (std::int32_t i = 0; i < corners; ++i) {
+    const Vec2T<S>& a = polygon[i];
+    const Vec2T<S>& b = polygon[i + 1 < corners ? i + 1 : 0];
+    ax[i] = static_cast<W>(a.x);
+    ay[i] = static_cast<W>(a.y);
+    ex[i] = static_cast<W>(b.x) - ax[i];
+    ey[i] = static_cast<W>(b.y) - ay[i];
+    band[i] = error_scale * (abs(ex[i]) + abs(ey[i]));
+  }
   std::int32_t kept = 0;
   for (const Vec2T<S>& p : points) {
     if (p.x > box_x_lo && p.x < box_x_hi && p.y > box_y_lo && p.y < box_y_hi) {
       continue;
     }
-    // Exact: a hull vertex judged inside would be lost from the hull.
+    const W x = static_cast<W>(p.x);
+    const W y = static_cast<W>(p.y);
     bool inside = true;
     for (std::int32_t i = 0; inside && i < corners; ++i) {
-      inside = orientation_sign(polygon[i], polygon[i + 1 < corners ? i + 1 : 0], p) > 0;
+      const W det = ex[i] * (y - ay[i]) - ey[i] * (x - ax[i]);
+      if (!(det > band[i])) {
+        inside = det >= -band[i] && orientation_sign(polygon[i], polygon[i + 1 < corners ? i + 1 : 0], p) > 0;
+      }
     }
     if (!inside) {
       out[kept] = p;

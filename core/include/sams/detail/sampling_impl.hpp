@@ -104,23 +104,22 @@ W disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p
 }
 
 /// Intersection of the ray with the offset edge line n.x = n.p + q. That line supports the zone,
-/// so the value is never below the extent, whatever feature the ray really leaves through. When
-/// the hit lies beyond the offset edge's ends (by more than `slack`), the ray really leaves
-/// through an arc: the walk's feature order is unreliable at edges far shorter than q (a fuzz
-/// finding: a cluster of points 1e-20 m apart gave 217 units where the zone's extent was 1), so
-/// the value is capped by the support bound, also an upper bound and there the tight one.
+/// so the value is never below the extent, whatever feature the ray really leaves through. A hit
+/// on the offset edge itself is at most max(|P_i|, |P_i+1|) + q from the scanner; a farther one
+/// means the ray really leaves through an arc: the walk's feature order is unreliable at edges
+/// far shorter than q (a fuzz finding: a cluster of points 1e-20 m apart gave 217 units where the
+/// zone's extent was 1), so the value is capped by the support bound, also an upper bound and
+/// there the tight one.
 template <class W>
 W edge_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p,
-              const SamplingVertexT<W>& next, const W& ux, const W& uy, const W& q, const W& slack) {
+              const SamplingVertexT<W>& next, const W& ux, const W& uy, const W& q) {
   // p.support = n . P + q, precomputed per vertex.
   const W facing = p.nx * ux + p.ny * uy;
   if (!(facing > W(0))) {
     return support_bound(v, ux, uy, q);
   }
   const W t = p.support / facing;
-  // Position of the hit along the edge direction (-ny, nx), against both end points.
-  const W along_hit = p.nx * (t * uy) - p.ny * (t * ux);
-  if (along_hit < p.nx * p.y - p.ny * p.x - slack || along_hit > p.nx * next.y - p.ny * next.x + slack) {
+  if (t > max_of(p.norm, next.norm) + q) {
     return min_of(t, support_bound(v, ux, uy, q));
   }
   return t;
@@ -223,8 +222,6 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
   const std::span<const SamplingVertexT<W>> cv(v.data(), v.size());
   const auto& rays = scanner.rays;
   const W scale = (W(1) + W(1) / W(1048576)) / static_cast<W>(c.unit);
-  // How far beyond an offset edge's end a hit may lie from rounding alone (2^-40 of the zone).
-  const W slack = (farthest + q) / W(1099511627776.0);
   // q == 0 only for a zone of subnormal size: every sector is bounded by the farthest vertex.
   if (!(q > W(0))) {
     for (std::int32_t j = 0; j < sectors; ++j) {
@@ -320,7 +317,7 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
       return disk_extent(cv, p, r.ux, r.uy, q);
     }
     const SamplingVertexT<W>& following = v[static_cast<std::size_t>((f >> 1) + 1 < ng ? (f >> 1) + 1 : 0)];
-    return edge_extent(cv, p, following, r.ux, r.uy, q, slack);
+    return edge_extent(cv, p, following, r.ux, r.uy, q);
   };
   // The far point |P_i| + q of the current feature, if it is an arc whose peak is in [p0, p1].
   const auto peak = [&](const W& p0, const W& p1, W* best) {
