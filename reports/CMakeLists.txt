@@ -9,3 +9,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME evidence_page_renders
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_test.py ${PROJECT_BINARY_DIR})
 set_tests_properties(evidence_page_renders PROPERTIES LABELS "evidence" TIMEOUT 900)
+
+# Mutation testing of core/ (issue 7): ctest mutation_catalogue, label "nightly" only (the fast
+# tier, scripts/test.sh, runs ctest -LE nightly).
+add_subdirectory(mutation)

@@ -1,19 +1,23 @@
-# Mutation testing of core/ (issue 7): reports/mutation/mutate.py seeds one bug at a time into a
-# copy of core/, rebuilds the fast tier incrementally in its own build directories (outside this
-# build, under SAMS_MUTATION_WORKDIR) and runs it. Label "nightly": the whole catalogue takes
-# hours. Results accumulate in reports/mutation/results.jsonl; a mutant with a result for the
-# current text of its file is skipped, so an interrupted or time-boxed night resumes where the
-# last one stopped (SAMS_MUTATION_BUDGET seconds per night, 0 = no limit). The test fails when
-# the kill rate over the mutants with a result is below SAMS_MUTATION_FAIL_UNDER, or when a
-# mutant listed as equivalent is killed.
+# Mutation testing of core/ (issue 7): reports/mutation/mutate.py seeds one bug at a time into the
+# production float32 core and runs the fast tier on it, in its own copies and build directories
+# (outside this build, under SAMS_MUTATION_WORKDIR, configured with -DSAMS_CORE_OVERLAY: only the
+# core's own translation units see the mutant, the tests and the double/MPFR reference stay
+# intact; see mutate.py's docstring). A mutant costs seconds: the 1-7 core TUs that include the
+# mutated file recompile, and only the next test's executable is linked before it runs (stopping
+# at the first failure). Label "nightly" only: never part of the fast tier (scripts/test.sh runs
+# ctest -LE nightly). Results accumulate in reports/mutation/results.jsonl; a mutant with a
+# result for the current text of its file is skipped, so an interrupted or time-boxed night
+# resumes where the last one stopped (SAMS_MUTATION_BUDGET seconds per night, 0 = no limit). The
+# test fails when overlay mode's kill rate over the mutants with a result (status printing,
+# core/src/status.cpp, not counted) is below SAMS_MUTATION_FAIL_UNDER (issue 7: 95 %), or when a
+# mutant listed as equivalent in equivalent.json is killed.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(SAMS_MUTATION_WORKDIR "/tmp/sams-mutants-nightly" CACHE PATH "Scratch copies and build dirs of the mutation run")
-set(SAMS_MUTATION_JOBS 2 CACHE STRING "Parallel mutant jobs (each with its own copy and build dir)")
-# The whole catalogue is ~2000 mutants at ~1 min each (about 36 h on one job, half that with two
-# jobs on a free machine): 8 h a night finish it in two or three nights, later nights re-run only
-# the mutants of files that changed.
+set(SAMS_MUTATION_JOBS 2 CACHE STRING "Parallel mutant jobs (each with its own copy and build dir, ninja -j1)")
+# The whole catalogue (~2000 mutants) takes a few hours with two jobs (report.md, Cost); the
+# budget is a safety net for a busy machine: the next night resumes.
 set(SAMS_MUTATION_BUDGET 28800 CACHE STRING "Seconds of mutants per run (0: the whole catalogue in one run)")
-set(SAMS_MUTATION_FAIL_UNDER 0.85 CACHE STRING "Lowest acceptable kill rate")
+set(SAMS_MUTATION_FAIL_UNDER 0.95 CACHE STRING "Lowest acceptable kill rate (issue 7: 95 %)")
 add_test(NAME mutation_catalogue
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutate.py run
                  --jobs ${SAMS_MUTATION_JOBS} --workdir ${SAMS_MUTATION_WORKDIR}
