@@ -140,6 +140,7 @@ kOracle Failure judge(const sams::Vec2* points, std::size_t n, const sams::Vec2*
   }
   for (std::size_t j = 0; j < n; ++j) {
     const Vec2& p = points[j];
+    if (contains_point(vertices, static_cast<std::size_t>(k), p)) continue;  // a vertex
     bool inside;
     if (k == 1) {
       inside = p.x == hull[0].x && p.y == hull[0].y;

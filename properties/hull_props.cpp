@@ -70,6 +70,7 @@ std::string check_hull(const std::vector<sams::Vec2>& points) {
 
 RC_GTEST_PROP(HULL, zonePointsHullIsConvexCounterClockwiseAndComplete, ()) {
   const sams::gen::Case c = *sams::gen::valid_case();
+  sams::props::classify(c);
   sams::props::CoreRun run(c);
   RC_PRE(run.status == sams::Status::safe);
   const std::vector<sams::Vec2> points(run.storage->points.begin(), run.storage->points.begin() + run.zone.point_count);

@@ -132,7 +132,12 @@ def step_properties(build: Path, tier: str, seed: int) -> dict:
             if current is None:
                 continue
             p = results[current]
-            if line.startswith("OK, passed"):
+            if line.startswith("[       OK ] ") and p["verdict"] == "not-run":
+                # RapidCheck prints "OK, passed N tests" only for a property that classifies its
+                # cases; a silent pass ran all of them.
+                p["cases"] = cases
+                p["verdict"] = "pass"
+            elif line.startswith("OK, passed"):
                 p["cases"] = int(line.split()[2])
                 p["verdict"] = "pass"
             elif line.startswith("Falsifiable after"):

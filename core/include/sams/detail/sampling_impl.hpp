@@ -204,21 +204,40 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
       return reject(d, Status::scan_overflow, "scan", -1, "coordinates", to_double(units), kMaxScanUnits);
     }
   }
-  const W q = static_cast<W>(q_in);
   const W sx = static_cast<W>(c.x);
   const W sy = static_cast<W>(c.y);
-  const std::span<SamplingVertexT<W>> v = work.first(static_cast<std::size_t>(ng));
   W farthest(0);
   for (std::int32_t i = 0; i < ng; ++i) {
     const W dx = static_cast<W>(hull[static_cast<std::size_t>(i)].x) - sx;
     const W dy = static_cast<W>(hull[static_cast<std::size_t>(i)].y) - sy;
-    SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
+    SamplingVertexT<W>& p = work[static_cast<std::size_t>(i)];
     p.x = scanner.cos_theta * dx + scanner.sin_theta * dy;
     p.y = scanner.cos_theta * dy - scanner.sin_theta * dx;
     p.norm = sqrt(p.x * p.x + p.y * p.y);
     p.peak = pseudo_angle(p.x, p.y);
     farthest = max_of(farthest, p.norm);
   }
+  // Hull vertices closer than merge = 2^-40 of the zone's extent are merged, and q grows by
+  // merge, which covers every dropped vertex's disk: an edge that short has no reliable normal
+  // in Wide (the exact hull keeps vertices 1e-43 m apart next to 0.45 m coordinates), and the
+  // sweep's feature order derailed on it (a fuzz finding: d_j 1.3 units short of the zone, SC-1).
+  using std::abs;
+  const W q_given = static_cast<W>(q_in);
+  const W merge = (farthest + q_given) / W(1099511627776.0);
+  const auto close = [&merge](const SamplingVertexT<W>& a, const SamplingVertexT<W>& b) {
+    return abs(a.x - b.x) <= merge && abs(a.y - b.y) <= merge;
+  };
+  std::int32_t kept = 1;
+  for (std::int32_t i = 1; i < ng; ++i) {
+    if (!close(work[static_cast<std::size_t>(i)], work[static_cast<std::size_t>(kept - 1)])) {
+      work[static_cast<std::size_t>(kept++)] = work[static_cast<std::size_t>(i)];
+    }
+  }
+  while (kept > 1 && close(work[static_cast<std::size_t>(kept - 1)], work[0])) {
+    --kept;
+  }
+  const W q = kept < ng ? q_given + merge : q_given;
+  const std::span<SamplingVertexT<W>> v = work.first(static_cast<std::size_t>(kept));
   const std::span<const SamplingVertexT<W>> cv(v.data(), v.size());
   const auto& rays = scanner.rays;
   const W scale = (W(1) + W(1) / W(1048576)) / static_cast<W>(c.unit);
@@ -232,7 +251,7 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
     }
     return accept(d);
   }
-  if (ng == 1) {  // the zone is one disk
+  if (kept == 1) {  // the zone is one disk
     const SamplingVertexT<W>& p = v[0];
     W previous = disk_extent(cv, p, rays[0].ux, rays[0].uy, q);
     for (std::int32_t j = 0; j < sectors; ++j) {
@@ -251,22 +270,22 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
   }
   // Outward normals, offset edge lines, and the pseudo-angles where each arc and each offset
   // edge begin.
-  for (std::int32_t i = 0; i < ng; ++i) {
+  for (std::int32_t i = 0; i < kept; ++i) {
     SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
-    const SamplingVertexT<W>& next = v[static_cast<std::size_t>(i + 1 < ng ? i + 1 : 0)];
+    const SamplingVertexT<W>& next = v[static_cast<std::size_t>(i + 1 < kept ? i + 1 : 0)];
     const W ex = next.x - p.x;
     const W ey = next.y - p.y;
     const W length = sqrt(ex * ex + ey * ey);
-    // A zero-length edge (a vertex repeated by the hull at mixed magnitudes, a fuzz finding) has
-    // no direction: its normal stays 0, so edge_extent falls back to the support bound instead of
-    // dividing by zero, and the disks of its end points still cover it.
+    // After the merge every edge is longer than merge > 0; only a direct caller with q below
+    // ~1e-150 could see length underflow to 0: its normal then stays 0, so edge_extent falls
+    // back to the support bound instead of dividing by zero.
     p.nx = length > W(0) ? ey / length : W(0);
     p.ny = length > W(0) ? -ex / length : W(0);
     p.support = p.nx * p.x + p.ny * p.y + q;
   }
-  for (std::int32_t i = 0; i < ng; ++i) {
+  for (std::int32_t i = 0; i < kept; ++i) {
     SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
-    const SamplingVertexT<W>& prev = v[static_cast<std::size_t>(i > 0 ? i - 1 : ng - 1)];
+    const SamplingVertexT<W>& prev = v[static_cast<std::size_t>(i > 0 ? i - 1 : kept - 1)];
     p.arc_start = pseudo_angle(p.x + q * prev.nx, p.y + q * prev.ny);
     p.edge_start = pseudo_angle(p.x + q * p.nx, p.y + q * p.ny);
     // The peak unwrapped next to the middle of the arc's span; a true peak lies inside the span.
@@ -282,7 +301,7 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
   // Features f = 2i (arc around P_i) and 2i+1 (offset edge P_i P_{i+1}) in angular order. The
   // walk starts at the feature with the smallest pseudo-angle, so one turn of features from there
   // increases within [start, start + 4); `turn` adds 4 each time the walk comes round again.
-  const std::int32_t nf = 2 * ng;
+  const std::int32_t nf = 2 * kept;
   const auto start_of = [&v](std::int32_t f) -> const W& {
     const SamplingVertexT<W>& p = v[static_cast<std::size_t>(f >> 1)];
     return (f & 1) == 0 ? p.arc_start : p.edge_start;
@@ -316,7 +335,7 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
     if ((f & 1) == 0) {
       return disk_extent(cv, p, r.ux, r.uy, q);
     }
-    const SamplingVertexT<W>& following = v[static_cast<std::size_t>((f >> 1) + 1 < ng ? (f >> 1) + 1 : 0)];
+    const SamplingVertexT<W>& following = v[static_cast<std::size_t>((f >> 1) + 1 < kept ? (f >> 1) + 1 : 0)];
     return edge_extent(cv, p, following, r.ux, r.uy, q);
   };
   // The far point |P_i| + q of the current feature, if it is an arc whose peak is in [p0, p1].
