@@ -658,6 +658,26 @@ def write_page(out: Path, ev: dict) -> None:
                  "".join(f"<tr><td>{html.escape(m['mutation'])}</td><td>{html.escape(m['target'])}</td><td>{m.get('found')}</td>"
                          f"<td>{cell(m.get('seconds'))}</td><td>{html.escape(m.get('finding', ''))}</td>"
                          f"<td>{html.escape(m.get('replay_on_fixed_core', '-'))}</td></tr>" for m in ttf.get("mutations", [])) + "</table>")
+    p.append("<h2 id='mutation'>Mutation testing of core/</h2>")
+    mu = ev.get("mutation")
+    if mu and "overall" in mu:
+        o = mu["overall"]
+        p.append(f"<p id='mutation-summary'><code>reports/mutation/mutate.py</code> ({html.escape(str(mu.get('mode')))} mode: "
+                 f"the float32 production build mutated, reference and tests intact), results of "
+                 f"{html.escape(str(mu.get('generated')))} on {html.escape(str((mu.get('git') or {}).get('commit', ''))[:12])}: "
+                 f"{o.get('killed')} killed of {o.get('counted')} counted, kill rate {cell(o.get('kill_rate'))} "
+                 f"(without the golden hashes {cell(o.get('kill_rate_without_golden'))}); {o.get('with_result')} of "
+                 f"{(mu.get('catalogue') or {}).get('total')} mutants have a result.</p>")
+        p.append("<table id='mutation-table'><tr><th>file</th><th>run</th><th>killed</th><th>survived</th><th>timeout</th>"
+                 "<th>kill rate</th></tr>" +
+                 "".join(f"<tr><td>{html.escape(f)}</td><td>{cell(r.get('with_result'))}</td><td>{cell(r.get('killed'))}</td>"
+                         f"<td>{cell(r.get('survived'))}</td><td>{cell(r.get('timeout'))}</td><td>{cell(r.get('kill_rate'))}</td></tr>"
+                         for f, r in (mu.get("per_file") or {}).items() if r.get("with_result")) + "</table>")
+        p.append("<details><summary>survivors (" + str(len(mu.get("survivors", []))) + ")</summary>" +
+                 "".join(f"<pre>{html.escape(sv.get('id', ''))}\n{html.escape(sv.get('diff', ''))}</pre>" for sv in mu.get("survivors", [])) +
+                 "</details>")
+    else:
+        p.append("<p id='mutation-summary'>no mutation report (reports/mutation/report.json)</p>")
     p.append("<h2 id='coverage'>Coverage of core/</h2>")
     cov = ev.get("coverage") or {}
     if "line_percent" in cov:
@@ -758,6 +778,10 @@ def main() -> int:
     bench = step_bench(build, "callgrind" not in skip) if "bench" not in skip else {"rows": [], "instructions_per_cycle_n8": None}
     fuzz_file = ROOT / "reports" / "fuzz" / "latest.json"
     fuzz = json.loads(fuzz_file.read_text()) if fuzz_file.exists() else None
+    mutation_file = ROOT / "reports" / "mutation" / "report.json"
+    mutation = json.loads(mutation_file.read_text()) if mutation_file.exists() else None
+    if mutation:
+        mutation.pop("mutants", None)  # the per-mutant list stays in report.json
     ttf_file = ROOT / "reports" / "fuzz" / "time_to_find.json"
     time_to_find = json.loads(ttf_file.read_text()) if ttf_file.exists() else None
     coverage = step_coverage(out) if "coverage" not in skip else None
@@ -780,7 +804,7 @@ def main() -> int:
     reqs = build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed)
     ev = {"stamp": stamp, "tier": a.tier, "seed": seed, "config_file": a.config, "requirements": reqs,
           "ctest": ct, "properties": props, "survey": survey, "physics": sim, "availability": avail,
-          "bench": bench, "fuzz": fuzz, "time_to_find": time_to_find, "coverage": coverage, "zones": zones, "cases": cases,
+          "bench": bench, "fuzz": fuzz, "time_to_find": time_to_find, "mutation": mutation, "coverage": coverage, "zones": zones, "cases": cases,
           "environment": environment(build), "elapsed_s": None}
     ev["elapsed_s"] = round(time.time() - t0, 1)
     ev["plots"] = plots

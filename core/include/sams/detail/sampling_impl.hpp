@@ -144,23 +144,6 @@ Status store_sector(const W& extent, const W& scale, std::int32_t sector, std::i
   return Status::safe;
 }
 
-/// Raises `best` to |P| + q when the direction of P lies in the sector [p0, p1] (pseudo-angles):
-/// the point P + q P/|P| is in the zone and in the sector, so this never exceeds the extent, and
-/// every local maximum of the distance on an arc is such a point. The peak is unwrapped next to
-/// the sector's middle; a sector spans at most one turn (4).
-template <class W>
-void peak_in_sector(const SamplingVertexT<W>& p, const W& p0, const W& p1, const W& q, W* best) {
-  using std::floor;
-  if (!(p.norm > W(0))) {
-    return;
-  }
-  const W middle = (p0 + p1) / W(2);
-  const W peak = p.peak + W(4) * floor((middle - p.peak) / W(4) + W(1) / W(2));
-  if (peak >= p0 && peak <= p1) {
-    *best = max_of(*best, p.norm + q);
-  }
-}
-
 /// Step 3*. `hull` is conv(W) in C0, counter-clockwise (convex_hull's output); q the buffer radius.
 /// For each sector, the largest distance of A(hull; q) inside the sector is attained on a sector
 /// boundary ray or at the far point |P_i| + q of a vertex arc whose direction lies in the sector,
@@ -251,20 +234,16 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
     }
     return accept(d);
   }
-  if (kept == 1) {  // the zone is one disk
-    const SamplingVertexT<W>& p = v[0];
-    W previous = disk_extent(cv, p, rays[0].ux, rays[0].uy, q);
+  if (kept == 1) {
+    // The zone is one disk, and its centre is within merge of the scanner (the scanner lies in
+    // conv(R), inside conv(W), and W collapsed to one point): |P| + q bounds every sector, within
+    // 2^-40 of the exact extent.
+    const W bound = v[0].norm + q;
     for (std::int32_t j = 0; j < sectors; ++j) {
-      const ScanRayT<W>& r0 = rays[static_cast<std::size_t>(j)];
-      const ScanRayT<W>& r1 = rays[static_cast<std::size_t>(j + 1)];
-      const W next = disk_extent(cv, p, r1.ux, r1.uy, q);
-      W best = max_of(previous, next);
-      peak_in_sector(p, r0.pseudo, r1.pseudo, q, &best);
-      if (const Status st = store_sector(best, scale, j, &out[static_cast<std::size_t>(j)], d);
+      if (const Status st = store_sector(bound, scale, j, &out[static_cast<std::size_t>(j)], d);
           st != Status::safe) {
         return st;
       }
-      previous = next;
     }
     return accept(d);
   }
