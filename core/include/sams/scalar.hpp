@@ -39,15 +39,8 @@ struct ScalarTraits<double> {
 template <class S>
 using WideOf = typename ScalarTraits<S>::Wide;
 
-/// Moves x away from zero by k units of S's epsilon, relative to |x|: the outward rounding that
-/// makes a computed bound an enclosure. Zero stays zero (it is always exact here).
-template <class S>
-S widen_outward(const S& x, int k) {
-  using std::abs;
-  const S step = abs(x) * (S(k) * ScalarTraits<S>::epsilon());
-  return x < S(0) ? x - step : x + step;
-}
-
+/// x moved up (widen_up) or down (widen_down) by k units of S's epsilon relative to |x|: the
+/// outward rounding that makes a computed bound an enclosure. Zero stays zero.
 template <class S>
 S widen_up(const S& x, int k) {
   using std::abs;
