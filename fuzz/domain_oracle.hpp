@@ -14,6 +14,7 @@
 #include <limits>
 #include <vector>
 
+#include "fuzz/fuzz_input.hpp"
 #include "sams/types.hpp"
 
 namespace sams::fuzz {
@@ -159,48 +160,57 @@ inline long double orientation_ld(const Vec2& a, const Vec2& b, const Vec2& p, l
   return t1 - t2;
 }
 
-/// The exact sign of the orientation of three float points (Shewchuk-style expansion arithmetic
-/// in double: every difference of two floats is an exact two-term sum, every product of two
-/// doubles an exact two-term sum via fma, and the sign of the exact sum of the 16 terms is the
-/// sign of its largest component). Floats as doubles never underflow here (products >= 2^-596).
+/// The exact sign of the orientation of three float points: long double first (Shewchuk's bound
+/// (3 + 16 eps) eps (|l| + |r|), eps = 2^-64, covers the rounding of the differences, products
+/// and subtraction), then the determinant expanded into six products of floats, each exact in
+/// long double's 64-bit significand, summed as a nonoverlapping expansion (two-sum, no fma); its
+/// sign is that of its largest component. Independent of the core's double predicate.
 inline int orientation_sign_exact(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const auto two_sum = [](double x, double y, double* s, double* e) {
-    *s = x + y;
-    const double bv = *s - x;
-    const double av = *s - bv;
-    *e = (x - av) + (y - bv);
-  };
-  double d[4][2];  // bx - ax, cy - ay, by - ay, cx - ax, each as (sum, error)
-  two_sum(b.x, -static_cast<double>(a.x), &d[0][0], &d[0][1]);
-  two_sum(c.y, -static_cast<double>(a.y), &d[1][0], &d[1][1]);
-  two_sum(b.y, -static_cast<double>(a.y), &d[2][0], &d[2][1]);
-  two_sum(c.x, -static_cast<double>(a.x), &d[3][0], &d[3][1]);
-  double expansion[40];
+  using LD = long double;
+  const LD l = (static_cast<LD>(a.x) - c.x) * (static_cast<LD>(b.y) - c.y);
+  const LD r = (static_cast<LD>(a.y) - c.y) * (static_cast<LD>(b.x) - c.x);
+  const LD det = l - r;
+  const LD bound = (3.0L + 16.0L * 0x1p-64L) * 0x1p-64L * (std::fabs(l) + std::fabs(r));
+  if (det > bound) return 1;
+  if (-det > bound) return -1;
+  const LD ax = a.x, ay = a.y, bx = b.x, by = b.y, cx = c.x, cy = c.y;
+  const LD terms[6] = {ax * by, -(ax * cy), -(cx * by), -(ay * bx), ay * cx, cy * bx};
+  LD expansion[6];
   int n = 0;
-  const auto grow = [&](double t) {  // adds t to the nonoverlapping expansion, exactly
-    double q = t;
+  for (const LD t : terms) {
+    LD q = t;
     for (int i = 0; i < n; ++i) {
-      double s, e;
-      two_sum(q, expansion[i], &s, &e);
-      expansion[i] = e;
-      q = s;
+      const LD sum = q + expansion[i];
+      const LD bv = sum - q;
+      expansion[i] = (q - (sum - bv)) + (expansion[i] - bv);
+      q = sum;
     }
     expansion[n++] = q;
-  };
-  for (int i = 0; i < 2; ++i) {
-    for (int j = 0; j < 2; ++j) {
-      const double p1 = d[0][i] * d[1][j];
-      grow(p1);
-      grow(std::fma(d[0][i], d[1][j], -p1));
-      const double p2 = d[2][i] * d[3][j];
-      grow(-p2);
-      grow(-std::fma(d[2][i], d[3][j], -p2));
-    }
   }
   for (int i = n - 1; i >= 0; --i) {
     if (expansion[i] != 0) return expansion[i] > 0 ? 1 : -1;
   }
   return 0;
+}
+
+/// Andrew's monotone chain over points sorted lexicographically without duplicates (at least
+/// two), with the given exact orientation sign: the counter-clockwise hull from the smallest
+/// point, collinear points dropped. The harness's hulls of float points (domain_oracle.hpp) and
+/// of oracle points (zone_harness.cpp) both use it.
+template <class P, class Sign>
+std::vector<P> monotone_chain(const std::vector<P>& pts, Sign sign) {
+  std::vector<P> h(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && sign(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && sign(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  h.resize(k - 1);
+  return h;
 }
 
 /// Distance from p to the segment [a, b] in long double.
@@ -237,17 +247,7 @@ inline Domain point_in_hull(std::vector<Vec2> pts, const Vec2& p) {
     return std::hypot(static_cast<LD>(p.x) - pts[0].x, static_cast<LD>(p.y) - pts[0].y) <= tol ? Domain::borderline
                                                                                                  : Domain::outside;
   }
-  std::vector<Vec2> h(2 * pts.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && orientation_sign_exact(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
-    while (k >= lower && orientation_sign_exact(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  h.resize(k - 1);
+  std::vector<Vec2> h = monotone_chain(pts, orientation_sign_exact);
   if (h.size() < 2) h = {pts.front(), pts.back()};
   LD band;
   LD nearest = std::numeric_limits<LD>::infinity();  // distance to the boundary
@@ -343,6 +343,35 @@ inline Domain scan_in_domain(const std::vector<long double>& extents, float unit
   if (units > kLimit * (1 + 1e-6L)) return Domain::outside;
   if (units > kLimit / 1.003L - 2) return Domain::borderline;
   return Domain::inside;
+}
+
+/// BM-2: BM(v, w) in long double (bm_long_double) on a (grid+1)^2 grid with both ends and the
+/// zero crossings lies in the float braking box; a finding otherwise. Shared by the braking and
+/// zone targets.
+inline void judge_bm2(const VehicleConfig& config, const VelocityBox& b, const BrakingBox& box, int grid) {
+  using LD = long double;
+  const auto lerp = [grid](LD lo, LD hi, int k) { return lo * (grid - k) / grid + hi * k / grid; };
+  const auto check = [&](LD v, LD w) {
+    LD s, a;
+    bm_long_double(config, v, w, &s, &a);
+    if (s < box.s_min || s > box.s_max || a < box.alpha_min || a > box.alpha_max) {
+      std::fprintf(stderr, "v=%.9Lg w=%.9Lg BM=(%.12Lg, %.12Lg) box s[%.9g, %.9g] alpha[%.9g, %.9g]\n", v, w, s, a,
+                   static_cast<double>(box.s_min), static_cast<double>(box.s_max),
+                   static_cast<double>(box.alpha_min), static_cast<double>(box.alpha_max));
+      report_finding("BM-2", "BM(v, w) of the velocity box lies outside the braking box");
+    }
+  };
+  for (int i = 0; i <= grid; ++i) {
+    for (int j = 0; j <= grid; ++j) check(lerp(b.v_min, b.v_max, i), lerp(b.w_min, b.w_max, j));
+  }
+  if (b.v_min < 0 && b.v_max > 0) {
+    check(0, b.w_min);
+    check(0, b.w_max);
+  }
+  if (b.w_min < 0 && b.w_max > 0) {
+    check(b.v_min, 0);
+    check(b.v_max, 0);
+  }
 }
 
 }  // namespace sams::fuzz

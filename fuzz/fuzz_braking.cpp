@@ -3,7 +3,6 @@
 // outside SPEC §3 answered safe or a valid one refused (IN-1), and a braking box that misses
 // BM(v, w) evaluated in long double at the candidates, on a grid and at the zero crossings (BM-2).
 #include <cmath>
-#include <cstdio>
 #include <memory>
 
 #include "fuzz/domain_oracle.hpp"
@@ -13,15 +12,6 @@
 #endif
 #include "sams/braking_model.hpp"
 #include "sams/vehicle.hpp"
-
-namespace {
-
-using LD = long double;
-
-// BM from SPEC §2 in long double, written from the formulas, not from core/ (domain_oracle.hpp).
-void reference_bm(const sams::VehicleConfig& c, LD v, LD w, LD* s, LD* a) { sams::fuzz::bm_long_double(c, v, w, s, a); }
-
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace sams;
@@ -58,32 +48,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       !std::isfinite(box.alpha_max)) {
     fuzz::report_finding("OVF-1", "a braking box bound is not finite");
   }
-  const auto check = [&](LD v, LD w) {
-    LD s, a;
-    reference_bm(in.config, v, w, &s, &a);
-    if (s < box.s_min || s > box.s_max || a < box.alpha_min || a > box.alpha_max) {
-      std::fprintf(stderr, "v=%.9Lg w=%.9Lg BM=(%.12Lg, %.12Lg) box s[%.9g, %.9g] alpha[%.9g, %.9g]\n", v, w, s, a,
-                   static_cast<double>(box.s_min), static_cast<double>(box.s_max),
-                   static_cast<double>(box.alpha_min), static_cast<double>(box.alpha_max));
-      fuzz::report_finding("BM-2", "BM(v, w) of the velocity box lies outside the braking box");
-    }
-  };
-  const VelocityBox& b = in.box;
-  constexpr int kGrid = 6;
-  // (1 - t) lo + t hi hits both ends exactly; lo + (hi - lo) t does not when |lo| >> |hi|.
-  const auto lerp = [](LD lo, LD hi, int k) { return lo * (kGrid - k) / kGrid + hi * k / kGrid; };
-  for (int i = 0; i <= kGrid; ++i) {
-    for (int j = 0; j <= kGrid; ++j) {
-      check(lerp(b.v_min, b.v_max, i), lerp(b.w_min, b.w_max, j));
-    }
-  }
-  if (b.v_min < 0 && b.v_max > 0) {
-    check(0, b.w_min);
-    check(0, b.w_max);
-  }
-  if (b.w_min < 0 && b.w_max > 0) {
-    check(b.v_min, 0);
-    check(b.v_max, 0);
-  }
+  fuzz::judge_bm2(in.config, in.box, box, 6);
   return 0;
 }

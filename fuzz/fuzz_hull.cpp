@@ -5,8 +5,8 @@
 // Findings: a point outside the hull, a vertex not from the input, a collinear, clockwise or
 // reflex turn, a duplicate vertex, a first vertex that is not the lexicographically smallest, a
 // write past a buffer (sentinels), a crash or trapped FP exception. The core's predicate is exact
-// for float points, so every check is exact too: an orientation in long double with Shewchuk's
-// error bound, and when that cannot decide, an exact expansion of the determinant (no core code).
+// for float points, so every check is exact too: fuzz::orientation_sign_exact (long double with
+// Shewchuk's error bound, then an exact expansion of the determinant; no core code).
 //
 // Cost (>= 50,000 exec/s on one core): the oracle runs without coverage or sanitizer
 // instrumentation (kOracle; no std:: algorithm, no allocation), the vertex checks sort instead of
@@ -18,6 +18,7 @@
 #include <limits>
 #include <vector>
 
+#include "fuzz/domain_oracle.hpp"
 #include "fuzz/fuzz_input.hpp"
 #include "sams/convex_hull.hpp"
 
@@ -29,38 +30,10 @@
 
 namespace {
 
-using LD = long double;
 constexpr std::size_t kMaxPoints = 64;
 
-/// Exact sign of the orientation of (a, b, c): long double first (Shewchuk's bound
-/// (3 + 16 eps) eps (|l| + |r|), eps = 2^-64, covers the rounding of the differences, products
-/// and subtraction), then the determinant expanded into six products of floats, each exact in
-/// long double's 64-bit significand, summed as a nonoverlapping expansion (two-sum, no fma).
 kOracle int orientation(const sams::Vec2& a, const sams::Vec2& b, const sams::Vec2& c) {
-  const LD l = (static_cast<LD>(a.x) - c.x) * (static_cast<LD>(b.y) - c.y);
-  const LD r = (static_cast<LD>(a.y) - c.y) * (static_cast<LD>(b.x) - c.x);
-  const LD det = l - r;
-  const LD bound = (3.0L + 16.0L * 0x1p-64L) * 0x1p-64L * (std::fabs(l) + std::fabs(r));
-  if (det > bound) return 1;
-  if (-det > bound) return -1;
-  const LD ax = a.x, ay = a.y, bx = b.x, by = b.y, cx = c.x, cy = c.y;
-  const LD terms[6] = {ax * by, -(ax * cy), -(cx * by), -(ay * bx), ay * cx, cy * bx};
-  LD expansion[6];
-  int n = 0;
-  for (const LD t : terms) {
-    LD q = t;
-    for (int i = 0; i < n; ++i) {
-      const LD sum = q + expansion[i];
-      const LD bv = sum - q;
-      expansion[i] = (q - (sum - bv)) + (expansion[i] - bv);
-      q = sum;
-    }
-    expansion[n++] = q;
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    if (expansion[i] != 0) return expansion[i] > 0 ? 1 : -1;
-  }
-  return 0;
+  return sams::fuzz::orientation_sign_exact(a, b, c);
 }
 
 kOracle bool less(const sams::Vec2& a, const sams::Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }

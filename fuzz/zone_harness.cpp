@@ -293,18 +293,7 @@ std::vector<P2> exact_hull(std::span<const P2> points) {
   std::sort(pts.begin(), pts.end(), less);
   pts.erase(std::unique(pts.begin(), pts.end(), same), pts.end());
   if (pts.size() <= 2) return pts;
-  std::vector<P2> h(2 * pts.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && orientation_sign(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
-    while (k >= lower && orientation_sign(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  h.resize(k - 1);
-  return h;
+  return monotone_chain(pts, [](const P2& a, const P2& b, const P2& c) { return orientation_sign(a, b, c); });
 }
 
 // --- SC-1 ------------------------------------------------------------------------------------
@@ -593,32 +582,6 @@ void cross_check_zone(const FastZone& fast, std::span<const P2> w, Real q, std::
       std::fprintf(stderr, "point (%.15Lg, %.15Lg): FastZone excess %.6Lg, oracle::hull_distance %.6Lg\n", x.x, x.y, f, e);
       report_finding("harness", "FastZone disagrees with oracle::hull_distance on its hull");
     }
-  }
-}
-
-void judge_bm2(const VehicleConfig& config, const VelocityBox& b, const BrakingBox& box, int grid) {
-  using LD = long double;
-  const auto lerp = [grid](LD lo, LD hi, int k) { return lo * (grid - k) / grid + hi * k / grid; };
-  const auto check = [&](LD v, LD w) {
-    LD s, a;
-    bm_long_double(config, v, w, &s, &a);
-    if (s < box.s_min || s > box.s_max || a < box.alpha_min || a > box.alpha_max) {
-      std::fprintf(stderr, "v=%.9Lg w=%.9Lg BM=(%.12Lg, %.12Lg) box s[%.9g, %.9g] alpha[%.9g, %.9g]\n", v, w, s, a,
-                   static_cast<double>(box.s_min), static_cast<double>(box.s_max),
-                   static_cast<double>(box.alpha_min), static_cast<double>(box.alpha_max));
-      report_finding("BM-2", "BM(v, w) of the velocity box lies outside the braking box");
-    }
-  };
-  for (int i = 0; i <= grid; ++i) {
-    for (int j = 0; j <= grid; ++j) check(lerp(b.v_min, b.v_max, i), lerp(b.w_min, b.w_max, j));
-  }
-  if (b.v_min < 0 && b.v_max > 0) {
-    check(0, b.w_min);
-    check(0, b.w_max);
-  }
-  if (b.w_min < 0 && b.w_max > 0) {
-    check(b.v_min, 0);
-    check(b.v_max, 0);
   }
 }
 

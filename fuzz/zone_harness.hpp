@@ -157,10 +157,6 @@ class FastZone {
 
 FastZone float_zone(const reference::ReferenceZone<float>& zone);
 
-/// BM-2: BM(v, w) in long double (domain_oracle.hpp) on a (grid+1)^2 grid with both ends and the
-/// zero crossings lies in the float braking box.
-void judge_bm2(const VehicleConfig& config, const VelocityBox& velocity, const BrakingBox& box, int grid);
-
 struct SweepPlan {
   int lambdas = 5;         ///< grid of lambda in [0, 1], both ends
   int random_lambdas = 1;  ///< extra random lambda per configuration (seeded)
