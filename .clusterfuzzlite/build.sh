@@ -7,7 +7,7 @@
 #   $OUT/<target>.dict             fuzz/<target>.dict where there is one (config_json)
 #   $OUT/<target>.options          [libfuzzer] max_len from fuzz/targets.txt
 # Run directly (no Docker), e.g.:
-#   CC=clang-14 CXX=clang++-14 CFLAGS="-O1 -fsanitize=address,fuzzer-no-link" \
+#   CC=clang-19 CXX=clang++-19 CFLAGS="-O1 -fsanitize=address,fuzzer-no-link" \
 #   CXXFLAGS="-O1 -fsanitize=address,fuzzer-no-link" LIB_FUZZING_ENGINE=-fsanitize=fuzzer \
 #   OUT=/tmp/out SRC=/work WORK=/tmp/work .clusterfuzzlite/build.sh
 root=""

@@ -9,7 +9,7 @@
 # add noise to the corpus and their instrumentation costs most of the time of an execution.
 #
 # Environment (defaults in brackets; .clusterfuzzlite/build.sh sets them from OSS-Fuzz's):
-#   CXX_FUZZ [clang++-14]  compiler
+#   CXX_FUZZ [the newest of clang++-19, -16, -15, -14]  compiler
 #   FUZZ_CXXFLAGS [-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all]
 #                          instrumentation of core, cli and harness objects (also used to link)
 #   FUZZ_ENGINE [-fsanitize=fuzzer]  the fuzzing engine, link only
@@ -21,7 +21,15 @@ out="${OUT:-$root/build-fuzz/bin}"
 obj="${OBJ:-$root/build-fuzz/obj}"
 jobs="${JOBS:-2}"
 mkdir -p "$out" "$obj"
-cxx="${CXX_FUZZ:-clang++-14}"
+# The newest clang Debian 12 has: clang 19's libFuzzer and instrumentation run the targets
+# 15-45 % faster than clang 14's (hull 30,000 -> 43,000 exec/s, config_json 28,000 -> 31,000).
+cxx="${CXX_FUZZ:-}"
+if [[ -z "$cxx" ]]; then
+  for v in 19 16 15 14; do
+    if command -v "clang++-$v" >/dev/null; then cxx="clang++-$v"; break; fi
+  done
+  cxx="${cxx:-clang++}"
+fi
 read -r -a instrument <<<"${FUZZ_CXXFLAGS:--fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all}"
 read -r -a engine <<<"${FUZZ_ENGINE:--fsanitize=fuzzer}"
 common=(-std=c++20 -g -ffp-exception-behavior=strict -ffp-contract=off -DSAMS_LIBFUZZER
@@ -41,6 +49,12 @@ targets=("$@")
 if ((${#targets[@]} == 0)); then
   mapfile -t targets < <(grep -v '^\s*#' "$root/fuzz/targets.txt" | awk 'NF {print $1}')
 fi
+# Column 5 of targets.txt: "no-cmp" builds that target and its core without trace-cmp (see there).
+declare -A cmp_mode
+while read -r name _ _ _ mode _; do
+  cmp_mode[$name]="${mode:-cmp}"
+done < <(grep -v '^\s*#' "$root/fuzz/targets.txt" | awk 'NF')
+no_cmp=("${instrumented[@]}" -fno-sanitize-coverage=trace-cmp)
 
 # Whether object $1 must be rebuilt with the flags $2: missing, built with other flags (the
 # .flags stamp), or older than a dependency of its .d file.
@@ -76,11 +90,21 @@ for t in "${targets[@]}"; do
     config_json) needs_config=1 ;;
   esac
 done
-core_objs=() ref_objs=() config_objs=()
+core_objs=() core_nocmp_objs=() ref_objs=() config_objs=()
+want_cmp=0 want_nocmp=0
+for t in "${targets[@]}"; do
+  if [[ "${cmp_mode[$t]:-cmp}" == no-cmp ]]; then want_nocmp=1; else want_cmp=1; fi
+done
 for src in "$root"/core/src/*.cpp; do
-  o="$obj/core_$(basename "${src%.cpp}").o"
-  compile "$src" "$o" "${instrumented[@]}"
-  core_objs+=("$o")
+  base="$(basename "${src%.cpp}")"
+  if ((want_cmp)); then
+    compile "$src" "$obj/core_$base.o" "${instrumented[@]}"
+    core_objs+=("$obj/core_$base.o")
+  fi
+  if ((want_nocmp)); then
+    compile "$src" "$obj/core_$base.nocmp.o" "${no_cmp[@]}"
+    core_nocmp_objs+=("$obj/core_$base.nocmp.o")
+  fi
 done
 if ((needs_reference)); then
   # The reference sources the targets use (the rest of reference/, e.g. the simulator, is not needed).
@@ -99,12 +123,20 @@ if ((needs_config)); then
   config_objs+=("$o")
 fi
 for t in "${targets[@]}"; do
-  compile "$root/fuzz/fuzz_$t.cpp" "$obj/fuzz_$t.o" "${instrumented[@]}"
+  if [[ "${cmp_mode[$t]:-cmp}" == no-cmp ]]; then
+    compile "$root/fuzz/fuzz_$t.cpp" "$obj/fuzz_$t.o" "${no_cmp[@]}"
+  else
+    compile "$root/fuzz/fuzz_$t.cpp" "$obj/fuzz_$t.o" "${instrumented[@]}"
+  fi
 done
 wait
 if [[ -f "$obj/.failed" ]]; then echo "build-libfuzzer.sh: a compile failed" >&2; exit 1; fi
 for t in "${targets[@]}"; do
-  objs=("$obj/fuzz_$t.o" "${core_objs[@]}")
+  if [[ "${cmp_mode[$t]:-cmp}" == no-cmp ]]; then
+    objs=("$obj/fuzz_$t.o" "${core_nocmp_objs[@]}")
+  else
+    objs=("$obj/fuzz_$t.o" "${core_objs[@]}")
+  fi
   libs=()
   case "$t" in
     zone_diff|zone_diff_mpfr|sampling) objs+=("${ref_objs[@]}"); libs=(-lmpfr -lgmp) ;;

@@ -160,12 +160,19 @@ inline long double orientation_ld(const Vec2& a, const Vec2& b, const Vec2& p, l
   return t1 - t2;
 }
 
-/// The exact sign of the orientation of three float points: long double first (Shewchuk's bound
-/// (3 + 16 eps) eps (|l| + |r|), eps = 2^-64, covers the rounding of the differences, products
-/// and subtraction), then the determinant expanded into six products of floats, each exact in
-/// long double's 64-bit significand, summed as a nonoverlapping expansion (two-sum, no fma); its
-/// sign is that of its largest component. Independent of the core's double predicate.
+/// The exact sign of the orientation of three float points: double, then long double (Shewchuk's
+/// bound (3 + 16 eps) eps (|l| + |r|), eps = 2^-53 and 2^-64, covers the rounding of the
+/// differences, products and subtraction; float inputs can neither overflow nor underflow
+/// there), then the determinant expanded into six products of floats, each exact in long
+/// double's 64-bit significand, summed as a nonoverlapping expansion (two-sum, no fma); its sign
+/// is that of its largest component. Independent of the core's predicate.
 inline int orientation_sign_exact(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double dl = (static_cast<double>(a.x) - c.x) * (static_cast<double>(b.y) - c.y);
+  const double dr = (static_cast<double>(a.y) - c.y) * (static_cast<double>(b.x) - c.x);
+  const double ddet = dl - dr;
+  const double dbound = (3.0 + 16.0 * 0x1p-53) * 0x1p-53 * (std::fabs(dl) + std::fabs(dr));
+  if (ddet > dbound) return 1;
+  if (-ddet > dbound) return -1;
   using LD = long double;
   const LD l = (static_cast<LD>(a.x) - c.x) * (static_cast<LD>(b.y) - c.y);
   const LD r = (static_cast<LD>(a.y) - c.y) * (static_cast<LD>(b.x) - c.x);

@@ -9,7 +9,7 @@
 // Shewchuk's error bound, then an exact expansion of the determinant; no core code).
 //
 // Cost (>= 50,000 exec/s on one core): the oracle runs without coverage or sanitizer
-// instrumentation (kOracle; no std:: algorithm, no allocation), the vertex checks sort instead of
+// instrumentation (SAMS_FUZZ_JUDGE; no std:: algorithm, no allocation), the vertex checks sort instead of
 // comparing all pairs, and each input point is located in the hull's fan around hull[0] by a
 // binary search: O(n log k) orientations.
 #include <algorithm>
@@ -22,25 +22,20 @@
 #include "fuzz/fuzz_input.hpp"
 #include "sams/convex_hull.hpp"
 
-#if defined(__clang__)
-#define kOracle __attribute__((no_sanitize("coverage", "address", "undefined")))
-#else
-#define kOracle
-#endif
 
 namespace {
 
 constexpr std::size_t kMaxPoints = 64;
 
-kOracle int orientation(const sams::Vec2& a, const sams::Vec2& b, const sams::Vec2& c) {
+SAMS_FUZZ_JUDGE int orientation(const sams::Vec2& a, const sams::Vec2& b, const sams::Vec2& c) {
   return sams::fuzz::orientation_sign_exact(a, b, c);
 }
 
-kOracle bool less(const sams::Vec2& a, const sams::Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
+SAMS_FUZZ_JUDGE bool less(const sams::Vec2& a, const sams::Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
 
 // Insertion sort and binary search of at most 64 points, written here so that no instrumented
 // std:: template runs in the oracle.
-kOracle void sort_points(sams::Vec2* a, std::size_t n) {
+SAMS_FUZZ_JUDGE void sort_points(sams::Vec2* a, std::size_t n) {
   for (std::size_t i = 1; i < n; ++i) {
     const sams::Vec2 x = a[i];
     std::size_t j = i;
@@ -49,7 +44,7 @@ kOracle void sort_points(sams::Vec2* a, std::size_t n) {
   }
 }
 
-kOracle bool contains_point(const sams::Vec2* a, std::size_t n, const sams::Vec2& x) {
+SAMS_FUZZ_JUDGE bool contains_point(const sams::Vec2* a, std::size_t n, const sams::Vec2& x) {
   std::size_t lo = 0, hi = n;  // first index with !(a[i] < x)
   while (lo < hi) {
     const std::size_t mid = (lo + hi) / 2;
@@ -65,7 +60,7 @@ kOracle bool contains_point(const sams::Vec2* a, std::size_t n, const sams::Vec2
 /// Whether p lies in the strictly convex, counter-clockwise polygon h (k >= 3) or on its
 /// boundary: p must be in the cone at h[0], then on the inner side of the edge that closes the
 /// fan wedge (h[0], h[lo], h[hi]) it falls in.
-kOracle bool in_convex_polygon(const sams::Vec2* h, std::int32_t k, const sams::Vec2& p) {
+SAMS_FUZZ_JUDGE bool in_convex_polygon(const sams::Vec2* h, std::int32_t k, const sams::Vec2& p) {
   if (orientation(h[0], h[1], p) < 0 || orientation(h[0], h[k - 1], p) > 0) return false;
   std::int32_t lo = 1, hi = k - 1;  // orientation(h0, h[lo], p) >= 0, and p is not beyond h[hi]
   while (hi - lo > 1) {
@@ -86,7 +81,7 @@ struct Failure {
 };
 
 /// Every check on the result; the first failure, or requirement == nullptr.
-kOracle Failure judge(const sams::Vec2* points, std::size_t n, const sams::Vec2* hull, std::int32_t k) {
+SAMS_FUZZ_JUDGE Failure judge(const sams::Vec2* points, std::size_t n, const sams::Vec2* hull, std::int32_t k) {
   using sams::Vec2;
   if (k < 1 || static_cast<std::size_t>(k) > n) return {"hull", "vertex count out of range"};
   Vec2 sorted[kMaxPoints];
@@ -129,7 +124,7 @@ kOracle Failure judge(const sams::Vec2* points, std::size_t n, const sams::Vec2*
 
 // Decoding, sentinels and their checks stay out of the coverage instrumentation too: their
 // size_t loops cost a traced 64-bit compare per element and add no feature of the core.
-kOracle std::size_t decode(const std::uint8_t* data, std::size_t size, sams::Vec2* points) {
+SAMS_FUZZ_JUDGE std::size_t decode(const std::uint8_t* data, std::size_t size, sams::Vec2* points) {
   const std::size_t count = std::min<std::size_t>(data[0] | (data[1] << 8), kMaxPoints);
   std::size_t n = 0;
   for (std::size_t i = 0; i < count; ++i) {
@@ -145,11 +140,11 @@ kOracle std::size_t decode(const std::uint8_t* data, std::size_t size, sams::Vec
 
 constexpr float kSentinel = -12345.0f;
 
-kOracle void fill_sentinels(sams::Vec2* a, std::size_t count) {
+SAMS_FUZZ_JUDGE void fill_sentinels(sams::Vec2* a, std::size_t count) {
   for (std::size_t i = 0; i < count; ++i) a[i] = sams::Vec2{kSentinel, kSentinel};
 }
 
-kOracle bool sentinels_intact(const sams::Vec2* a, std::size_t from, std::size_t to) {
+SAMS_FUZZ_JUDGE bool sentinels_intact(const sams::Vec2* a, std::size_t from, std::size_t to) {
   for (std::size_t i = from; i < to; ++i) {
     if (a[i].x != kSentinel) return false;
   }

@@ -16,6 +16,14 @@
 
 #include "sams/types.hpp"
 
+// The judge's and the decoder's own code: no coverage or sanitizer instrumentation (their loops
+// would add traced compares and features of the harness, not of the core under test).
+#if defined(__clang__)
+#define SAMS_FUZZ_JUDGE __attribute__((no_sanitize("coverage", "address", "undefined")))
+#else
+#define SAMS_FUZZ_JUDGE
+#endif
+
 namespace sams::fuzz {
 
 /// Field offsets of the zone record (little-endian).
@@ -33,7 +41,7 @@ struct Layout {
   static constexpr std::size_t kRecordSize = kSectors + 2;
 };
 
-inline float float_at(const std::uint8_t* data, std::size_t size, std::size_t offset) {
+SAMS_FUZZ_JUDGE inline float float_at(const std::uint8_t* data, std::size_t size, std::size_t offset) {
   std::uint32_t bits = 0;
   for (std::size_t i = 0; i < 4; ++i) {
     if (offset + i < size) {
@@ -45,7 +53,7 @@ inline float float_at(const std::uint8_t* data, std::size_t size, std::size_t of
   return f;
 }
 
-inline std::uint32_t byte_at(const std::uint8_t* data, std::size_t size, std::size_t offset) {
+SAMS_FUZZ_JUDGE inline std::uint32_t byte_at(const std::uint8_t* data, std::size_t size, std::size_t offset) {
   return offset < size ? data[offset] : 0u;
 }
 

@@ -731,11 +731,11 @@ def environment(build: Path) -> dict:
             return "not found"
     env = {"commit": out(["git", "-C", str(ROOT), "rev-parse", "HEAD"]),
            "dirty": bool(out(["git", "-C", str(ROOT), "status", "--porcelain"]) not in ("", "not found")),
-           "g++": out(["g++", "--version"]), "clang++-14": out(["clang++-14", "--version"]),
+           "g++": out(["g++", "--version"]), "clang++-19": out(["clang++-19", "--version"]),
            "cmake": out(["cmake", "--version"]), "gcovr": out(["gcovr", "--version"]),
            "valgrind": out(["valgrind", "--version"]), "python": sys.version.split()[0]}
     for pkg in ("libboost-dev", "libmpfr-dev", "libeigen3-dev", "librapidcheck-dev", "libgtest-dev",
-                "libbenchmark-dev", "nlohmann-json3-dev", "libclang-rt-14-dev"):
+                "libbenchmark-dev", "nlohmann-json3-dev", "libclang-rt-19-dev"):
         env[pkg] = out(["dpkg-query", "-W", "-f=${Version}", pkg])
     cache = build / "CMakeCache.txt"
     if cache.exists():

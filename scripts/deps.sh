@@ -8,7 +8,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   libboost-dev libmpfr-dev libgmp-dev libeigen3-dev
   librapidcheck-dev
-  clang-14 libclang-rt-14-dev
+  clang-19 libclang-rt-19-dev
   gcovr
   chromium
 )

@@ -275,5 +275,131 @@ TEST(ConvexHull, MatchesAnExactReferenceOnRandomIntegerPoints) {
   EXPECT_EQ(cases, 600);
 }
 
+// ----- the Akl-Toussaint prefilter: removes what it may, keeps what it must ------------------------
+
+/// Exact orientation sign of float points that are multiples of 2^-40 below 2^21 in magnitude:
+/// scaled by 2^40 they are integers below 2^61, so the determinant fits in 128 bits.
+int exact_sign(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const auto fixed = [](float v) { return static_cast<__int128>(std::ldexp(static_cast<double>(v), 40)); };
+  const __int128 det = (fixed(a.x) - fixed(c.x)) * (fixed(b.y) - fixed(c.y)) -
+                       (fixed(a.y) - fixed(c.y)) * (fixed(b.x) - fixed(c.x));
+  return det > 0 ? 1 : (det < 0 ? -1 : 0);
+}
+
+bool on_fixed_grid(float v) {
+  const double scaled = std::ldexp(static_cast<double>(v), 40);
+  return std::fabs(v) < 0x1p21f && scaled == std::trunc(scaled);
+}
+
+/// The contract of hull_prefilter, from its documentation alone: the octagon's corners, then the
+/// points not strictly left of each of its edges, in input order.
+std::vector<Vec2> expected_prefilter(const std::vector<Vec2>& p) {
+  // In counter-clockwise order; a maximum is the minimum of the negated key (negation is exact).
+  const auto key = [](const Vec2& v, int corner) -> float {
+    switch (corner) {
+      case 0: return v.x;             // min x
+      case 1: return v.x + v.y;       // min x+y
+      case 2: return v.y;             // min y
+      case 3: return -(v.x - v.y);    // max x-y
+      case 4: return -v.x;            // max x
+      case 5: return -(v.x + v.y);    // max x+y
+      case 6: return -v.y;            // max y
+      default: return v.x - v.y;      // min x-y
+    }
+  };
+  std::vector<Vec2> corners;
+  for (int corner = 0; corner < 8; ++corner) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      if (key(p[i], corner) < key(p[best], corner)) best = i;
+    }
+    const Vec2& e = p[best];
+    if (corners.empty() || !(e.x == corners.back().x && e.y == corners.back().y)) corners.push_back(e);
+  }
+  while (corners.size() > 1 && corners.back().x == corners.front().x && corners.back().y == corners.front().y) {
+    corners.pop_back();
+  }
+  if (corners.size() < 3) return p;
+  std::vector<Vec2> kept;
+  for (const Vec2& v : p) {
+    bool inside = true;
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      inside = inside && exact_sign(corners[i], corners[(i + 1) % corners.size()], v) > 0;
+    }
+    if (!inside) kept.push_back(v);
+  }
+  return kept;
+}
+
+TEST(HullPrefilter, KeepsExactlyThePointsNotStrictlyInsideTheOctagon) {
+  // Clouds in a disk, a square, a diamond and a triangle (integer points up to 2^20, so many
+  // lie exactly on an octagon edge), then a diagonal edge through the origin, once the octagon's
+  // last edge and once its first, with points on it and a 2^-40 step inside it: there the float
+  // test is too coarse and the exact one decides.
+  Rng rng{777};
+  int near_edge_inside = 0;
+  int on_edge = 0;
+  for (int round = 0; round < 400; ++round) {
+    const int kind = round % 6;
+    const int n = static_cast<int>(rng.in(3, round % 40 == 0 ? 2000 : 120));
+    const std::int64_t r = std::int64_t{1} << rng.in(2, 20);
+    std::vector<Vec2> points;
+    const bool diagonal = kind >= 4;  // the diagonal from (-r, -r) to (r, r) is an edge
+    if (diagonal) {  // the last edge of the octagon below it (kind 4), the first above it (5)
+      points.push_back({static_cast<float>(-r), static_cast<float>(-r)});
+      points.push_back({static_cast<float>(r), static_cast<float>(r)});
+      points.push_back({static_cast<float>(kind == 4 ? r : -r), static_cast<float>(kind == 4 ? -r : r)});
+    }
+    while (static_cast<int>(points.size()) < n) {
+      const std::int64_t x = rng.in(-r, r);
+      const std::int64_t y = rng.in(-r, r);
+      const bool in_shape = kind == 0 ? x * x + y * y <= r * r
+                          : kind == 1 ? true
+                          : kind == 2 ? std::abs(x) + std::abs(y) <= r
+                          : kind == 3 ? y >= -r / 2 && 2 * std::abs(x) <= r - y
+                          : kind == 4 ? y <= x
+                                      : y >= x;
+      if (in_shape) points.push_back({static_cast<float>(x), static_cast<float>(y)});
+      if (diagonal && rng.in(0, 3) == 0) {
+        const float t = std::ldexp(static_cast<float>(rng.in(-(1 << 16), 1 << 16)), -40);  // t + step is exact
+        const float step = std::ldexp(1.0f, -static_cast<int>(rng.in(0, 1)) - 40) * static_cast<float>(rng.in(0, 2));
+        // On the diagonal, or a step inside it.
+        const Vec2 v = kind == 4 ? Vec2{t + step, t} : Vec2{t, t + step};
+        if (on_fixed_grid(v.x) && on_fixed_grid(v.y)) points.push_back(v);
+      }
+    }
+    std::vector<Vec2> out(points.size() + 4, kSentinel);
+    std::int32_t kept = -1;
+    ASSERT_EQ(hull_prefilter<float>(points, std::span<Vec2>(out.data(), points.size()), &kept), Status::safe);
+    for (std::size_t i = points.size(); i < out.size(); ++i) EXPECT_TRUE(is_sentinel(out[i])) << "out[" << i << "]";
+    const std::vector<Vec2> expected = expected_prefilter(points);
+    ASSERT_EQ(static_cast<std::size_t>(kept), expected.size()) << "round " << round << " kind " << kind << " n " << n;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      ASSERT_TRUE(out[i].x == expected[i].x && out[i].y == expected[i].y) << "round " << round << " point " << i;
+    }
+    if (diagonal) {
+      for (const Vec2& v : points) {
+        if (std::fabs(v.x) <= 2.0f && v.x != v.y && std::fabs(v.x - v.y) < 0x1p-30f) ++near_edge_inside;
+        if (std::fabs(v.x) <= 2.0f && v.x == v.y) ++on_edge;
+      }
+    }
+  }
+  // The exact decision was exercised both ways.
+  EXPECT_GT(near_edge_inside, 500);
+  EXPECT_GT(on_edge, 200);
+}
+
+TEST(HullPrefilter, RefusesEmptyInputAndShortBuffers) {
+  const std::vector<Vec2> points{{0, 0}, {1, 0}, {0, 1}};
+  std::vector<Vec2> out(3, kSentinel);
+  std::int32_t kept = -1;
+  EXPECT_EQ(hull_prefilter<float>(std::span<const Vec2>(), std::span<Vec2>(out), &kept), Status::shape_empty);
+  EXPECT_EQ(kept, 0);
+  kept = -1;
+  EXPECT_EQ(hull_prefilter<float>(points, std::span<Vec2>(out.data(), 2), &kept), Status::capacity_exceeded);
+  EXPECT_EQ(kept, 0);
+  for (const Vec2& v : out) EXPECT_TRUE(is_sentinel(v));
+}
+
 }  // namespace
 }  // namespace sams::test

@@ -60,6 +60,9 @@ void expect_diagnostic(const Diagnostic& d, Status status, const char* field, st
     ASSERT_NE(d.member, nullptr);
     EXPECT_STREQ(d.member, member);
   }
+  if (status == Status::value_not_finite) {
+    EXPECT_EQ(d.limit, 0.0) << "a non-finite value breaks no limit";
+  }
   const std::string text = describe_string(d);
   EXPECT_NE(text.find(field), std::string::npos) << text;
   EXPECT_NE(text.find(status_name(status)), std::string::npos) << text;

@@ -22,7 +22,27 @@ template <class S>
   return detail::convex_hull(points, scratch, hull, hull_count);
 }
 
+/// The Akl-Toussaint prefilter convex_hull runs first, for tests and benchmarks: copies into
+/// `out`, in input order, every point that is not strictly inside the octagon of extreme points
+/// (for each of min x, min x+y, min y, max x-y, max x, max x+y, max y, min x-y, keys rounded in S,
+/// the first point in input order that attains it; consecutive repeats dropped), or every point
+/// when that octagon has fewer than three distinct corners; `*kept` is their number. Needs `out`
+/// of points.size() elements; fails with shape_empty or capacity_exceeded (nothing written).
+template <class S>
+[[nodiscard]] Status hull_prefilter(std::span<const Vec2T<S>> points, std::span<Vec2T<S>> out, std::int32_t* kept) {
+  *kept = 0;
+  if (points.empty()) {
+    return Status::shape_empty;
+  }
+  if (out.size() < points.size()) {
+    return Status::capacity_exceeded;
+  }
+  *kept = detail::akl_toussaint_filter(points, out.data());
+  return Status::safe;
+}
+
 extern template Status convex_hull<float>(std::span<const Vec2>, std::span<Vec2>, std::span<Vec2>,
                                           std::int32_t*);
+extern template Status hull_prefilter<float>(std::span<const Vec2>, std::span<Vec2>, std::int32_t*);
 
 }  // namespace sams

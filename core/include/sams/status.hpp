@@ -48,7 +48,7 @@ inline constexpr int kStatusCount = 28;
 
 /// Where and why an input was rejected: the field path (e.g. "braking"), the index within it
 /// (-1 when the field is not an array), the member (e.g. "v"; nullptr for none), the offending
-/// value and the limit it was compared with.
+/// value and the limit it was compared with (0 for a rule without one: a non-finite value).
 struct Diagnostic {
   Status status = Status::safe;
   const char* field = nullptr;
