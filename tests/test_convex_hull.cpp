@@ -184,20 +184,6 @@ TEST(ConvexHull, ExactCapacityNeverWritesPastTheEnd) {
 
 // ----- randomised comparison with an exact reference ---------------------------------------------
 
-/// splitmix64: a fixed, portable pseudo-random sequence (the cases are the same on every run).
-struct Rng {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  std::int64_t in(std::int64_t lo, std::int64_t hi) {  // uniform in [lo, hi]
-    return lo + static_cast<std::int64_t>(next() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
-};
-
 /// Exact reference for integer points (|coordinate| <= 2^22, so the cross products fit int64 and
 /// the points are exact in float): Andrew's monotone chain in integers, strict left turns only,
 /// counter-clockwise from the lexicographically smallest point.

@@ -4,8 +4,11 @@
 // (safety), and d_j * unit <= exact * 1.002 + unit (SPEC §2 step 3*: at most 0.2 % + 1 unit).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "sams/pipeline.hpp"
@@ -334,6 +337,142 @@ TEST(Sampling, DemoZonesAgainstTheirHull) {
                 [&](double lo, double hi) { return sector_max_extent(r.hull, q, {sc.x, sc.y}, sc.theta, lo, hi); },
                 "demo v=[" + std::to_string(vb.v_min) + "," + std::to_string(vb.v_max) + "]");
   }
+}
+
+// ----- short edges beside nearly straight vertices (a harness finding) ---------------------------
+
+/// SC-1 of sams::sampling on `hull` (convex_hull's output) against the exact extents.
+void expect_sampling(const std::vector<Vec2>& hull, const ScannerConfig& sc, float q, const std::string& what) {
+  VehicleSpec spec = square_vehicle(1.0f);
+  spec.shape = hull;
+  spec.has_scanner = true;
+  spec.scanner = sc;
+  const auto vehicle = prepare(spec);
+  ASSERT_NE(vehicle, nullptr) << what;
+  std::vector<SamplingVertexOf<float>> work(hull.size());
+  std::vector<std::int32_t> out(static_cast<std::size_t>(sc.sectors), -1);
+  ASSERT_EQ(sampling<float>(vehicle->scanner, hull, q, work, out), Status::safe) << what;
+  std::vector<P2> poly;
+  for (const Vec2& p : hull) poly.push_back(to_p2(p));
+  expect_scan(sc, out.data(),
+              [&](double lo, double hi) { return sector_max_extent(poly, q, {sc.x, sc.y}, sc.theta, lo, hi); }, what);
+}
+
+TEST(Sampling, ShortEdgeBesideANearlyStraightVertexIsCovered) {
+  // A 8e-12 m hull edge at y = 0.937 next to an edge that turns by ~5e-8 rad: the edge's normal,
+  // taken from the difference of the rotated vertices, was wrong by ~1e-5 rad, more than that
+  // turn, the sweep's features came out of order and sector 143 read 0 units where the zone
+  // reaches 99,654 (1.74 m); 24 of 364 sectors were short.
+  const std::vector<Vec2> hull{{-0x1.bac53cp+0f, 0x1.b0a434p-1f}, {-0x1.b3d7f6p-1f, -0x1.dfd8b6p-1f},
+                               {0x1.25408cp+1f, 0x1.dfd86ap-1f}, {0x1.c32acap-43f, 0x1.dfd8b6p-1f},
+                               {-0x1.1edd4ep-37f, 0x1.dfd8b6p-1f}};
+  const ScannerConfig sc{0x1.a3f124p-2f, 0x1.d9b2cep-1f, 0x1.98a7p-1f, -kPiF, kPiF, 364, 0x1.25408cp-16f};
+  expect_sampling(hull, sc, 0x1.a3ff48p-3f, "short edge, q = 0.205 m");
+}
+
+TEST(Sampling, ShortEdgeOnTheFootprintThroughComputeZone) {
+  // The same kind of footprint through the pipeline (standstill, q = q_num), scanner on a
+  // vertex: 244 of 396 sectors were above the tolerance (d = 174 where the zone reaches 8.19).
+  VehicleSpec spec = square_vehicle(1.0f);
+  spec.shape = {{-0x1.17e192p-2f, 0x1.6e6faap-4f}, {-0x1.30da8ap-4f, -0x1.6edd5ep-4f}, {0x1.233188p-3f, 0x1.6edd5ap-4f},
+                {0x0p+0f, 0x1.6edd5ep-4f}, {-0x1.579aap-37f, 0x1.6edd5ep-4f}};
+  const ScannerConfig sc{0x1.233188p-3f, 0x1.6edd5ap-4f, 0x1.71013p+1f, -0x1.4e0f9cp+0f, 0x1.3a8892p+0f, 396, 0x1.17e192p-15f};
+  const ScanRun r = run_standstill(spec, sc, {0, 0, 0, 0});
+  ASSERT_NE(r.vehicle, nullptr);
+  const double q = r.zone.radius.q;
+  expect_scan(sc, r.scan.data(),
+              [&](double lo, double hi) { return sector_max_extent(r.hull, q, {sc.x, sc.y}, sc.theta, lo, hi); },
+              "short footprint edge");
+}
+
+TEST(Sampling, ShortEdgesBesideNearlyStraightVerticesRandomised) {
+  // The family the two cases above come from: a quadrilateral whose top edge y = Y carries a
+  // second vertex 2^-20..2^-40 Y away along it, the neighbours a 1e-1..1e-7 Y step below the line
+  // (nearly straight vertices), the scanner on a vertex, on an edge or inside, q from q_num to
+  // 600 q_num; also mirrored in x = y. Before the fix 26 of 18,000 such cases failed SC-1.
+  Rng rng{20261212};
+  const auto u = [&rng] { return static_cast<double>(rng.next() >> 11) * 0x1p-53; };
+  int cases = 0;
+  for (int c = 0; c < 3000; ++c) {
+    const double m = std::ldexp(1.0, static_cast<int>(u() * 6) - 2);
+    const double y = m * (0.3 + u());
+    const double x1 = m * (0.2 + u());
+    const double x2 = m * (0.2 + u());
+    const double len = y * std::ldexp(1.0, -(20 + static_cast<int>(u() * 20))) * (1 + u());
+    double d1 = y * std::pow(10.0, -1 - u() * 6);
+    const double d2 = y * std::pow(10.0, -1 - u() * 6);
+    if (u() < 0.3) d1 = y * 0.5 * u();
+    const float yf = static_cast<float>(y);
+    std::vector<Vec2> pts{{0.0f, yf}, {static_cast<float>(-len), yf}, {static_cast<float>(-x1), static_cast<float>(y - d1)},
+                          {static_cast<float>(-x1 * u()), static_cast<float>(-y)}, {static_cast<float>(x2), static_cast<float>(y - d2)}};
+    if (u() < 0.3) pts.push_back({static_cast<float>(len * 0.5 * u()), yf});
+    if (c % 2 == 1) {
+      for (Vec2& p : pts) std::swap(p.x, p.y);
+    }
+    std::vector<Vec2> scratch(pts.size());
+    std::vector<Vec2> hull(static_cast<std::size_t>(hull_capacity(static_cast<std::int32_t>(pts.size()))));
+    std::int32_t count = 0;
+    ASSERT_EQ(convex_hull<float>(pts, scratch, hull, &count), Status::safe);
+    hull.resize(static_cast<std::size_t>(count));
+    float sx;
+    float sy;
+    const double where = u();
+    if (where < 0.25) {
+      const Vec2& h = hull[static_cast<std::size_t>(u() * count)];
+      sx = h.x;
+      sy = h.y;
+    } else if (where < 0.5) {
+      const auto i = static_cast<std::size_t>(u() * count);
+      const Vec2 a = hull[i];
+      const Vec2 b = hull[(i + 1) % hull.size()];
+      const double t = u();
+      sx = static_cast<float>(a.x + t * (b.x - a.x));
+      sy = static_cast<float>(a.y + t * (b.y - a.y));
+    } else {
+      double wsum = 0;
+      double px = 0;
+      double py = 0;
+      for (const Vec2& h : hull) {
+        const double w = u() * u() * u();
+        px += w * h.x;
+        py += w * h.y;
+        wsum += w;
+      }
+      sx = static_cast<float>(px / wsum);
+      sy = static_cast<float>(py / wsum);
+    }
+    double largest = 0;
+    for (const Vec2& h : hull) largest = std::max({largest, std::fabs(double{h.x}), std::fabs(double{h.y})});
+    const auto q = static_cast<float>(0.001 * largest * std::exp(u() * std::log(600.0)));
+    const auto theta = static_cast<float>(u() * 6.2831853 - 3.14159);
+    float f0 = -kPiF;
+    float f1 = kPiF;
+    if (u() >= 0.3) {
+      f0 = static_cast<float>(-3.14159 + u() * 3);
+      f1 = static_cast<float>(f0 + 0.01 + u() * (3.14159 - f0 - 0.01));
+    }
+    const int sectors = 1 + static_cast<int>(u() * u() * 700);
+    const auto unit = static_cast<float>(std::min(1.0, std::max(1e-6, largest * std::ldexp(1.0, -10 - static_cast<int>(u() * 10)))));
+    const ScannerConfig sc{sx, sy, theta, f0, f1, sectors, unit};
+    VehicleSpec spec = square_vehicle(1.0f);
+    spec.shape = hull;
+    spec.has_scanner = true;
+    spec.scanner = sc;
+    auto vehicle = std::make_unique<Vehicle>();
+    Diagnostic d;
+    if (prepare_vehicle(spec.config(), vehicle.get(), &d) != Status::safe) continue;  // e.g. the scanner rounded outside
+    std::vector<SamplingVertexOf<float>> work(hull.size());
+    std::vector<std::int32_t> out(static_cast<std::size_t>(sectors), -1);
+    if (sampling<float>(vehicle->scanner, hull, q, work, out) != Status::safe) continue;  // scan_overflow
+    std::vector<P2> poly;
+    for (const Vec2& p : hull) poly.push_back(to_p2(p));
+    expect_scan(sc, out.data(),
+                [&](double lo, double hi) { return sector_max_extent(poly, q, {sc.x, sc.y}, sc.theta, lo, hi); },
+                "case " + std::to_string(c));
+    if (HasFailure()) return;
+    ++cases;
+  }
+  EXPECT_GT(cases, 2500);  // most cases are in the domain and scanned
 }
 
 }  // namespace

@@ -17,6 +17,8 @@ template <class W>
 struct SamplingVertexT {
   W x{};
   W y{};
+  W cx{};          ///< the vertex in C0, from which the edge vectors are taken
+  W cy{};
   W nx{};          ///< outward unit normal of the edge from this vertex to the next
   W ny{};
   W norm{};        ///< distance from the scanner
@@ -24,7 +26,6 @@ struct SamplingVertexT {
   W arc_start{};   ///< pseudo-angle of P_i + q n_{i-1}, where the arc around P_i begins
   W edge_start{};  ///< pseudo-angle of P_i + q n_i, where the offset edge begins
   W support{};     ///< n_i . P_i + q: the offset edge line is n_i . x = support
-  W peak_offset{}; ///< peak - arc_start, unwrapped within the arc; > 4 when there is no peak
 };
 
 }  // namespace sams
@@ -101,6 +102,32 @@ W disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p
     return support_bound(v, ux, uy, q);
   }
   return along + sqrt(disc);
+}
+
+/// The disk extent t of vertex p, kept only when its exit point leaves p within p's normal cone
+/// [n_before, n_p], i.e. on the zone's boundary. Otherwise the walk met a disk the ray does not
+/// leave through (a fuzz finding: at a vertex whose turn is below the resolution of a short
+/// edge's normal, the feature order came out wrong and d_j = 0 where the zone reaches 1.74 m),
+/// and t is only a point inside the zone: the bound is then the smallest of the support bound
+/// and the two adjacent offset edge lines that face the ray, each a line supporting the zone.
+template <class W>
+W checked_disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& before,
+                      const SamplingVertexT<W>& p, const W& ux, const W& uy, const W& q, const W& t) {
+  const W dx = t * ux - p.x;
+  const W dy = t * uy - p.y;
+  if (before.nx * dy - before.ny * dx >= W(0) && dx * p.ny - dy * p.nx >= W(0)) {
+    return t;
+  }
+  W bound = support_bound(v, ux, uy, q);
+  const auto line = [&](const SamplingVertexT<W>& e) {
+    const W facing = e.nx * ux + e.ny * uy;
+    if (facing > W(0)) {
+      bound = min_of(bound, e.support / facing);
+    }
+  };
+  line(before);
+  line(p);
+  return bound;
 }
 
 /// Intersection of the ray with the offset edge line n.x = n.p + q. That line supports the zone,
@@ -194,6 +221,8 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
     const W dx = static_cast<W>(hull[static_cast<std::size_t>(i)].x) - sx;
     const W dy = static_cast<W>(hull[static_cast<std::size_t>(i)].y) - sy;
     SamplingVertexT<W>& p = work[static_cast<std::size_t>(i)];
+    p.cx = static_cast<W>(hull[static_cast<std::size_t>(i)].x);
+    p.cy = static_cast<W>(hull[static_cast<std::size_t>(i)].y);
     p.x = scanner.cos_theta * dx + scanner.sin_theta * dy;
     p.y = scanner.cos_theta * dy - scanner.sin_theta * dx;
     p.norm = sqrt(p.x * p.x + p.y * p.y);
@@ -252,8 +281,14 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
   for (std::int32_t i = 0; i < kept; ++i) {
     SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
     const SamplingVertexT<W>& next = v[static_cast<std::size_t>(i + 1 < kept ? i + 1 : 0)];
-    const W ex = next.x - p.x;
-    const W ey = next.y - p.y;
+    // The edge vector rotated from the difference of the C0 vertices (exact in Wide for most
+    // floats), not the difference of the rotated ones: that loses the rotation's rounding of
+    // the coordinates (2^-53 of |P|) against the edge's length, and a normal wrong by more than
+    // the vertex's turn put the features out of order (the fuzz finding of checked_disk_extent).
+    const W ecx = next.cx - p.cx;
+    const W ecy = next.cy - p.cy;
+    const W ex = scanner.cos_theta * ecx + scanner.sin_theta * ecy;
+    const W ey = scanner.cos_theta * ecy - scanner.sin_theta * ecx;
     const W length = sqrt(ex * ex + ey * ey);
     // After the merge every edge is longer than merge > 0; only a direct caller with q below
     // ~1e-150 could see length underflow to 0: its normal then stays 0, so edge_extent falls
@@ -267,15 +302,6 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
     const SamplingVertexT<W>& prev = v[static_cast<std::size_t>(i > 0 ? i - 1 : kept - 1)];
     p.arc_start = pseudo_angle(p.x + q * prev.nx, p.y + q * prev.ny);
     p.edge_start = pseudo_angle(p.x + q * p.nx, p.y + q * p.ny);
-    // The peak unwrapped next to the middle of the arc's span; a true peak lies inside the span.
-    W span = p.edge_start - p.arc_start;
-    if (span < W(0)) {
-      span += W(4);
-    }
-    const W middle = p.arc_start + span / W(2);
-    W rel = p.peak - middle;
-    rel -= W(4) * floor(rel / W(4) + W(1) / W(2));
-    p.peak_offset = p.norm > W(0) ? span / W(2) + rel : W(8);
   }
   // Features f = 2i (arc around P_i) and 2i+1 (offset edge P_i P_{i+1}) in angular order. The
   // walk starts at the feature with the smallest pseudo-angle, so one turn of features from there
@@ -295,7 +321,6 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
   const W offset = W(-4) * floor((rays[0].pseudo - start_of(first)) / W(4));
   std::int32_t f = first;
   W turn(0);
-  W current_start = start_of(first);
   std::int32_t next = first + 1 < nf ? first + 1 : 0;
   W next_start = start_of(next) + (next == first ? W(4) : W(0));
   std::int32_t steps_left = 3 * nf;  // the rays span one turn; this bounds the walk regardless
@@ -304,42 +329,31 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
     if (f == first) {
       turn += W(4);
     }
-    current_start = next_start;
     next = f + 1 < nf ? f + 1 : 0;
     next_start = start_of(next) + turn + (next == first ? W(4) : W(0));
     --steps_left;
   };
   const auto extent = [&](const ScanRayT<W>& r) {
-    const SamplingVertexT<W>& p = v[static_cast<std::size_t>(f >> 1)];
+    const std::int32_t i = f >> 1;
+    const SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
     if ((f & 1) == 0) {
-      return disk_extent(cv, p, r.ux, r.uy, q);
+      const W t = disk_extent(cv, p, r.ux, r.uy, q);
+      const SamplingVertexT<W>& before = v[static_cast<std::size_t>(i > 0 ? i - 1 : kept - 1)];
+      return checked_disk_extent(cv, before, p, r.ux, r.uy, q, t);
     }
     const SamplingVertexT<W>& following = v[static_cast<std::size_t>((f >> 1) + 1 < kept ? (f >> 1) + 1 : 0)];
     return edge_extent(cv, p, following, r.ux, r.uy, q);
-  };
-  // The far point |P_i| + q of the current feature, if it is an arc whose peak is in [p0, p1].
-  const auto peak = [&](const W& p0, const W& p1, W* best) {
-    if ((f & 1) == 0) {
-      const SamplingVertexT<W>& p = v[static_cast<std::size_t>(f >> 1)];
-      const W at = current_start + p.peak_offset;
-      if (at >= p0 && at <= p1) {
-        *best = max_of(*best, p.norm + q);
-      }
-    }
   };
   while (steps_left > 0 && next_start <= rays[0].pseudo + offset) {
     step();
   }
   W previous = extent(rays[0]);
   for (std::int32_t j = 0; j < sectors; ++j) {
-    const W p0 = rays[static_cast<std::size_t>(j)].pseudo + offset;
     const ScanRayT<W>& r1 = rays[static_cast<std::size_t>(j + 1)];
     const W p1 = r1.pseudo + offset;
     W best = previous;
-    peak(p0, p1, &best);
     while (steps_left > 0 && next_start <= p1) {
       step();
-      peak(p0, p1, &best);
     }
     W after = extent(r1);
     if (steps_left == 0) {
@@ -353,6 +367,36 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
       return st;
     }
     previous = after;
+  }
+  // Inside a sector the distance peaks only at the far point |P_i| + q of a vertex whose
+  // direction lies in it (along an offset edge it has no interior maximum). That point belongs to
+  // the zone, so it may count in its sector whatever feature the walk met there: each vertex is
+  // placed by its own direction, a binary search over the rays, independent of the walk's order.
+  const W first_ray = rays[0].pseudo + offset;
+  const W last_ray = rays[static_cast<std::size_t>(sectors)].pseudo + offset;
+  for (const SamplingVertexT<W>& p : cv) {
+    if (!(p.norm > W(0))) {
+      continue;  // the vertex at the scanner: |P| + q = q, within every sector's extent
+    }
+    using std::ceil;
+    for (W at = p.peak + W(4) * ceil((first_ray - p.peak) / W(4)); at <= last_ray; at += W(4)) {
+      std::int32_t lo = 0;  // the sector [rays[lo], rays[lo + 1]] that holds `at`
+      std::int32_t hi = sectors;
+      while (hi - lo > 1) {
+        const std::int32_t mid = lo + (hi - lo) / 2;
+        if (rays[static_cast<std::size_t>(mid)].pseudo + offset <= at) {
+          lo = mid;
+        } else {
+          hi = mid;
+        }
+      }
+      std::int32_t units = 0;
+      if (const Status st = store_sector(p.norm + q, scale, lo, &units, d); st != Status::safe) {
+        return st;
+      }
+      std::int32_t& d_lo = out[static_cast<std::size_t>(lo)];
+      d_lo = units > d_lo ? units : d_lo;
+    }
   }
   return accept(d);
 }
