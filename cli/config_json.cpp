@@ -4,14 +4,16 @@
 #include "json_text.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <initializer_list>
-#include <limits>
 #include <memory>
+#include <span>
 
 #include <nlohmann/json.hpp>
 
@@ -24,275 +26,415 @@ std::string with_prefix(const char* status, const std::string& origin, const std
   return std::string(status) + ": " + origin + ": " + text + ".";
 }
 
-/// Builds the DOM through nlohmann's SAX interface instead of json::parse, for three things the
-/// stock parser hides: duplicate keys (it keeps the last silently, which drops a setting), the
-/// byte offset of a number that overflows double, and a parse that never throws.
-class DomBuilder final : public nlohmann::json_sax<json> {
- public:
-  explicit DomBuilder(const std::string& origin) : origin_(origin) {}
+// The schema of SPEC §5 as places in the file. Each node takes one kind of JSON value.
+enum class Node : std::uint8_t {
+  vehicle, shape, point, braking, measurement, latency, arc_segments, scanner, pose, fov, sectors, unit,
+  coordinate,  // a number of a point, a measurement, pose or fov
+  extra,       // an element beyond a tuple's length: only counted, for the sentence
+};
 
-  json root;
+enum class Kind : std::uint8_t { object, array, float32, int32, any };
+
+constexpr Kind kind_of(Node node) {
+  switch (node) {
+    case Node::vehicle:
+    case Node::scanner: return Kind::object;
+    case Node::shape:
+    case Node::point:
+    case Node::braking:
+    case Node::measurement:
+    case Node::pose:
+    case Node::fov: return Kind::array;
+    case Node::arc_segments:
+    case Node::sectors: return Kind::int32;
+    case Node::extra: return Kind::any;
+    default: return Kind::float32;
+  }
+}
+
+struct Field {
+  std::string_view name;
+  Node node;
+  bool required;
+};
+
+// In the order of the messages: a hint names the first nearest field, a missing one the first absent.
+constexpr std::array<Field, 5> kVehicleFields{{{"shape", Node::shape, true},
+                                               {"braking", Node::braking, true},
+                                               {"latency", Node::latency, true},
+                                               {"arc_segments", Node::arc_segments, false},
+                                               {"scanner", Node::scanner, false}}};
+constexpr std::array<Field, 4> kScannerFields{{{"pose", Node::pose, true},
+                                               {"fov", Node::fov, true},
+                                               {"sectors", Node::sectors, true},
+                                               {"unit", Node::unit, true}}};
+constexpr std::size_t kLongestName = 12;  // "arc_segments": the row of edit_distance
+constexpr bool short_names(std::span<const Field> fields) {
+  return std::ranges::all_of(fields, [](const Field& f) { return f.name.size() <= kLongestName; });
+}
+static_assert(short_names(kVehicleFields) && short_names(kScannerFields));
+
+constexpr std::span<const Field> fields_of(Node object) {
+  return object == Node::vehicle ? std::span<const Field>(kVehicleFields)
+                                 : std::span<const Field>(kScannerFields);
+}
+
+struct Tuple {
+  std::size_t size;
+  const char* form;
+  const char* members;  // one letter per element (".x"), or nullptr: elements are indexed ("[0]")
+};
+
+constexpr Tuple tuple_of(Node node) {
+  switch (node) {
+    case Node::point: return {2, "[x, y]", "xy"};
+    case Node::measurement: return {2, "[v, s]", "vs"};
+    case Node::pose: return {3, "[x, y, theta]", nullptr};
+    default: return {2, "[min, max]", nullptr};  // fov
+  }
+}
+
+/// Levenshtein distance of a key to a field name; any value above 2 when the lengths alone differ
+/// by more (so a long key costs nothing), and one row on the stack since names are short.
+std::size_t edit_distance(std::string_view key, std::string_view name) {
+  if (key.size() > name.size() + 2 || name.size() > key.size() + 2) {
+    return 3;
+  }
+  std::array<std::size_t, kLongestName + 1> row{};
+  for (std::size_t j = 0; j <= name.size(); ++j) {
+    row[j] = j;
+  }
+  for (std::size_t i = 1; i <= key.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= name.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (key[i - 1] == name[j - 1] ? 0u : 1u)});
+      diagonal = above;
+    }
+  }
+  return row[name.size()];
+}
+
+/// Names the value that frames_[0, levels) lead to in a sentence: "shape[3].x", "scanner.pose[2]".
+struct PathOf {
+  std::size_t levels;
+};
+
+/// Fills a vehicle file straight from nlohmann's SAX events, without a DOM: reading allocates
+/// nothing but the sentence of a failure (the two vectors are filled once, at the end), and the
+/// parse stops at the first problem. So the problem reported is the first one met in byte order:
+/// an unknown or duplicate field at its key, a missing one at its object's closing brace, a wrong
+/// type where the value starts (a container in a scalar's place at its end, once its elements are
+/// counted for the sentence), an element beyond the core's capacity (the 65th shape point) where
+/// it starts, a syntax error where the parser meets it.
+class VehicleReader {
+ public:
+  using string_t = json::string_t;
+
+  explicit VehicleReader(const std::string& origin) : origin_(origin) {}
+
   std::optional<Failure> failure;
 
-  bool null() override { return add(json(nullptr)) != nullptr; }
-  bool boolean(bool v) override { return add(json(v)) != nullptr; }
-  bool number_integer(number_integer_t v) override { return add(json(v)) != nullptr; }
-  bool number_unsigned(number_unsigned_t v) override { return add(json(v)) != nullptr; }
-  bool number_float(number_float_t v, const string_t&) override { return add(json(v)) != nullptr; }
-  bool string(string_t& v) override { return add(json(std::move(v))) != nullptr; }
-  bool binary(binary_t& v) override { return add(json::binary(std::move(v))) != nullptr; }
-  bool start_object(std::size_t) override { return open(json::object()); }
-  bool start_array(std::size_t) override { return open(json::array()); }
-  bool end_object() override { return close(); }
-  bool end_array() override { return close(); }
+  bool null() { return scalar(json(nullptr)); }
+  bool boolean(bool v) { return scalar(json(v)); }
+  bool number_integer(json::number_integer_t v) { return scalar(json(v)); }
+  bool number_unsigned(json::number_unsigned_t v) { return scalar(json(v)); }
+  bool number_float(json::number_float_t v, const string_t&) { return scalar(json(v)); }
+  bool binary(json::binary_t&) { return false; }  // JSON text has no binary values
+  bool start_object(std::size_t) { return open(Kind::object); }
+  bool start_array(std::size_t) { return open(Kind::array); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
 
-  bool key(string_t& k) override {
-    Frame& top = stack_.back();
-    if (top.container->contains(k)) {
-      failure = Failure{status::kFieldDuplicate,
-                        with_prefix(status::kFieldDuplicate, origin_,
-                                    "field " + json_quoted(k) + " appears twice in " + path(false) +
-                                        " (the second would silently replace the first)")};
-      return false;
+  bool string(string_t& v) {
+    if (skip_depth_ > 0) {
+      return skipped_element(true);
     }
-    top.key = k;
-    return true;
+    // No field takes a string: no json value is built for one.
+    return begin() && (kind_of(node_) == Kind::any || wrong_type(node_, what_string(v)));
   }
 
-  bool parse_error(std::size_t position, const std::string& token,
-                   const nlohmann::detail::exception& ex) override {
+  bool key(string_t& k) {
+    if (skip_depth_ > 0) {
+      return skipped_element(false);
+    }
+    Frame& top = frames_[depth_ - 1];  // every object not skipped is the vehicle or the scanner
+    const std::span<const Field> fields = fields_of(top.node);
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      if (fields[i].name != k) {
+        continue;
+      }
+      if ((top.seen & (1u << i)) != 0) {
+        return fail(status::kFieldDuplicate, "field \"", fields[i].name, "\" appears twice in ",
+                    PathOf{depth_ - 1}, " (the second would silently replace the first)");
+      }
+      top.seen |= 1u << i;
+      top.field = static_cast<std::uint8_t>(i);
+      return true;
+    }
+    std::string_view nearest;
+    std::size_t best = 3;  // suggest only names within two edits
+    for (const Field& f : fields) {
+      if (const std::size_t d = edit_distance(k, f.name); d < best) {
+        best = d;
+        nearest = f.name;
+      }
+    }
+    return fail(status::kFieldUnknown, "field ", json_quoted(k), " in ", PathOf{depth_ - 1}, " is not known",
+                nearest.empty() ? "" : " (did you mean \"", nearest, nearest.empty() ? "" : "\"?)");
+  }
+
+  bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& ex) {
     if (ex.id == 406) {  // a number beyond double: certainly beyond float32
-      failure = Failure{status::kValueNotFloat32,
-                        with_prefix(status::kValueNotFloat32, origin_,
-                                    path(true) + " = " + token + " (byte " + std::to_string(position) +
-                                        ") is beyond the float32 range of +/-3.40282347e+38")};
-      return false;
+      constexpr std::string_view range = " is beyond the float32 range of +/-3.40282347e+38";
+      if (skip_depth_ > 0) {  // somewhere inside a skipped container
+        return fail(status::kValueNotFloat32, token, " (byte ", position, ") in ", PathOf{depth_}, range);
+      }
+      return begin() &&
+             fail(status::kValueNotFloat32, PathOf{depth_}, " = ", token, " (byte ", position, ")", range);
     }
-    std::string what = ex.what();
-    if (const auto end = what.find("] "); end != std::string::npos) {
-      what.erase(0, end + 2);  // drop "[json.exception.parse_error.101] "
+    std::string_view what = ex.what();
+    if (const auto end = what.find("] "); end != std::string_view::npos) {
+      what.remove_prefix(end + 2);  // drop "[json.exception.parse_error.101] "
     }
-    failure = Failure{status::kJsonSyntax,
-                      with_prefix(status::kJsonSyntax, origin_,
-                                  what + " (byte " + std::to_string(position) + ")")};
-    return false;
+    return fail(status::kJsonSyntax, what, " (byte ", position, ")");
+  }
+
+  /// After a parse that succeeded: the root object was complete and valid.
+  void result(VehicleFile* out) const {
+    out->shape.assign(shape_.begin(), shape_.begin() + static_cast<std::ptrdiff_t>(shape_count_));
+    out->braking.assign(braking_.begin(), braking_.begin() + static_cast<std::ptrdiff_t>(braking_count_));
+    out->latency = latency_;
+    out->arc_segments = arc_segments_;
+    out->has_scanner = has_scanner_;
+    out->scanner = scanner_;
   }
 
  private:
   struct Frame {
-    json* container;
-    std::string key;
-    std::size_t next = 0;  // arrays: elements started so far
+    Node node;
+    std::uint8_t field = 0;  // objects: the member being read (index in fields_of)
+    std::uint8_t seen = 0;   // objects: one bit per member met
+    std::size_t count = 0;   // arrays: elements begun
   };
 
-  // Pointers stay valid: a container is only appended to while none of its children is open.
-  json* add(json value) {
-    if (stack_.empty()) {
-      root = std::move(value);
-      return &root;
-    }
-    Frame& top = stack_.back();
-    if (top.container->is_array()) {
-      ++top.next;
-      top.container->push_back(std::move(value));
-      return &top.container->back();
-    }
-    json& slot = (*top.container)[top.key];
-    slot = std::move(value);
-    return &slot;
+  /// The sentence is built in one string: on a fuzzer's inputs the error paths are the common ones.
+  template <class... Parts>
+  bool fail(const char* st, const Parts&... parts) {
+    std::string sentence;
+    sentence.reserve(160);
+    sentence.append(st).append(": ").append(origin_).append(": ");
+    (append(&sentence, parts), ...);
+    sentence += '.';
+    failure = Failure{st, std::move(sentence)};
+    return false;
   }
 
-  bool open(json value) {
-    json* j = add(std::move(value));
-    stack_.push_back(Frame{j, {}, 0});
+  void append(std::string* s, std::string_view part) const { s->append(part); }
+
+  void append(std::string* s, std::size_t n) const {
+    char digits[24];
+    s->append(digits, std::to_chars(digits, digits + sizeof digits, n).ptr);
+  }
+
+  void append(std::string* s, PathOf path) const {
+    const std::size_t start = s->size();
+    for (std::size_t i = 0; i < path.levels; ++i) {
+      const Frame& f = frames_[i];
+      if (kind_of(f.node) == Kind::object) {
+        s->append(s->size() == start ? "" : ".").append(fields_of(f.node)[f.field].name);
+        continue;
+      }
+      const std::size_t k = f.count - 1;
+      if (const Tuple t = tuple_of(f.node); t.members != nullptr && k < t.size) {  // shape, braking: none
+        s->append(1, '.').append(1, t.members[k]);
+      } else {
+        s->append(1, '[');
+        append(s, k);
+        s->append(1, ']');
+      }
+    }
+    if (s->size() == start) {
+      s->append("the vehicle configuration");
+    }
+  }
+
+  bool fail_core(Status st, const char* field, std::int32_t limit) {
+    // Reading stops at the element beyond the limit: the sentence names it, not the array's size.
+    failure = core_failure(Diagnostic{st, field, limit, nullptr, limit + 1.0, static_cast<double>(limit)});
+    return false;
+  }
+
+  bool wrong_type(Node node, const std::string& what) {
+    switch (kind_of(node)) {
+      case Kind::object:
+        return fail(status::kFieldWrongType, PathOf{depth_}, " must be an object, but it is ", what);
+      case Kind::array:
+        return fail(status::kFieldWrongType, PathOf{depth_}, " must be an array, but it is ", what);
+      case Kind::float32: {
+        const ReadError e = float32_wrong_type(what, false);
+        return fail(e.status, PathOf{depth_}, e.text);
+      }
+      default: {
+        const ReadError e = int32_wrong_type(what);
+        return fail(e.status, PathOf{depth_}, e.text);
+      }
+    }
+  }
+
+  /// A value starts: counts it in its array and sets node_ to what it must be. False for an element
+  /// beyond the core's capacity, so that the work on an oversized array stays bounded.
+  bool begin() {
+    if (depth_ == 0) {
+      node_ = Node::vehicle;
+      return true;
+    }
+    Frame& top = frames_[depth_ - 1];
+    switch (top.node) {
+      case Node::vehicle:
+      case Node::scanner: node_ = fields_of(top.node)[top.field].node; return true;
+      case Node::shape:
+        if (top.count == static_cast<std::size_t>(kMaxShapePoints)) {
+          return fail_core(Status::shape_too_large, "shape", kMaxShapePoints);
+        }
+        node_ = Node::point;
+        break;
+      case Node::braking:
+        if (top.count == static_cast<std::size_t>(kMaxMeasurements)) {
+          return fail_core(Status::braking_table_too_large, "braking", kMaxMeasurements);
+        }
+        node_ = Node::measurement;
+        break;
+      default: node_ = top.count < tuple_of(top.node).size ? Node::coordinate : Node::extra; break;
+    }
+    ++top.count;
+    return true;
+  }
+
+  /// Where a number of node_ goes (latency, unit, or a coordinate of the open tuple).
+  float* float_slot() {
+    if (node_ == Node::latency) {
+      return &latency_;
+    }
+    if (node_ == Node::unit) {
+      return &scanner_.unit;
+    }
+    const Frame& top = frames_[depth_ - 1];
+    const std::size_t k = top.count - 1;
+    switch (top.node) {
+      case Node::point: {
+        Vec2& p = shape_[frames_[depth_ - 2].count - 1];
+        return k == 0 ? &p.x : &p.y;
+      }
+      case Node::measurement: {
+        BrakingMeasurement& m = braking_[frames_[depth_ - 2].count - 1];
+        return k == 0 ? &m.v : &m.s;
+      }
+      case Node::pose: return k == 0 ? &scanner_.x : k == 1 ? &scanner_.y : &scanner_.theta;
+      default: return k == 0 ? &scanner_.fov_min : &scanner_.fov_max;
+    }
+  }
+
+  bool scalar(const json& j) {
+    if (skip_depth_ > 0) {
+      return skipped_element(true);
+    }
+    if (!begin()) {
+      return false;
+    }
+    std::optional<ReadError> e;
+    switch (kind_of(node_)) {
+      case Kind::any: return true;
+      case Kind::float32: e = check_float32(j, float_slot(), false); break;
+      case Kind::int32:
+        e = check_int32(j, node_ == Node::sectors ? &scanner_.sectors : &arc_segments_);
+        break;
+      default: return wrong_type(node_, what_is(j));
+    }
+    return !e || fail(e->status, PathOf{depth_}, e->text);
+  }
+
+  bool open(Kind kind) {
+    if (skip_depth_ > 0) {
+      skipped_element(true);
+      ++skip_depth_;
+      return true;
+    }
+    if (!begin()) {
+      return false;
+    }
+    if (kind_of(node_) == kind) {
+      frames_[depth_++] = Frame{node_};  // the schema is three containers deep at most
+      return true;
+    }
+    // A container in the wrong place (or an extra element) is read to its end with a counter, not a
+    // stack: its nesting costs nothing here, and the sentence can say how many elements it has.
+    skip_depth_ = 1;
+    skip_count_ = 0;
+    skip_array_ = kind == Kind::array;
+    return true;
+  }
+
+  /// A value or key in a skipped container: counts the direct elements of an array, members of an object.
+  bool skipped_element(bool value) {
+    if (skip_depth_ == 1 && value == skip_array_) {
+      ++skip_count_;
+    }
     return true;
   }
 
   bool close() {
-    stack_.pop_back();
-    return true;
-  }
-
-  // Where the parser is; `pending`: at the value that is being read, not the last one finished.
-  std::string path(bool pending) const {
-    std::string p;
-    for (std::size_t i = 0; i < stack_.size(); ++i) {
-      const Frame& f = stack_[i];
-      const bool last = i + 1 == stack_.size();
-      if (f.container->is_object()) {
-        if (last && !pending) {
-          break;
-        }
-        p += (p.empty() ? "" : ".") + f.key;
-      } else {
-        const std::size_t index = last && pending ? f.next : f.next - 1;
-        p += "[" + std::to_string(index) + "]";
+    if (skip_depth_ > 0) {
+      if (--skip_depth_ > 0 || node_ == Node::extra) {
+        return true;
       }
+      return wrong_type(node_, what_container(skip_array_, skip_count_));
     }
-    return p.empty() ? "the top level" : p;
-  }
-
-  std::string origin_;
-  std::vector<Frame> stack_;
-};
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) {
-    row[j] = j;
-  }
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0u : 1u)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-/// Walks the DOM along the schema of SPEC §5; the first problem is kept in `failure`.
-class Reader {
- public:
-  explicit Reader(const std::string& origin) : origin_(origin) {}
-
-  std::optional<Failure> failure;
-
-  bool fail(const char* status, const std::string& text) {
-    failure = Failure{status, with_prefix(status, origin_, text)};
-    return false;
-  }
-
-  bool fail_core(Status st, const char* field, std::size_t size, std::int32_t limit) {
-    Diagnostic d{st, field, -1, nullptr, static_cast<double>(size), static_cast<double>(limit)};
-    failure = core_failure(d);
-    return false;
-  }
-
-  /// An object with all `required` members and nothing outside `required` and `optional`.
-  bool object(const json& j, const std::string& path, std::initializer_list<std::string_view> required,
-              std::initializer_list<std::string_view> optional) {
-    if (!j.is_object()) {
-      return fail(status::kFieldWrongType, path + " must be an object, but it is " + what_is(j));
-    }
-    for (const auto& [key, value] : j.items()) {
-      bool known = false;
-      std::string_view nearest;
-      std::size_t best = 3;  // suggest only names within two edits
-      for (const auto list : {required, optional}) {
-        for (const std::string_view name : list) {
-          known = known || key == name;
-          if (const std::size_t dist = edit_distance(key, name); dist < best) {
-            best = dist;
-            nearest = name;
+    const Frame& top = frames_[depth_ - 1];
+    switch (top.node) {
+      case Node::vehicle:
+      case Node::scanner: {
+        const std::span<const Field> fields = fields_of(top.node);
+        for (std::size_t i = 0; i < fields.size(); ++i) {
+          if (fields[i].required && (top.seen & (1u << i)) == 0) {
+            return fail(status::kFieldMissing, PathOf{depth_ - 1}, " has no field \"", fields[i].name,
+                        "\", which is required");
           }
         }
+        has_scanner_ = has_scanner_ || top.node == Node::scanner;
+        break;
       }
-      if (!known) {
-        const std::string hint = nearest.empty() ? "" : " (did you mean \"" + std::string(nearest) + "\"?)";
-        return fail(status::kFieldUnknown, "field " + json_quoted(key) + " in " + path + " is not known" + hint);
+      case Node::shape: shape_count_ = top.count; break;
+      case Node::braking: braking_count_ = top.count; break;
+      default: {
+        const Tuple t = tuple_of(top.node);
+        if (top.count != t.size) {
+          return fail(status::kFieldWrongLength, PathOf{depth_ - 1}, " must have ", t.size, " elements ",
+                      t.form, ", but it has ", top.count);
+        }
       }
     }
-    for (const std::string_view name : required) {
-      if (!j.contains(name)) {
-        return fail(status::kFieldMissing, path + " has no field \"" + std::string(name) + "\", which is required");
-      }
-    }
+    --depth_;
     return true;
   }
 
-  bool array(const json& j, const std::string& path) {
-    if (!j.is_array()) {
-      return fail(status::kFieldWrongType, path + " must be an array, but it is " + what_is(j));
-    }
-    return true;
-  }
+  const std::string& origin_;
+  std::array<Frame, 3> frames_{};  // open containers of the schema: vehicle, then shape and a point, say
+  std::size_t depth_ = 0;
+  Node node_ = Node::vehicle;      // the value begun last
+  std::size_t skip_depth_ = 0;     // open containers of the value being skipped
+  std::size_t skip_count_ = 0;
+  bool skip_array_ = false;
 
-  bool tuple(const json& j, const std::string& path, std::size_t size, const char* form) {
-    if (!array(j, path)) {
-      return false;
-    }
-    if (j.size() != size) {
-      return fail(status::kFieldWrongLength,
-                  path + " must have " + std::to_string(size) + " elements " + form + ", but it has " +
-                      std::to_string(j.size()));
-    }
-    return true;
-  }
-
-  bool number(const json& j, const std::string& path, float* out) {
-    const std::optional<ReadError> e = read_float32(j, path, out, false);
-    return !e || fail(e->status, e->text);
-  }
-
-  bool int32(const json& j, const std::string& path, std::int32_t* out) {
-    const std::optional<ReadError> e = read_int32(j, path, out);
-    return !e || fail(e->status, e->text);
-  }
-
-  bool vehicle(const json& root, VehicleFile* out) {
-    if (!object(root, "the vehicle configuration", {"shape", "braking", "latency"}, {"arc_segments", "scanner"})) {
-      return false;
-    }
-    const json& shape = root["shape"];
-    if (!array(shape, "shape")) {
-      return false;
-    }
-    // Sizes first: the core's limits bound the work done on a malformed file.
-    if (shape.size() > static_cast<std::size_t>(kMaxShapePoints)) {
-      return fail_core(Status::shape_too_large, "shape", shape.size(), kMaxShapePoints);
-    }
-    for (std::size_t i = 0; i < shape.size(); ++i) {
-      const std::string at = "shape[" + std::to_string(i) + "]";
-      Vec2 p;
-      if (!tuple(shape[i], at, 2, "[x, y]") || !number(shape[i][0], at + ".x", &p.x) ||
-          !number(shape[i][1], at + ".y", &p.y)) {
-        return false;
-      }
-      out->shape.push_back(p);
-    }
-    const json& braking = root["braking"];
-    if (!array(braking, "braking")) {
-      return false;
-    }
-    if (braking.size() > static_cast<std::size_t>(kMaxMeasurements)) {
-      return fail_core(Status::braking_table_too_large, "braking", braking.size(), kMaxMeasurements);
-    }
-    for (std::size_t i = 0; i < braking.size(); ++i) {
-      const std::string at = "braking[" + std::to_string(i) + "]";
-      BrakingMeasurement m;
-      if (!tuple(braking[i], at, 2, "[v, s]") || !number(braking[i][0], at + ".v", &m.v) ||
-          !number(braking[i][1], at + ".s", &m.s)) {
-        return false;
-      }
-      out->braking.push_back(m);
-    }
-    if (!number(root["latency"], "latency", &out->latency)) {
-      return false;
-    }
-    if (root.contains("arc_segments") && !int32(root["arc_segments"], "arc_segments", &out->arc_segments)) {
-      return false;
-    }
-    if (!root.contains("scanner")) {
-      return true;
-    }
-    const json& sc = root["scanner"];
-    ScannerConfig& c = out->scanner;
-    out->has_scanner = true;
-    return object(sc, "scanner", {"pose", "fov", "sectors", "unit"}, {}) &&
-           tuple(sc["pose"], "scanner.pose", 3, "[x, y, theta]") &&
-           number(sc["pose"][0], "scanner.pose[0]", &c.x) && number(sc["pose"][1], "scanner.pose[1]", &c.y) &&
-           number(sc["pose"][2], "scanner.pose[2]", &c.theta) &&
-           tuple(sc["fov"], "scanner.fov", 2, "[min, max]") &&
-           number(sc["fov"][0], "scanner.fov[0]", &c.fov_min) &&
-           number(sc["fov"][1], "scanner.fov[1]", &c.fov_max) &&
-           int32(sc["sectors"], "scanner.sectors", &c.sectors) && number(sc["unit"], "scanner.unit", &c.unit);
-  }
-
- private:
-  std::string origin_;
+  std::array<Vec2, kMaxShapePoints> shape_{};
+  std::size_t shape_count_ = 0;
+  std::array<BrakingMeasurement, kMaxMeasurements> braking_{};
+  std::size_t braking_count_ = 0;
+  float latency_ = 0.0f;
+  std::int32_t arc_segments_ = kDefaultArcSegments;
+  bool has_scanner_ = false;
+  ScannerConfig scanner_{};
 };
 
 std::optional<Failure> parse_bound(std::string_view text, const std::string& option, const char* end,
@@ -373,20 +515,15 @@ std::optional<Failure> load_vehicle_file(const std::string& path, VehicleFile* o
 }
 
 std::optional<Failure> parse_vehicle_json(std::string_view text, const std::string& origin, VehicleFile* out) {
-  DomBuilder builder(origin);
-  const bool parsed = json::sax_parse(text, &builder);
-  if (builder.failure) {
-    return builder.failure;
+  VehicleReader reader(origin);
+  const bool parsed = json::sax_parse(text, &reader);
+  if (reader.failure) {
+    return std::move(reader.failure);
   }
   if (!parsed) {  // every SAX refusal records a failure; this is a safety net
     return Failure{status::kJsonSyntax, with_prefix(status::kJsonSyntax, origin, "the file is not valid JSON")};
   }
-  Reader reader(origin);
-  VehicleFile file;
-  if (!reader.vehicle(builder.root, &file)) {
-    return reader.failure;
-  }
-  *out = std::move(file);
+  reader.result(out);
   return std::nullopt;
 }
 
