@@ -3,7 +3,10 @@
 # corpus/regressions/<target>/ runs on every ctest (label "fuzz;replay"). The libFuzzer builds
 # (clang) come from fuzz/build-libfuzzer.sh, fuzz/nightly and .clusterfuzzlite/build.sh. The
 # list of targets is fuzz/targets.txt.
-set(SAMS_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+# _GLIBCXX_ASSERTIONS: std::span and std::array bounds checks, which see an index past a span
+# that ASan cannot (the core's spans view larger caller buffers).
+set(SAMS_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+    -D_GLIBCXX_ASSERTIONS)
 file(GLOB SAMS_CORE_SOURCES ${PROJECT_SOURCE_DIR}/core/src/*.cpp)
 add_library(sams_core_sanitized STATIC ${SAMS_CORE_SOURCES})
 target_include_directories(sams_core_sanitized PUBLIC ${PROJECT_SOURCE_DIR}/core/include)
