@@ -475,5 +475,29 @@ TEST(Sampling, ShortEdgesBesideNearlyStraightVerticesRandomised) {
   EXPECT_GT(cases, 2500);  // most cases are in the domain and scanned
 }
 
+TEST(Sampling, ZeroBufferBoundsEverySectorByTheFarthestVertex) {
+  // A direct call with q = 0 (the pipeline's q is at least q_num): A(hull; 0) is the hull, and
+  // every sector is bounded by the farthest vertex; nothing is written past the scan's span.
+  const std::vector<Vec2> hull{{-1.0f, -0.5f}, {2.0f, -0.5f}, {2.0f, 1.0f}, {-1.0f, 1.0f}};
+  const ScannerConfig sc{0.0f, 0.0f, 0.3f, -kPiF, kPiF, 90, 0.01f};
+  VehicleSpec spec = square_vehicle(1.0f);
+  spec.shape = hull;
+  spec.has_scanner = true;
+  spec.scanner = sc;
+  const auto vehicle = prepare(spec);
+  ASSERT_NE(vehicle, nullptr);
+  std::vector<SamplingVertexOf<float>> work(hull.size());
+  std::vector<std::int32_t> out(static_cast<std::size_t>(sc.sectors) + 4, -77);
+  ASSERT_EQ(sampling<float>(vehicle->scanner, hull, 0.0f, work,
+                            std::span<std::int32_t>(out.data(), static_cast<std::size_t>(sc.sectors))),
+            Status::safe);
+  const double farthest = std::hypot(2.0, 1.0);
+  for (std::int32_t j = 0; j < sc.sectors; ++j) {
+    EXPECT_EQ(out[static_cast<std::size_t>(j)], static_cast<std::int32_t>(std::ceil(farthest * (1 + 0x1p-20) / 0.01f)))
+        << "sector " << j;
+  }
+  for (std::size_t j = static_cast<std::size_t>(sc.sectors); j < out.size(); ++j) EXPECT_EQ(out[j], -77) << "past the scan";
+}
+
 }  // namespace
 }  // namespace sams::test
