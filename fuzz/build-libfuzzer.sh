@@ -55,6 +55,7 @@ while read -r name _ _ _ mode _; do
   cmp_mode[$name]="${mode:-cmp}"
 done < <(grep -v '^\s*#' "$root/fuzz/targets.txt" | awk 'NF')
 no_cmp=("${instrumented[@]}" -fno-sanitize-coverage=trace-cmp)
+nocmp() { [[ "${cmp_mode[$1]:-cmp}" == no-cmp ]]; }
 
 # Whether object $1 must be rebuilt with the flags $2: missing, built with other flags (the
 # .flags stamp), or older than a dependency of its .d file.
@@ -93,7 +94,7 @@ done
 core_objs=() core_nocmp_objs=() ref_objs=() config_objs=()
 want_cmp=0 want_nocmp=0
 for t in "${targets[@]}"; do
-  if [[ "${cmp_mode[$t]:-cmp}" == no-cmp ]]; then want_nocmp=1; else want_cmp=1; fi
+  if nocmp "$t"; then want_nocmp=1; else want_cmp=1; fi
 done
 for src in "$root"/core/src/*.cpp; do
   base="$(basename "${src%.cpp}")"
@@ -123,7 +124,7 @@ if ((needs_config)); then
   config_objs+=("$o")
 fi
 for t in "${targets[@]}"; do
-  if [[ "${cmp_mode[$t]:-cmp}" == no-cmp ]]; then
+  if nocmp "$t"; then
     compile "$root/fuzz/fuzz_$t.cpp" "$obj/fuzz_$t.o" "${no_cmp[@]}"
   else
     compile "$root/fuzz/fuzz_$t.cpp" "$obj/fuzz_$t.o" "${instrumented[@]}"
@@ -132,7 +133,7 @@ done
 wait
 if [[ -f "$obj/.failed" ]]; then echo "build-libfuzzer.sh: a compile failed" >&2; exit 1; fi
 for t in "${targets[@]}"; do
-  if [[ "${cmp_mode[$t]:-cmp}" == no-cmp ]]; then
+  if nocmp "$t"; then
     objs=("$obj/fuzz_$t.o" "${core_nocmp_objs[@]}")
   else
     objs=("$obj/fuzz_$t.o" "${core_objs[@]}")

@@ -106,8 +106,8 @@ W disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p
 
 /// The disk extent t of vertex p, kept only when its exit point leaves p within p's normal cone
 /// [n_before, n_p], i.e. on the zone's boundary. Otherwise the walk met a disk the ray does not
-/// leave through (a fuzz finding: at a vertex whose turn is below the resolution of a short
-/// edge's normal, the feature order came out wrong and d_j = 0 where the zone reaches 1.74 m),
+/// leave through (a test-harness finding: at a vertex whose turn was below the resolution of a
+/// short edge's normal, the feature order came out wrong and d_j = 0 where the zone reaches 1.74 m),
 /// and t is only a point inside the zone: the bound is then the smallest of the support bound
 /// and the two adjacent offset edge lines that face the ray, each a line supporting the zone.
 template <class W>
@@ -218,11 +218,11 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
   const W sy = static_cast<W>(c.y);
   W farthest(0);
   for (std::int32_t i = 0; i < ng; ++i) {
-    const W dx = static_cast<W>(hull[static_cast<std::size_t>(i)].x) - sx;
-    const W dy = static_cast<W>(hull[static_cast<std::size_t>(i)].y) - sy;
     SamplingVertexT<W>& p = work[static_cast<std::size_t>(i)];
     p.cx = static_cast<W>(hull[static_cast<std::size_t>(i)].x);
     p.cy = static_cast<W>(hull[static_cast<std::size_t>(i)].y);
+    const W dx = p.cx - sx;
+    const W dy = p.cy - sy;
     p.x = scanner.cos_theta * dx + scanner.sin_theta * dy;
     p.y = scanner.cos_theta * dy - scanner.sin_theta * dx;
     p.norm = sqrt(p.x * p.x + p.y * p.y);
@@ -252,6 +252,9 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
   const std::span<SamplingVertexT<W>> v = work.first(static_cast<std::size_t>(kept));
   const std::span<const SamplingVertexT<W>> cv(v.data(), v.size());
   const auto& rays = scanner.rays;
+  // The neighbours of kept vertex i around the hull.
+  const auto next_of = [kept](std::int32_t i) { return static_cast<std::size_t>(i + 1 < kept ? i + 1 : 0); };
+  const auto prev_of = [kept](std::int32_t i) { return static_cast<std::size_t>(i > 0 ? i - 1 : kept - 1); };
   const W scale = (W(1) + W(1) / W(1048576)) / static_cast<W>(c.unit);
   // q == 0 only for a zone of subnormal size: every sector is bounded by the farthest vertex.
   if (!(q > W(0))) {
@@ -280,11 +283,11 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
   // edge begin.
   for (std::int32_t i = 0; i < kept; ++i) {
     SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
-    const SamplingVertexT<W>& next = v[static_cast<std::size_t>(i + 1 < kept ? i + 1 : 0)];
+    const SamplingVertexT<W>& next = v[next_of(i)];
     // The edge vector rotated from the difference of the C0 vertices (exact in Wide for most
     // floats), not the difference of the rotated ones: that loses the rotation's rounding of
     // the coordinates (2^-53 of |P|) against the edge's length, and a normal wrong by more than
-    // the vertex's turn put the features out of order (the fuzz finding of checked_disk_extent).
+    // the vertex's turn put the features out of order (the finding of checked_disk_extent).
     const W ecx = next.cx - p.cx;
     const W ecy = next.cy - p.cy;
     const W ex = scanner.cos_theta * ecx + scanner.sin_theta * ecy;
@@ -299,7 +302,7 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
   }
   for (std::int32_t i = 0; i < kept; ++i) {
     SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
-    const SamplingVertexT<W>& prev = v[static_cast<std::size_t>(i > 0 ? i - 1 : kept - 1)];
+    const SamplingVertexT<W>& prev = v[prev_of(i)];
     p.arc_start = pseudo_angle(p.x + q * prev.nx, p.y + q * prev.ny);
     p.edge_start = pseudo_angle(p.x + q * p.nx, p.y + q * p.ny);
   }
@@ -338,11 +341,9 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
     const SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
     if ((f & 1) == 0) {
       const W t = disk_extent(cv, p, r.ux, r.uy, q);
-      const SamplingVertexT<W>& before = v[static_cast<std::size_t>(i > 0 ? i - 1 : kept - 1)];
-      return checked_disk_extent(cv, before, p, r.ux, r.uy, q, t);
+      return checked_disk_extent(cv, v[prev_of(i)], p, r.ux, r.uy, q, t);
     }
-    const SamplingVertexT<W>& following = v[static_cast<std::size_t>((f >> 1) + 1 < kept ? (f >> 1) + 1 : 0)];
-    return edge_extent(cv, p, following, r.ux, r.uy, q);
+    return edge_extent(cv, p, v[next_of(i)], r.ux, r.uy, q);
   };
   while (steps_left > 0 && next_start <= rays[0].pseudo + offset) {
     step();
@@ -395,7 +396,9 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
         return st;
       }
       std::int32_t& d_lo = out[static_cast<std::size_t>(lo)];
-      d_lo = units > d_lo ? units : d_lo;
+      if (units > d_lo) {
+        d_lo = units;
+      }
     }
   }
   return accept(d);
