@@ -38,7 +38,8 @@ constexpr std::size_t kBudget = 200000;
 /// NUM-1 of the float zone against the double zone, normalised as compare.hpp does (1 = at the
 /// bound): s, q and every W coordinate by 0.001 max|W_ref|, alpha by 0.001 max(|alpha_ref|, 1e-3),
 /// d_j in units; a bound is never taken below float32's resolution at the value
-/// (fuzz::float_resolution: a harness decision, corpus/README.md).
+/// (fuzz::float_resolution), nor a d_j bound below the float32 zone's own distance from the
+/// double zone in its sector (fuzz::judge_scan_num1): harness decisions, corpus/README.md.
 void judge_num1(const reference::ReferenceZone<float>& f, const reference::ReferenceZone<double>& r,
                 const ScannerConfig& scanner) {
   double scale = 0;
@@ -72,57 +73,47 @@ void judge_num1(const reference::ReferenceZone<float>& f, const reference::Refer
     consider("W.x", static_cast<long>(k), f.points[k].x, r.points[k].x, point_bound);
     consider("W.y", static_cast<long>(k), f.points[k].y, r.points[k].y, point_bound);
   }
-  for (std::size_t j = 0; j < r.scan.size(); ++j) {
-    const double e = std::fabs(static_cast<double>(f.scan[j]) - static_cast<double>(r.scan[j]));
-    if (e > worst) {
-      worst = e;
-      worst_name = "d";
-      worst_index = static_cast<long>(j);
-      worst_f = f.scan[j];
-      worst_r = r.scan[j];
-    }
-  }
   if (!(worst <= 1.0)) {
     std::fprintf(stderr, "worst %s[%ld]: f32 %.9g, double %.17g, normalised error %.4g (scale %.9g m)\n", worst_name,
                  worst_index, worst_f, worst_r, worst, scale);
-    if (worst_name[0] == 'd') {
-      // Which side is off: each d_j against the exact extent of its own zone. A reference d_j
-      // beyond 0.2 % + 1 unit of its zone's extent is an SC-1 failure of the core's algorithm in
-      // double (the float32 result cannot be judged against it); otherwise the zones differ.
-      const std::size_t j = static_cast<std::size_t>(worst_index);
-      fuzz::ScanGeometry gf = fuzz::scan_geometry(f.points, f.radius.q, scanner);
-      std::vector<oracle::P2> wd;
-      for (const Vec2T<double>& p : r.points) wd.push_back({p.x, p.y});
-      fuzz::ScanGeometry gd = fuzz::scan_geometry_of_hull(fuzz::exact_hull(wd), r.radius.q, scanner);
-      const oracle::Real ef = fuzz::sector_extent(gf, j) / scanner.unit;
-      const oracle::Real ed = fuzz::sector_extent(gd, j) / scanner.unit;
-      std::fprintf(stderr, "sector %zu: exact extent of the f32 zone %.9Lg units, of the double zone %.9Lg units\n", j, ef, ed);
-      if (static_cast<oracle::Real>(r.scan[j]) > ed * 1.002L + 1 + 1e-6L * ed) {
-        fuzz::report_finding("SC-1", "d_j of the double instantiation exceeds its zone's exact extent by more than 0.2 % + 1 unit");
-      }
-    }
     static std::string what;
     what = std::string("a float32 output (") + (worst_name[0] == 'W' ? "W" : worst_name) +
            ") is beyond the NUM-1 bound of the double reference";
     fuzz::report_finding("NUM-1", what.c_str());
   }
+  if (!fuzz::scans_differ(f.scan, r.scan)) return;
+  std::vector<oracle::P2> wd;
+  wd.reserve(r.points.size());
+  for (const Vec2T<double>& p : r.points) wd.push_back({p.x, p.y});
+  const fuzz::ScanNum1 d = fuzz::judge_scan_num1(f, r.scan, wd, r.radius.q, scanner);
+  if (d.worst >= 0) {
+    const std::size_t j = static_cast<std::size_t>(d.worst);
+    std::fprintf(stderr, "d[%zu]: f32 %d, double %d, %.4Lg units beyond the bound; exact extent of the f32 zone %.9Lg units, of the double zone %.9Lg units\n",
+                 j, f.scan[j], r.scan[j], d.excess, d.float_extent, d.ref_extent);
+    // A reference d_j beyond 0.2 % + 1 unit of its zone's extent is an SC-1 failure of the
+    // core's algorithm in double (the float32 result cannot be judged against it).
+    if (static_cast<oracle::Real>(r.scan[j]) > d.ref_extent * 1.002L + 1 + 1e-6L * d.ref_extent) {
+      fuzz::report_finding("SC-1", "d_j of the double instantiation exceeds its zone's exact extent by more than 0.2 % + 1 unit");
+    }
+    fuzz::report_finding("NUM-1", "a float32 output (d) is beyond the NUM-1 bound of the double reference");
+  }
 }
 
 /// NUM-2 against the double reference: the margin-free double zone inside the float zone.
-void judge_num2(const fuzz::FastZone& outer, const reference::ReferenceZone<double>& r, bool cross_check,
-                std::uint32_t offset) {
-  std::vector<oracle::P2> inner;
-  inner.reserve(r.points.size());
-  for (const Vec2T<double>& p : r.points) inner.push_back({p.x, p.y});
+void judge_num2(const fuzz::FastZone& outer, std::span<const Vec2> w, const reference::ReferenceZone<double>& r,
+                bool cross_check, std::uint32_t offset) {
   const oracle::Real inner_q = static_cast<oracle::Real>(r.radius.q_a) + r.radius.q_b;
   oracle::P2 worst{};
-  const oracle::Real excess = fuzz::containment_excess(outer, inner, inner_q, &worst, kBudget, offset);
+  const oracle::Real excess = fuzz::paired_containment_excess(outer, w, r.points, inner_q, &worst, kBudget, offset);
   if (excess > 0) {
     std::fprintf(stderr, "point (%.12Lg, %.12Lg) of A(W_d; %.9Lg) is %.6Lg m outside A(W_f32; %.9Lg)\n", worst.x,
                  worst.y, inner_q, excess, outer.q());
     fuzz::report_finding("NUM-2", "the margin-free double zone is not inside the float32 zone");
   }
   if (cross_check) {  // FastZone against oracle::ConvexZone on points in, on and beyond the zone
+    std::vector<oracle::P2> inner;
+    inner.reserve(r.points.size());
+    for (const Vec2T<double>& p : r.points) inner.push_back({p.x, p.y});
     std::vector<oracle::P2> queries = oracle::buffered_boundary(fuzz::exact_hull(inner), inner_q, 16, 0.01L, 9);
     for (const oracle::P2& p : outer.hull()) queries.push_back(oracle::P2{p.x * 1.001L, p.y * 1.001L});
     fuzz::cross_check_zone(outer, outer.hull(), outer.q(), queries);
@@ -167,7 +158,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const std::uint32_t hash = fuzz::input_hash(data, size);
   const fuzz::FastZone a = fuzz::float_zone(zone);
-  judge_num2(a, ref, hash % 16 == 0, hash);
+  judge_num2(a, zone.points, ref, hash % 16 == 0, hash);
   if (hash % 16 == 0) {  // the harness's motion against oracle::motion
     const std::vector<oracle::P2> footprint = oracle::footprint_samples(in.config.shape, 1);
     fuzz::cross_check_motion(footprint, zone.box.s_max, zone.box.alpha_max);

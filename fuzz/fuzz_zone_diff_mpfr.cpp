@@ -21,8 +21,9 @@
 
 namespace {
 
-/// compare.hpp's NUM-1 verdict again with each bound raised to float32's resolution at the
-/// reference value (fuzz::float_resolution; d_j keeps its 1 unit): true when every output holds.
+/// compare.hpp's NUM-1 verdict again on every output but d_j, with each bound raised to float32's
+/// resolution at the reference value (fuzz::float_resolution): true when they all hold. The d_j
+/// are judged by fuzz::judge_scan_num1.
 bool within_float_resolution(const sams::reference::ReferenceZone<float>& f, const sams::reference::ReferenceZone<sams::reference::Mp>& r,
                              const sams::reference::Comparison& c) {
   const auto holds = [](double fv, const sams::reference::Mp& rv, double bound) {
@@ -38,9 +39,6 @@ bool within_float_resolution(const sams::reference::ReferenceZone<float>& f, con
   }
   for (std::size_t k = 0; k < r.points.size(); ++k) {
     if (!holds(f.points[k].x, r.points[k].x, pb) || !holds(f.points[k].y, r.points[k].y, pb)) return false;
-  }
-  for (std::size_t j = 0; j < r.scan.size(); ++j) {
-    if (std::abs(static_cast<long>(f.scan[j]) - r.scan[j]) > 1) return false;
   }
   return true;
 }
@@ -146,7 +144,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (core.status != Status::safe) return 0;
   reference::Comparison cmp = reference::compare_zones(core.zone, ref);
   if (!cmp.num1_holds && cmp.worst_name != "status" && within_float_resolution(core.zone, ref, cmp)) {
-    cmp.num1_holds = true;  // only bounds below float32's resolution were missed (fuzz_input.hpp)
+    // Only bounds below float32's resolution (fuzz_input.hpp), or d_j, were missed.
+    const std::vector<oracle::P2> wr = oracle::to_oracle_points(ref.points);
+    const fuzz::ScanNum1 d = fuzz::judge_scan_num1(core.zone, ref.scan, wr, static_cast<oracle::Real>(ref.radius.q),
+                                                   in.config.scanner);
+    if (d.worst < 0) {
+      cmp.num1_holds = true;
+    } else {
+      cmp.worst_name = "d[" + std::to_string(d.worst) + "]";
+      cmp.worst_index = static_cast<int>(d.worst);
+      std::fprintf(stderr, "d[%ld]: %.4Lg units beyond the bound; exact extent of the f32 zone %.9Lg units, of the MPFR zone %.9Lg units\n",
+                   d.worst, d.excess, d.float_extent, d.ref_extent);
+    }
   }
   if (!cmp.num1_holds) {
     std::fprintf(stderr, "%s\n", reference::comparison_json(cmp).substr(0, 2000).c_str());

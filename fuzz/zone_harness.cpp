@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -214,8 +215,22 @@ int orientation_sign(const P2& a, const P2& b, const P2& c) {
   if (lo > hi) return 0;  // all zero
   const mpfr_prec_t diff_bits = static_cast<mpfr_prec_t>(hi - lo + 2);
   const mpfr_prec_t bits = 2 * diff_bits + 4;
-  mpfr_t ax, ay, bx, by, cx, cy, p1, p2;
-  for (mpfr_ptr v : {ax, ay, bx, by, cx, cy, p1, p2}) mpfr_init2(v, bits);
+  // Collinear triples (a straight motion's points) land here often: the variables live per
+  // thread, and mpfr_set_prec reuses their limbs, so that the exact path allocates nothing (an
+  // mpfr_init2/mpfr_clear pair per call was a fifth of zone_diff's time under ASan's malloc).
+  struct Scratch {
+    mpfr_t v[8];
+    Scratch() {
+      for (mpfr_ptr x : v) mpfr_init2(x, 256);
+    }
+    ~Scratch() {
+      for (mpfr_ptr x : v) mpfr_clear(x);
+    }
+  };
+  thread_local Scratch scratch;
+  mpfr_ptr ax = scratch.v[0], ay = scratch.v[1], bx = scratch.v[2], by = scratch.v[3], cx = scratch.v[4],
+           cy = scratch.v[5], p1 = scratch.v[6], p2 = scratch.v[7];
+  for (mpfr_ptr v : scratch.v) mpfr_set_prec(v, bits);
   mpfr_set_ld(ax, a.x, MPFR_RNDN);
   mpfr_set_ld(ay, a.y, MPFR_RNDN);
   mpfr_set_ld(bx, b.x, MPFR_RNDN);
@@ -229,7 +244,6 @@ int orientation_sign(const P2& a, const P2& b, const P2& c) {
   mpfr_mul(p1, bx, cy, MPFR_RNDN);  // exact: 2 * diff_bits <= bits
   mpfr_mul(p2, by, cx, MPFR_RNDN);
   const int cmp = mpfr_cmp(p1, p2);
-  for (mpfr_ptr v : {ax, ay, bx, by, cx, cy, p1, p2}) mpfr_clear(v);
   return cmp > 0 ? 1 : (cmp < 0 ? -1 : 0);
 }
 
@@ -444,6 +458,43 @@ ScanCheck judge_scan(ScanGeometry& g, std::span<const std::int32_t> scan, const 
     std::fprintf(stderr, "sector %zu: d = %d units of %.9g m, exact extent %.12Lg m (%.3Lg units above 0.2 %% + 1)\n", j,
                  scan[j], static_cast<double>(scanner.unit), sector_extent(g, j), r.worst_excess_units);
     report_finding("SC-1", "a sector distance exceeds the exact extent by more than 0.2 % + 1 unit");
+  }
+  return r;
+}
+
+ScanNum1 judge_scan_num1(const reference::ReferenceZone<float>& f, std::span<const std::int32_t> ref_scan,
+                         std::span<const P2> ref_points, Real ref_q, const ScannerConfig& scanner) {
+  static const bool strict = [] {
+    const char* v = std::getenv("SAMS_FUZZ_STRICT_NUM1");
+    return v != nullptr && v[0] == '1';
+  }();
+  ScanNum1 r;
+  if (f.scan.size() != ref_scan.size()) report_finding("NUM-1", "the float32 and reference scans differ in N");
+  ScanGeometry gf, gr;
+  bool built = false;
+  for (std::size_t j = 0; j < ref_scan.size(); ++j) {
+    const Real diff = std::fabs(static_cast<Real>(f.scan[j]) - static_cast<Real>(ref_scan[j]));
+    if (diff <= 1) continue;
+    if (!built) {  // only on a breach: O((N + hull) hull) each
+      gf = scan_geometry(f.points, f.radius.q, scanner);
+      gr = scan_geometry_of_hull(exact_hull(ref_points), ref_q, scanner);
+      built = true;
+    }
+    judge_scan(gf, f.scan, scanner, j, f.scan.size());
+    const Real ef = sector_extent(gf, j) / scanner.unit;
+    const Real er = sector_extent(gr, j) / scanner.unit;
+    // (1 + 2^-19): the sweep raises each extent by 2^-20 before its ceiling, on both sides.
+    const Real bound = strict ? Real(1) : 1 + std::fabs(ef - er) * (1 + Real(1.9073486328125e-06L));
+    if (diff <= bound) {
+      ++r.widened;
+      continue;
+    }
+    if (r.worst < 0 || diff - bound > r.excess) {
+      r.worst = static_cast<long>(j);
+      r.excess = diff - bound;
+      r.float_extent = ef;
+      r.ref_extent = er;
+    }
   }
   return r;
 }
@@ -809,6 +860,45 @@ std::vector<P2> boundary_samples(std::span<const P2> hull, Real r) {
 }
 
 }  // namespace
+
+Real paired_containment_excess(const FastZone& outer, std::span<const Vec2> w, std::span<const Vec2T<double>> inner,
+                               Real inner_q, P2* worst, std::size_t budget, std::uint32_t offset) {
+  if (w.size() != inner.size() || !(inner_q <= outer.q())) {
+    std::vector<P2> points;
+    points.reserve(inner.size());
+    for (const Vec2T<double>& p : inner) points.push_back({p.x, p.y});
+    return containment_excess(outer, points, inner_q, worst, budget, offset);
+  }
+  const Real slack = outer.q() - inner_q;
+  Real best = -std::numeric_limits<Real>::infinity();
+  std::vector<std::size_t> hard;
+  for (std::size_t k = 0; k < inner.size(); ++k) {
+    // Both points are exact in long double, whose range holds the squares of any double
+    // difference: the distance rounds by a few 2^-64 relative.
+    const Real dx = static_cast<Real>(inner[k].x) - static_cast<Real>(w[k].x);
+    const Real dy = static_cast<Real>(inner[k].y) - static_cast<Real>(w[k].y);
+    const Real bound = std::sqrt(dx * dx + dy * dy) * (1 + 0x1p-60L) - slack;
+    if (bound <= 0) {
+      if (bound > best) {
+        best = bound;
+        *worst = P2{inner[k].x, inner[k].y};
+      }
+    } else {
+      hard.push_back(k);
+    }
+  }
+  const std::size_t work = hard.size() * std::max<std::size_t>(outer.hull().size(), 1);
+  const std::size_t stride = work <= budget ? 1 : (work + budget - 1) / budget;
+  for (std::size_t i = offset % stride; i < hard.size(); i += stride) {
+    const P2 p{inner[hard[i]].x, inner[hard[i]].y};
+    const Real e = outer.excess(p) + inner_q;
+    if (e > best) {
+      best = e;
+      *worst = p;
+    }
+  }
+  return best;
+}
 
 Real containment_excess(const FastZone& outer, std::span<const P2> inner, Real inner_q, P2* worst,
                         std::size_t budget, std::uint32_t offset) {

@@ -118,6 +118,34 @@ struct ScanCheck {
 ScanCheck judge_scan(ScanGeometry& g, std::span<const std::int32_t> scan, const ScannerConfig& scanner,
                      std::size_t first, std::size_t stride);
 
+/// NUM-1 for the d_j as the zone targets judge it. SPEC asks |d_j(f32) - d_j(ref)| <= 1 unit,
+/// but the float32 zone A(W_f32; q_f32) is itself off the reference zone by W's rounding
+/// (~2^-24 M), and a ray that leaves the zone at grazing incidence (facing >= q / t) moves by up
+/// to t / q times that: at 1 um the float32 zone's exact extent can lie 17 units from the
+/// reference zone's, and SC-1 asks d_j to cover the float32 zone (the open NUM-1 grazing finding,
+/// corpus/README.md). No float32 core can do better, so a sector's bound is 1 unit plus the
+/// distance between the exact extents of the two zones there: float_resolution's analogue for
+/// d_j, a harness decision (reference/compare.hpp and the properties keep the SPEC's 1 unit).
+/// Every sector beyond 1 unit is also judged by SC-1 (judge_scan, aborts), so a sweep error still
+/// shows. SAMS_FUZZ_STRICT_NUM1=1 in the environment restores the plain 1 unit.
+struct ScanNum1 {
+  long worst = -1;         ///< the sector farthest beyond its bound, -1 when every d_j holds
+  Real excess = 0;         ///< |d_f32 - d_ref| - bound there (units)
+  Real float_extent = 0;   ///< exact extents there (units), of the float32 and reference zones
+  Real ref_extent = 0;
+  std::size_t widened = 0; ///< sectors beyond 1 unit that the zones' own difference explains
+};
+/// True when some |d_j(f32) - d_j(ref)| exceeds 1 unit (or N differs): judge_scan_num1 is needed.
+inline bool scans_differ(std::span<const std::int32_t> a, std::span<const std::int32_t> b) {
+  if (a.size() != b.size()) return true;
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    if (a[j] - static_cast<std::int64_t>(b[j]) > 1 || b[j] - static_cast<std::int64_t>(a[j]) > 1) return true;
+  }
+  return false;
+}
+ScanNum1 judge_scan_num1(const reference::ReferenceZone<float>& f, std::span<const std::int32_t> ref_scan,
+                         std::span<const P2> ref_points, Real ref_q, const ScannerConfig& scanner);
+
 /// The harness's extents against oracle::sector_extents (a self-check; aborts on disagreement).
 void cross_check_extents(ScanGeometry& g, const ScannerConfig& scanner);
 
@@ -187,6 +215,17 @@ void judge_sz1(const VehicleConfig& config, std::span<const P2> w_ref, const Bra
 /// zone A(W_ref; q_A + q_B) over the reference box). Aborts with `requirement` on a violation.
 void judge_box_sweep(const VehicleConfig& config, const FastZone& zone, const BrakingBoxT<Real>& box,
                      const SweepPlan& plan, const char* requirement);
+
+/// NUM-2 for two zones of the same K, point k of one the rounding of point k of the other
+/// (the float32 zone against the double reference): A(inner; r) lies in A(W; q) exactly when every
+/// inner point is within q - r of conv(W) (support functions: h_inner + r <= h_W + q), and
+/// |inner_k - W_k| bounds that distance from above since W_k is in conv(W). So each point costs
+/// O(1) unless that bound fails, and only those take FastZone::excess (every stride-th of them
+/// within `budget` membership tests x hull edges). Returns the worst excess found (> 0: outside,
+/// with its point); falls back to containment_excess when r > q or the sizes differ.
+Real paired_containment_excess(const FastZone& outer, std::span<const Vec2> w, std::span<const Vec2T<double>> inner,
+                               Real inner_q, P2* worst, std::size_t budget = static_cast<std::size_t>(-1),
+                               std::uint32_t offset = 0);
 
 /// NUM-2 form: A(inner; inner_q) within `outer`, on the points of oracle::buffered_boundary(
 /// hull(inner), inner_q, 16, 0.01, 9) as oracle::check_contains samples them (exact_hull). Returns the worst excess

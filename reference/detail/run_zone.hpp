@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <span>
+#include <type_traits>
 #include <vector>
 
 #include "reference/reference.hpp"
@@ -74,11 +76,27 @@ ReferenceZone<T> run_zone(const VehicleConfig& config, const VelocityBox& veloci
   const std::int32_t k = zone_point_count(vehicle->shape_count, vehicle->arc_segments);
   const std::int32_t sectors = vehicle->has_scanner ? vehicle->scanner.config.sectors : 0;
   std::vector<Vec2T<T>> points(static_cast<std::size_t>(k));
-  std::vector<Vec2T<T>> scratch(static_cast<std::size_t>(k));
   std::vector<Vec2T<T>> hull(static_cast<std::size_t>(hull_capacity(k)));
-  std::vector<SamplingVertexOf<T>> sampling(vehicle->has_scanner ? static_cast<std::size_t>(k) : 0U);
   std::vector<std::int32_t> scan(static_cast<std::size_t>(sectors));
-  const ZoneBuffersT<T> buffers{points, scratch, hull, sampling, scan};
+  // The work buffers are not part of the result: a builtin T reuses them per thread (compute_zone
+  // writes every element before it reads it; the sampling work is ~90 bytes a point, and
+  // allocating and clearing it per call was a twentieth of the zone_diff target's time). A
+  // runtime-precision T gets fresh ones, as with the vehicle.
+  std::vector<Vec2T<T>> own_scratch;
+  std::vector<SamplingVertexOf<T>> own_sampling;
+  std::vector<Vec2T<T>>* scratch = &own_scratch;
+  std::vector<SamplingVertexOf<T>>* sampling = &own_sampling;
+  if constexpr (std::is_floating_point_v<T>) {
+    thread_local std::vector<Vec2T<T>> kept_scratch;
+    thread_local std::vector<SamplingVertexOf<T>> kept_sampling;
+    scratch = &kept_scratch;
+    sampling = &kept_sampling;
+  }
+  const std::size_t sampling_size = vehicle->has_scanner ? static_cast<std::size_t>(k) : 0U;
+  if (scratch->size() < static_cast<std::size_t>(k)) scratch->resize(static_cast<std::size_t>(k));
+  if (sampling->size() < sampling_size) sampling->resize(sampling_size);
+  const ZoneBuffersT<T> buffers{points, std::span<Vec2T<T>>(scratch->data(), static_cast<std::size_t>(k)), hull,
+                                std::span<SamplingVertexOf<T>>(sampling->data(), sampling_size), scan};
   ZoneT<T> zone;
   result.status = sams::compute_zone<T>(*vehicle, convert_box<T>(velocity), buffers, &zone,
                                         &result.diagnostic);
