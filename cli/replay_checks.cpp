@@ -47,7 +47,7 @@ ReplayCheck verdict(const char* id, bool holds, std::string detail, std::optiona
 }
 
 // ---------------------------------------------------------------------------------------------
-// SPEC §3 restated: long double, the reference's own hull (gift wrapping) and BM (MPFR). The
+// SPEC §3 restated: long double, the reference's own exact hull and BM (MPFR). The
 // limits are SPEC's numbers as float32 values (what a configuration that writes them holds), and
 // pi is the float nearest pi (3.14159274, slightly above pi), as the core documents in limits.hpp.
 
@@ -209,7 +209,7 @@ DomainVerdict restate_domain(const VehicleConfig& c, const VelocityBox& b) {
         shape.push_back({p.x, p.y});
         scale = std::max({scale, std::fabs(static_cast<LD>(p.x)), std::fabs(static_cast<LD>(p.y))});
       }
-      const LD dist = oracle::hull_distance(oracle::gift_wrap_hull(shape), {s.x, s.y});
+      const LD dist = oracle::hull_distance(oracle::exact_hull(shape), {s.x, s.y});
       const std::string what = "the scanner " + point(s.x, s.y) + " is " + num(static_cast<double>(dist)) +
                                " m outside conv(shape)";
       if (dist > std::ldexp(scale, -48)) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "fuzz/fuzz_input.hpp"
+#include "reference/oracle_geometry.hpp"
 #include "sams/types.hpp"
 
 namespace sams::fuzz {
@@ -200,26 +201,6 @@ inline int orientation_sign_exact(const Vec2& a, const Vec2& b, const Vec2& c) {
   return 0;
 }
 
-/// Andrew's monotone chain over points sorted lexicographically without duplicates (at least
-/// two), with the given exact orientation sign: the counter-clockwise hull from the smallest
-/// point, collinear points dropped. The harness's hulls of float points (domain_oracle.hpp) and
-/// of oracle points (zone_harness.cpp) both use it.
-template <class P, class Sign>
-std::vector<P> monotone_chain(const std::vector<P>& pts, Sign sign) {
-  std::vector<P> h(2 * pts.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && sign(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
-    while (k >= lower && sign(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
 /// Distance from p to the segment [a, b] in long double.
 inline long double segment_distance_ld(const Vec2& a, const Vec2& b, const Vec2& p) {
   using LD = long double;
@@ -254,7 +235,7 @@ inline Domain point_in_hull(std::vector<Vec2> pts, const Vec2& p) {
     return std::hypot(static_cast<LD>(p.x) - pts[0].x, static_cast<LD>(p.y) - pts[0].y) <= tol ? Domain::borderline
                                                                                                  : Domain::outside;
   }
-  std::vector<Vec2> h = monotone_chain(pts, orientation_sign_exact);
+  std::vector<Vec2> h = oracle::monotone_chain(pts, orientation_sign_exact);
   if (h.size() < 2) h = {pts.front(), pts.back()};
   LD band;
   LD nearest = std::numeric_limits<LD>::infinity();  // distance to the boundary

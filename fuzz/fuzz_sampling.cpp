@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Target `sampling`: step 3* through the whole cycle (compute_zone with a scanner) and SC-1 on
 // every sector against the exact sector extents of A(W; q) (zone_harness.hpp: the reference's
-// independent scan oracle, own hull by gift wrapping, exact ray exits, vertex peaks).
+// independent scan oracle, own exact hull, exact ray exits, vertex peaks).
 // The record is the zone record (fuzz_input.hpp) with the scanner always on. A random scanner
 // position is almost never inside conv(R), so flags bits 1-2 choose how the position is taken:
 //   0: as written in the record (raw bits: outside, on an edge, anything);

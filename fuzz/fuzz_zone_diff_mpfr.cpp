@@ -44,8 +44,9 @@ bool within_float_resolution(const sams::reference::ReferenceZone<float>& f, con
 }
 
 /// A failure of the oracle suite is a finding when its own worst witness fails on the harness's
-/// exact hull too (fuzz::FastZone, fuzz::sector_extent); a witness that holds there came from
-/// oracle::gift_wrap_hull dropping a vertex (zone_harness.hpp) and is only reported on stderr.
+/// zone too (fuzz::FastZone, fuzz::sector_extent: other membership and extent code on the same
+/// exact hull); a witness that holds there is a disagreement between two oracles, reported on
+/// stderr only (it was how the old gift-wrapping hull's dropped vertices showed).
 void confirm_suite(const sams::VehicleConfig& config, const sams::reference::ReferenceZone<float>& zone,
                    const sams::reference::ReferenceZone<sams::reference::Mp>& ref, const sams::oracle::SuiteReport& suite) {
   using namespace sams;
@@ -109,7 +110,7 @@ void confirm_suite(const sams::VehicleConfig& config, const sams::reference::Ref
       if (j >= 0) fuzz::judge_scan(g, zone.scan, config.scanner, static_cast<std::size_t>(j), zone.scan.size());
     }
   }
-  std::fprintf(stderr, "the suite's witnesses hold on the exact hull: an oracle::gift_wrap_hull artefact, not a finding\n");
+  std::fprintf(stderr, "the suite's witnesses hold on the harness's zone: an oracle disagreement, not a finding\n");
 }
 
 }  // namespace
@@ -180,8 +181,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!cmp.num2_holds) {
     std::fprintf(stderr, "NUM-2: worst excess %.6g m (inner q %.9g, %zu points)\n", cmp.num2_worst_excess,
                  cmp.num2_inner_q, cmp.num2_points);
-    // Confirmed on the harness's exact hull (oracle::gift_wrap_hull can drop a vertex, see
-    // zone_harness.hpp), with the same boundary samples.
+    // Confirmed by the harness's own membership test, with the same boundary samples.
     const std::vector<oracle::P2> inner = oracle::to_oracle_points(ref.points);
     oracle::P2 worst{};
     const oracle::Real excess = fuzz::containment_excess(fuzz::float_zone(core.zone), inner,
@@ -190,7 +190,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::fprintf(stderr, "exact hull: (%.12Lg, %.12Lg) is %.6Lg m outside\n", worst.x, worst.y, excess);
       fuzz::report_finding("NUM-2", "the margin-free reference zone is not inside the float32 zone");
     }
-    std::fprintf(stderr, "NUM-2 not confirmed on the exact hull (worst %.6Lg m): an oracle::gift_wrap_hull artefact\n", excess);
+    std::fprintf(stderr, "NUM-2 not confirmed by the harness (worst %.6Lg m): an oracle disagreement\n", excess);
   }
   oracle::SuiteOptions options;
   options.bm_grid = 9;

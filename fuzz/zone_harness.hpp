@@ -64,17 +64,10 @@ Domain scan_coordinate_rule(std::span<const Vec2> w, float unit);
 
 // --- Hull ------------------------------------------------------------------------------------
 
-/// Counter-clockwise convex hull without collinear or duplicate vertices, from the lexicographically
-/// smallest point; own monotone chain with an exact orientation predicate (long double with an
-/// error bound, MPFR at the precision that makes the products exact when that bound cannot
-/// decide). Why not oracle::gift_wrap_hull: its long double predicate cannot separate points that
-/// differ far below the resolution of the other coordinates (e.g. (0, 0) and (0, 2.8e-45) next to
-/// coordinates of 0.3): it then keeps the inner one and leaves a true vertex out (a harness
-/// finding, corpus/README.md); the zone's points are floats, for which this hull is exact.
-std::vector<P2> exact_hull(std::span<const P2> points);
-
-/// Sign of the orientation of (a, b, c): exact for any long double inputs (see exact_hull).
-int orientation_sign(const P2& a, const P2& b, const P2& c);
+/// The oracle's exact hull and orientation (reference/oracle_geometry.hpp): every hull of the
+/// harness is exact, the zone's points being floats or doubles.
+using oracle::exact_hull;
+using oracle::orientation_sign;
 
 // --- SC-1 ------------------------------------------------------------------------------------
 // The exact extent of A(hull; q) in a sector as oracle_scan.hpp defines it (the far exits of the
@@ -84,7 +77,7 @@ int orientation_sign(const P2& a, const P2& b, const P2& c);
 // index, so that a scan costs O((N + hull) hull) instead of O(N hull) hypot calls.
 
 struct ScanGeometry {
-  std::vector<P2> hull;        ///< conv(W) in the scanner frame (gift wrapping), counter-clockwise
+  std::vector<P2> hull;        ///< conv(W) in the scanner frame (exact_hull), counter-clockwise
   std::vector<Real> norms;     ///< |P| of each hull vertex
   std::vector<Real> directions;///< atan2 of each hull vertex
   std::vector<P2> edges;       ///< hull[i + 1] - hull[i]
@@ -98,7 +91,7 @@ struct ScanGeometry {
 };
 
 ScanGeometry scan_geometry(std::span<const Vec2> w, float q, const ScannerConfig& scanner);
-/// The same from conv(W) in C0 (e.g. FastZone::hull()): gift wrapping only the hull's vertices.
+/// The same from conv(W) in C0 (e.g. FastZone::hull()): re-hulling only the hull's vertices.
 ScanGeometry scan_geometry_of_hull(std::span<const P2> hull_c0, Real q, const ScannerConfig& scanner);
 /// The exact extent of sector j (m).
 Real sector_extent(ScanGeometry& g, std::size_t j);

@@ -2,8 +2,12 @@
 #include "reference/oracle_geometry.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+
+#include <mpfr.h>
 
 namespace sams::oracle {
 
@@ -41,48 +45,126 @@ P2 motion_about_centre(Real s, Real alpha, P2 p) {
   return c + rotate(alpha, p - c);
 }
 
-std::vector<P2> gift_wrap_hull(std::span<const P2> points) {
-  std::vector<P2> hull;
-  if (points.empty()) {
-    return hull;
+int orientation_sign(const P2& a, const P2& b, const P2& c) {
+  const Real t1 = (b.x - a.x) * (c.y - a.y);
+  const Real t2 = (b.y - a.y) * (c.x - a.x);
+  const Real o = t1 - t2;
+  // Each difference, product and the final difference round by at most 2^-64 relative: the
+  // error is below 8 * 2^-64 (|t1| + |t2|) (plus underflow, far below the smallest float).
+  const Real bound = (std::fabs(t1) + std::fabs(t2)) * 0x1p-60L;
+  if (o > bound) return 1;
+  if (o < -bound) return -1;
+  if (t1 == 0 && t2 == 0) {
+    // Both products zero: exact only if no factor underflowed or rounded to zero, which the
+    // exact path below settles in any case when a difference is tiny.
+    const bool exact_zero = (b.x == a.x || c.y == a.y) && (b.y == a.y || c.x == a.x);
+    if (exact_zero) return 0;
   }
-  std::size_t start = 0;
-  for (std::size_t i = 1; i < points.size(); ++i) {
-    const P2& p = points[i];
-    const P2& s = points[start];
-    if (p.y < s.y || (p.y == s.y && p.x < s.x)) {
-      start = i;
+  // Exact: MPFR with enough bits for every difference (64 + exponent spread) and their products.
+  int lo = INT32_MAX, hi = INT32_MIN;
+  for (const Real v : {a.x, a.y, b.x, b.y, c.x, c.y}) {
+    if (v != 0) {
+      const int e = std::ilogb(v);
+      lo = std::min(lo, e - 64);
+      hi = std::max(hi, e + 1);
     }
   }
-  const auto same = [](P2 a, P2 b) { return a.x == b.x && a.y == b.y; };
-  P2 current = points[start];
-  // Each turn picks the point that has every other point on its left (the farthest one among
-  // collinear candidates, so collinear points are skipped). A hull has at most n vertices; the
-  // bound also stops a walk that rounding would keep from closing exactly.
-  for (std::size_t guard = 0; guard <= points.size(); ++guard) {
-    hull.push_back(current);
-    bool found = false;
-    P2 next{};
-    for (const P2& r : points) {
-      if (same(r, current)) {
-        continue;
+  if (lo > hi) return 0;  // all zero
+  const mpfr_prec_t diff_bits = static_cast<mpfr_prec_t>(hi - lo + 2);
+  const mpfr_prec_t bits = 2 * diff_bits + 4;
+  // Collinear triples (a straight motion's points) land here often: the variables live per
+  // thread, and mpfr_set_prec reuses their limbs, so that the exact path allocates nothing (an
+  // mpfr_init2/mpfr_clear pair per call was a fifth of zone_diff's time under ASan's malloc).
+  struct Scratch {
+    mpfr_t v[8];
+    Scratch() {
+      for (mpfr_ptr x : v) mpfr_init2(x, 256);
+    }
+    ~Scratch() {
+      for (mpfr_ptr x : v) mpfr_clear(x);
+    }
+  };
+  thread_local Scratch scratch;
+  mpfr_ptr ax = scratch.v[0], ay = scratch.v[1], bx = scratch.v[2], by = scratch.v[3], cx = scratch.v[4],
+           cy = scratch.v[5], p1 = scratch.v[6], p2 = scratch.v[7];
+  for (mpfr_ptr v : scratch.v) mpfr_set_prec(v, bits);
+  mpfr_set_ld(ax, a.x, MPFR_RNDN);
+  mpfr_set_ld(ay, a.y, MPFR_RNDN);
+  mpfr_set_ld(bx, b.x, MPFR_RNDN);
+  mpfr_set_ld(by, b.y, MPFR_RNDN);
+  mpfr_set_ld(cx, c.x, MPFR_RNDN);
+  mpfr_set_ld(cy, c.y, MPFR_RNDN);
+  mpfr_sub(bx, bx, ax, MPFR_RNDN);  // exact
+  mpfr_sub(cy, cy, ay, MPFR_RNDN);
+  mpfr_sub(by, by, ay, MPFR_RNDN);
+  mpfr_sub(cx, cx, ax, MPFR_RNDN);
+  mpfr_mul(p1, bx, cy, MPFR_RNDN);  // exact: 2 * diff_bits <= bits
+  mpfr_mul(p2, by, cx, MPFR_RNDN);
+  const int cmp = mpfr_cmp(p1, p2);
+  return cmp > 0 ? 1 : (cmp < 0 ? -1 : 0);
+}
+
+std::vector<P2> exact_hull(std::span<const P2> points) {
+  const auto less = [](const P2& a, const P2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); };
+  const auto same = [](const P2& a, const P2& b) { return a.x == b.x && a.y == b.y; };
+  std::vector<P2> pts;
+  if (points.size() > 64) {
+    // Octagon filter: the extreme points in 8 directions span a convex polygon; a point strictly
+    // inside it (exact orientation > 0 against every edge) is no hull vertex. Keeps the chain
+    // below a few hundred points for the zone's 16,704.
+    std::size_t arg[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    const auto key = [](const P2& p, int k) -> Real {
+      switch (k) {
+        case 0: return -p.x;        // leftmost, then counter-clockwise
+        case 1: return -(p.x + p.y);
+        case 2: return -p.y;
+        case 3: return p.x - p.y;
+        case 4: return p.x;
+        case 5: return p.x + p.y;
+        case 6: return p.y;
+        default: return p.y - p.x;
       }
-      if (!found) {
-        next = r;
-        found = true;
-        continue;
-      }
-      const Real o = cross(next - current, r - current);
-      if (o < 0 || (o == 0 && norm(r - current) > norm(next - current))) {
-        next = r;
+    };
+    for (std::size_t i = 1; i < points.size(); ++i) {
+      for (int k = 0; k < 8; ++k) {
+        if (key(points[i], k) > key(points[arg[k]], k)) arg[k] = i;
       }
     }
-    if (!found || same(next, hull.front())) {
-      break;
+    std::vector<P2> octagon;
+    for (int k = 0; k < 8; ++k) {
+      const P2& e = points[arg[k]];
+      if (octagon.empty() || !same(e, octagon.back())) octagon.push_back(e);
     }
-    current = next;
+    while (octagon.size() > 1 && same(octagon.front(), octagon.back())) octagon.pop_back();
+    const std::size_t m = octagon.size();
+    // A first test in double: inside an edge by more than 1e-9 of the scale squared is inside
+    // for certain (double's error there is ~1e-16 of it); only the rest take orientation_sign.
+    Real scale = 0;
+    for (const P2& p : octagon) scale = std::max({scale, std::fabs(p.x), std::fabs(p.y)});
+    const double margin = 1e-9 * static_cast<double>(scale) * static_cast<double>(scale);
+    std::vector<double> ox(m), oy(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      ox[i] = static_cast<double>(octagon[i].x);
+      oy[i] = static_cast<double>(octagon[i].y);
+    }
+    pts.reserve(points.size() / 8 + 16);
+    for (const P2& p : points) {
+      bool inside = m >= 3;
+      const double px = static_cast<double>(p.x), py = static_cast<double>(p.y);
+      for (std::size_t i = 0; inside && i < m; ++i) {
+        const std::size_t j = (i + 1) % m;
+        const double o = (ox[j] - ox[i]) * (py - oy[i]) - (oy[j] - oy[i]) * (px - ox[i]);
+        if (!(o > margin)) inside = orientation_sign(octagon[i], octagon[j], p) > 0;
+      }
+      if (!inside) pts.push_back(p);
+    }
+  } else {
+    pts.assign(points.begin(), points.end());
   }
-  return hull;
+  std::sort(pts.begin(), pts.end(), less);
+  pts.erase(std::unique(pts.begin(), pts.end(), same), pts.end());
+  if (pts.size() <= 2) return pts;
+  return monotone_chain(pts, [](const P2& a, const P2& b, const P2& c) { return orientation_sign(a, b, c); });
 }
 
 Real segment_distance(P2 x, P2 a, P2 b) {
@@ -122,7 +204,7 @@ Real hull_distance(std::span<const P2> hull, P2 x) {
   return best;
 }
 
-ConvexZone::ConvexZone(std::span<const P2> points, Real q) : hull_(gift_wrap_hull(points)), q_(q) {
+ConvexZone::ConvexZone(std::span<const P2> points, Real q) : hull_(exact_hull(points)), q_(q) {
   scale_ = std::max(Real(1), std::fabs(q));
   for (const P2& p : points) {
     scale_ = std::max({scale_, std::fabs(p.x), std::fabs(p.y)});
@@ -186,7 +268,7 @@ std::vector<P2> buffered_boundary(std::span<const P2> hull, Real r, int directio
 ContainmentReport check_contains(const ConvexZone& outer, std::span<const P2> inner, Real inner_q) {
   ContainmentReport report;
   report.worst_excess = -std::numeric_limits<Real>::infinity();
-  const std::vector<P2> hull = gift_wrap_hull(inner);
+  const std::vector<P2> hull = exact_hull(inner);
   for (const P2& p : buffered_boundary(hull, inner_q, 16, 0.01L, 9)) {
     const Real e = outer.excess(p) - outer.tolerance(p);
     ++report.checked;

@@ -6,8 +6,11 @@
 // and NUM-2 oracles are built.
 //
 // Why it shares no code with core: nothing here includes a core header except the plain value
-// types (sams/types.hpp, for the input only). The hull is a gift-wrapping (Jarvis) march, not the
-// core's Akl-Toussaint + monotone chain; the motion is evaluated from SPEC §1 with its own sinc
+// types (sams/types.hpp, for the input only). The hull is a monotone chain like the core's, but
+// its own code over its own predicate (long double with an error bound, then MPFR, exact for
+// any long double input; the core's is a float32 expansion), so an arithmetic or indexing slip
+// in one is not repeated in the other (a gift-wrapping march with a plain long double predicate
+// was the first choice and failed, see exact_hull); the motion is evaluated from SPEC §1 with its own sinc
 // series; the distance to conv(P) is a point-to-segment minimum, which the core never computes.
 // A bug in the core's hull, motion or buffer therefore cannot be repeated here.
 //
@@ -20,6 +23,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -52,14 +56,43 @@ P2 motion(Real s, Real alpha, P2 p);
 /// or p + (s, 0) for alpha = 0. Independent of `motion`; the self-test compares the two.
 P2 motion_about_centre(Real s, Real alpha, P2 p);
 
-/// Counter-clockwise convex hull by gift wrapping, starting at the lowest-then-leftmost point,
-/// without collinear or duplicate vertices. 0, 1 or 2 vertices for degenerate input.
-std::vector<P2> gift_wrap_hull(std::span<const P2> points);
+/// Sign of the orientation of (a, b, c), exact for any long double inputs: long double with an
+/// error bound, then MPFR at the precision that makes the differences and products exact.
+int orientation_sign(const P2& a, const P2& b, const P2& c);
+
+/// Andrew's monotone chain over points sorted lexicographically without duplicates (at least
+/// two), with the given exact orientation sign: the counter-clockwise hull from the smallest
+/// point, collinear points dropped. exact_hull and the fuzz
+/// harness's hull of float points (fuzz/domain_oracle.hpp) use it.
+template <class P, class Sign>
+std::vector<P> monotone_chain(const std::vector<P>& pts, Sign sign) {
+  std::vector<P> h(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && sign(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && sign(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+/// Counter-clockwise convex hull without collinear or duplicate vertices, from the
+/// lexicographically smallest point (0, 1 or 2 vertices for degenerate input): an octagon
+/// filter, then monotone_chain with orientation_sign, so every decision is exact. It replaced a
+/// gift wrapping with a long double predicate, which dropped true vertices at mixed magnitudes
+/// ((0, 0) and (0, 2.8e-45) next to 0.3 m) and, on a nearly collinear footprint's motion, walked
+/// back and forth between two points and returned a polygon 1.5 m short of its points (both
+/// harness findings, corpus/README.md).
+std::vector<P2> exact_hull(std::span<const P2> points);
 
 /// Distance from x to the segment [a, b].
 Real segment_distance(P2 x, P2 a, P2 b);
 
-/// Distance from x to the convex polygon `hull` (counter-clockwise, as gift_wrap_hull): 0 inside.
+/// Distance from x to the convex polygon `hull` (counter-clockwise, as exact_hull): 0 inside.
 Real hull_distance(std::span<const P2> hull, P2 x);
 
 /// A(P; q): the hull of P (own), the buffer q and the tolerance scale.
@@ -98,7 +131,7 @@ struct ContainmentReport {
   P2 worst_point{};
 };
 
-/// NUM-2 form: A(inner; inner_q) within `outer`, checked on buffered_boundary(gift_wrap_hull(inner),
+/// NUM-2 form: A(inner; inner_q) within `outer`, checked on buffered_boundary(exact_hull(inner),
 /// inner_q, 16 directions, 0.01 rad, 9 per edge). Both sets are convex, so containment of the
 /// sampled boundary means containment of its convex hull; that hull misses A(inner; inner_q) only
 /// between arc samples, by at most inner_q (1 - cos 0.005) = 1.25e-5 inner_q (the offset edges are

@@ -135,7 +135,7 @@ Real disk_drop(Real r, Real q, Real offset) {
 ScanReport check_scan(std::span<const P2> w, Real q, const ScannerConfig& scanner,
                       std::span<const std::int32_t> scan, int sampling_per_sector) {
   ScanReport report;
-  const std::vector<P2> hull = gift_wrap_hull(to_scanner_frame(w, scanner));
+  const std::vector<P2> hull = exact_hull(to_scanner_frame(w, scanner));
   report.extents = sector_extents(hull, q, scanner);
   const std::size_t n = report.extents.size();
   report.sectors = n;

@@ -19,7 +19,7 @@
 // ray extent at half the sample spacing (the peak is the only place where the exact value is not
 // sampled).
 //
-// Why it shares no code with core: own hull (gift wrapping), own frame transform, sectors
+// Why it shares no code with core: own hull (exact_hull, exact MPFR predicate), own frame transform, sectors
 // evaluated independently by angles (atan2), not by the core's sweep over pseudo-angles, its
 // feature walk, its support-bound fallbacks or its 2^-20 raise.
 //
@@ -41,7 +41,7 @@ namespace sams::oracle {
 std::vector<P2> to_scanner_frame(std::span<const P2> points, const ScannerConfig& scanner);
 
 /// Far exit distance of the ray at angle phi from the origin through A(hull; q); `hull` counter-
-/// clockwise (gift_wrap_hull).
+/// clockwise (exact_hull).
 Real ray_extent(std::span<const P2> hull, Real q, Real phi);
 
 /// Sector boundary angles phi_j = phi_0 + j (phi_1 - phi_0) / N, j = 0 .. N (the last is phi_1).

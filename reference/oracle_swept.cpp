@@ -16,7 +16,7 @@ std::vector<P2> footprint_samples(std::span<const Vec2> shape, int per_edge) {
   for (const Vec2& p : shape) {
     points.push_back({p.x, p.y});
   }
-  const std::vector<P2> hull = gift_wrap_hull(points);
+  const std::vector<P2> hull = exact_hull(points);
   std::vector<P2> out = hull;
   if (hull.size() >= 2) {
     for (std::size_t i = 0; i < hull.size(); ++i) {

@@ -499,5 +499,127 @@ TEST(Sampling, ZeroBufferBoundsEverySectorByTheFarthestVertex) {
   for (std::size_t j = static_cast<std::size_t>(sc.sectors); j < out.size(); ++j) EXPECT_EQ(out[j], -77) << "past the scan";
 }
 
+/// sams::sampling called directly on `hull` with buffer q (the scanner's pose in `sc`).
+std::vector<std::int32_t> direct_scan(const std::vector<Vec2>& hull, float q, const ScannerConfig& sc) {
+  VehicleSpec spec = square_vehicle(1.0f);
+  spec.shape = hull;
+  spec.has_scanner = true;
+  spec.scanner = sc;
+  const auto vehicle = prepare(spec);
+  EXPECT_NE(vehicle, nullptr);
+  if (!vehicle) return {};
+  std::vector<SamplingVertexOf<float>> work(hull.size());
+  std::vector<std::int32_t> out(static_cast<std::size_t>(sc.sectors), -1);
+  EXPECT_EQ(sampling<float>(vehicle->scanner, hull, q, work, out), Status::safe);
+  return out;
+}
+
+TEST(Sampling, BufferBelowItsFloorTakesTheFarthestVertexEverywhere) {
+  // Below q = 2^-12 (farthest + q) the sweep's rounding bound (farthest / q 2^-52 < 2^-40) no
+  // longer holds, so a direct call gets |P|max + q in every sector; compute_zone's q (>= 0.1 %
+  // of the zone) never does. A square with a vertex 2^-41 m beside its corner, q = 2^-42 m: the
+  // exact zone leaves the scanner's corner along a ray at 2^-40 rad only after ~0.5 m, which a
+  // sweep at that q could not be trusted to see; the fallback covers it.
+  const float delta = 0x1p-41f;
+  const std::vector<Vec2> hull{{0.0f, 0.0f}, {0.0f, -1.0f}, {1.0f, -1.0f}, {1.0f, 0.0f}, {1.0f - delta, delta}};
+  const ScannerConfig sc{0.0f, 0.0f, 0.0f, 0x1p-40f, 0.5f, 4, 1e-5f};
+  for (const float q : {0x1p-42f, 0.0003f, 0.0f}) {
+    const std::vector<std::int32_t> out = direct_scan(hull, q, sc);
+    ASSERT_EQ(out.size(), 4U);
+    const double farthest = std::hypot(1.0, 1.0);
+    for (const std::int32_t d : out) {
+      EXPECT_EQ(d, static_cast<std::int32_t>(std::ceil((farthest + q) * (1 + 0x1p-20) / 1e-5f))) << "q = " << q;
+    }
+  }
+  std::vector<P2> poly;
+  for (const Vec2& p : hull) poly.push_back(to_p2(p));
+  EXPECT_GT(ray_extent(poly, 0x1p-42, {0.0, 0.0}, {std::cos(0x1p-40), std::sin(0x1p-40)}), 0.4);
+}
+
+TEST(Sampling, BufferAboveItsFloorIsSweptTightly) {
+  // Just above the floor (q = farthest / 2000 > 2^-12 (farthest + q)) the sweep runs: every
+  // sector within 0.2 % + 1 unit of its exact extent, far below the farthest vertex's bound.
+  const std::vector<Vec2> hull{{0.0f, 0.0f}, {0.0f, -1.0f}, {1.0f, -1.0f}, {1.0f, 0.0f}};
+  const ScannerConfig sc{0.0f, 0.0f, 0.0f, -0.25f, 0.5f, 32, 1e-5f};
+  const float q = static_cast<float>(std::hypot(1.0, 1.0) / 2000);
+  const std::vector<std::int32_t> out = direct_scan(hull, q, sc);
+  ASSERT_EQ(out.size(), 32U);
+  std::vector<P2> poly;
+  for (const Vec2& p : hull) poly.push_back(to_p2(p));
+  expect_scan(sc, out.data(), [&](double lo, double hi) { return sector_max_extent(poly, q, {0.0, 0.0}, 0.0, lo, hi); },
+              "q = farthest / 2000");
+  EXPECT_LT(out[0], 110000) << "the sector above the edge S -> (1, 0) reaches ~1 m, not sqrt(2) m";
+}
+
+TEST(Sampling, RepeatedHullVertexChangesNoSector) {
+  // A direct caller's hull that lists a vertex twice: the zero-length edge between the copies
+  // gets a zero normal (its extent falls back to the support bound) instead of 0 / 0, and the
+  // scan is SC-1-correct and equal to the scan of the hull without the copy.
+  const std::vector<Vec2> square{{0.5f, 0.5f}, {-0.5f, 0.5f}, {-0.5f, -0.5f}, {0.5f, -0.5f}};
+  const ScannerConfig sc{0.1f, -0.2f, 0.3f, -kPiF, kPiF, 180, 1e-4f};
+  const std::vector<std::int32_t> plain = direct_scan(square, 0.05f, sc);
+  for (std::size_t at = 0; at < square.size(); ++at) {
+    std::vector<Vec2> twice = square;
+    twice.insert(twice.begin() + static_cast<std::ptrdiff_t>(at), square[at]);
+    const std::vector<std::int32_t> out = direct_scan(twice, 0.05f, sc);
+    ASSERT_EQ(out.size(), plain.size());
+    for (std::size_t j = 0; j < out.size(); ++j) EXPECT_EQ(out[j], plain[j]) << "copy of vertex " << at << ", sector " << j;
+  }
+  std::vector<P2> poly;
+  for (const Vec2& p : square) poly.push_back(to_p2(p));
+  expect_scan(sc, plain.data(), [&](double lo, double hi) { return sector_max_extent(poly, 0.05, {0.1, -0.2}, 0.3, lo, hi); },
+              "square");
+}
+
+TEST(Sampling, EmptyHullIsRefusedNamingTheHull) {
+  // A direct call with no hull vertex: shape_empty, the diagnostic names the whole hull (index
+  // -1, not vertex 0) and the scan stays untouched.
+  const ScannerConfig sc{0.0f, 0.0f, 0.0f, -kPiF, kPiF, 8, 0.01f};
+  VehicleSpec spec = square_vehicle(1.0f);
+  spec.has_scanner = true;
+  spec.scanner = sc;
+  const auto vehicle = prepare(spec);
+  ASSERT_NE(vehicle, nullptr);
+  std::vector<SamplingVertexOf<float>> work(4);
+  std::vector<std::int32_t> out(static_cast<std::size_t>(sc.sectors), -77);
+  Diagnostic d;
+  EXPECT_EQ(sampling<float>(vehicle->scanner, std::span<const Vec2>(), 0.1f, work, out, &d), Status::shape_empty);
+  EXPECT_EQ(d.status, Status::shape_empty);
+  ASSERT_NE(d.field, nullptr);
+  EXPECT_STREQ(d.field, "hull");
+  EXPECT_EQ(d.index, -1);
+  EXPECT_EQ(d.value, 0.0);
+  EXPECT_EQ(d.limit, 1.0);
+  for (const std::int32_t v : out) EXPECT_EQ(v, -77);
+}
+
+TEST(Sampling, SupportBoundIsTheLargestProjectionPlusQ) {
+  // support_bound(v, u, q) = max_i P_i . u + q, the sweep's fallback wherever a feature cannot be
+  // trusted: against its definition, with the maximum at the first vertex, at the last, and
+  // with directions of every sign (a slip in one term, or in the first vertex, changes it).
+  Rng rng{41};
+  const auto uniform = [&rng](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng.next() >> 11) * 0x1p-53; };
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int n = 1 + trial % 7;
+    std::vector<SamplingVertexT<double>> v(static_cast<std::size_t>(n));
+    for (SamplingVertexT<double>& p : v) {
+      p.x = uniform(-3, 3);
+      p.y = uniform(-3, 3);
+    }
+    const double phi = uniform(-kPi, kPi);
+    const double ux = std::cos(phi), uy = std::sin(phi);
+    if (trial % 3 == 0) {  // the first vertex farthest along u
+      v[0].x = 5 * ux - 0.5 * uy;
+      v[0].y = 5 * uy + 0.5 * ux;
+    }
+    const double q = uniform(0, 0.5);
+    double expected = -INFINITY;
+    for (const SamplingVertexT<double>& p : v) expected = std::max(expected, p.x * ux + p.y * uy);
+    expected += q;
+    const double got = detail::support_bound<double>(std::span<const SamplingVertexT<double>>(v), ux, uy, q);
+    EXPECT_NEAR(got, expected, 1e-12) << "trial " << trial;
+  }
+}
+
 }  // namespace
 }  // namespace sams::test

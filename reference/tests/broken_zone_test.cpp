@@ -132,7 +132,7 @@ TEST(BrokenZones, SectorMaximumAtTheCentreRayOnlyIsCaughtByScanCoverage) {
   Zones z = zones_of(in);
   ASSERT_TRUE(oracle::check_zone(in.config(), in.velocity, z.zone, z.ref).holds());
   const std::vector<P2> w = oracle::to_oracle_points(z.zone.points);
-  const std::vector<P2> hull = oracle::gift_wrap_hull(oracle::to_scanner_frame(w, in.scanner));
+  const std::vector<P2> hull = oracle::exact_hull(oracle::to_scanner_frame(w, in.scanner));
   const std::vector<Real> angles = oracle::sector_angles(in.scanner);
   for (std::size_t j = 0; j < z.zone.scan.size(); ++j) {
     const Real centre = (angles[j] + angles[j + 1]) / 2;

@@ -32,13 +32,13 @@ std::vector<P2> random_points(std::mt19937_64& rng, int n) {
   return p;
 }
 
-TEST(OracleSelfTest, GiftWrapIsTheConvexHull) {
+TEST(OracleSelfTest, ExactHullIsTheConvexHull) {
   // A convex counter-clockwise polygon whose vertices are input points and which contains every
   // input point is the convex hull.
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 200; ++trial) {
     const std::vector<P2> p = random_points(rng, 3 + trial % 60);
-    const std::vector<P2> h = gift_wrap_hull(p);
+    const std::vector<P2> h = exact_hull(p);
     ASSERT_GE(h.size(), 3U);
     for (std::size_t i = 0; i < h.size(); ++i) {
       const P2 a = h[i];
@@ -51,8 +51,39 @@ TEST(OracleSelfTest, GiftWrapIsTheConvexHull) {
       EXPECT_EQ(hull_distance(h, q), 0) << "a point outside its hull";
     }
   }
-  EXPECT_EQ(gift_wrap_hull(std::vector<P2>{{1, 2}, {1, 2}}).size(), 1U);
-  EXPECT_EQ(gift_wrap_hull(std::vector<P2>{{0, 0}, {1, 1}, {2, 2}, {0.5L, 0.5L}}).size(), 2U);
+  EXPECT_EQ(exact_hull(std::vector<P2>{{1, 2}, {1, 2}}).size(), 1U);
+  EXPECT_EQ(exact_hull(std::vector<P2>{{0, 0}, {1, 1}, {2, 2}, {0.5L, 0.5L}}).size(), 2U);
+}
+
+TEST(OracleSelfTest, ExactHullOfANearlyCollinearFootprintsMotion) {
+  // A nightly property finding (corpus/regressions/properties/SZ1_..._collinear_footprint.json):
+  // three nearly collinear footprint points moved by (s_max, alpha_min); the old gift wrapping
+  // with a long double predicate walked back and forth between two points of this cloud and
+  // returned a "hull" 1.49 m short of its own end points.
+  VehicleConfig c;
+  const std::vector<Vec2> shape{{-0.4058671f, 0.646469355f}, {-1.22960424f, -0.590851903f}, {-2.05334139f, -1.82817316f}};
+  const std::vector<BrakingMeasurement> braking{{1.62461758f, 1.09096026f}, {1.80781364f, 1.32031155f}};
+  c.shape = shape;
+  c.braking = braking;
+  c.latency = 0.138734072f;
+  c.arc_segments = 5;
+  c.has_scanner = false;
+  const reference::ReferenceZone<reference::Mp> ref =
+      reference::reference_zone_mpfr(c, VelocityBox{0.554564178f, 1.76771021f, -0.199616686f, 0.0f});
+  ASSERT_EQ(ref.status, Status::safe);
+  const std::vector<P2> w = to_oracle_points(ref.points);
+  const std::size_t per_motion = shape.size() * 6;
+  for (std::size_t block = 0; block < 4; ++block) {
+    std::vector<P2> p = to_oracle_points(shape);
+    const auto first = w.begin() + static_cast<std::ptrdiff_t>(shape.size() + block * per_motion);
+    p.insert(p.end(), first, first + static_cast<std::ptrdiff_t>(per_motion));
+    const std::vector<P2> h = exact_hull(p);
+    ASSERT_GE(h.size(), 3U) << "block " << block;
+    for (std::size_t i = 0; i < h.size(); ++i) {
+      EXPECT_GT(orientation_sign(h[i], h[(i + 1) % h.size()], h[(i + 2) % h.size()]), 0) << "block " << block;
+    }
+    for (const P2& q : p) EXPECT_EQ(hull_distance(h, q), 0) << "block " << block << ": a point outside its hull";
+  }
 }
 
 TEST(OracleSelfTest, DistanceToAHull) {
@@ -92,7 +123,7 @@ TEST(OracleSelfTest, RayExtentIsWhereTheDistanceReachesQ) {
     std::vector<P2> p = random_points(rng, 12);
     p.push_back({0, 0});  // the scanner (origin) inside
     const Real q = 0.01L + 0.3L * std::fabs(u(rng));
-    const std::vector<P2> h = gift_wrap_hull(p);
+    const std::vector<P2> h = exact_hull(p);
     for (int k = 0; k < 50; ++k) {
       const Real phi = kPi * u(rng);
       const Real t = ray_extent(h, q, phi);
@@ -107,7 +138,7 @@ TEST(OracleSelfTest, RayExtentIsWhereTheDistanceReachesQ) {
 TEST(OracleSelfTest, BufferedBoundaryLiesOnTheBoundary) {
   std::mt19937_64 rng(5);
   for (int trial = 0; trial < 50; ++trial) {
-    const std::vector<P2> h = gift_wrap_hull(random_points(rng, 3 + trial));
+    const std::vector<P2> h = exact_hull(random_points(rng, 3 + trial));
     const Real r = 0.05L + 0.01L * trial;
     for (const P2& p : buffered_boundary(h, r, 0, 0.05L, 5)) {
       EXPECT_NEAR(static_cast<double>(hull_distance(h, p)), static_cast<double>(r), 1e-15);

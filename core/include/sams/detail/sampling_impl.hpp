@@ -229,47 +229,31 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
     p.peak = pseudo_angle(p.x, p.y);
     farthest = max_of(farthest, p.norm);
   }
-  // Hull vertices closer than merge = 2^-40 of the zone's extent are merged, and q grows by
-  // merge, which covers every dropped vertex's disk: an edge that short has no reliable normal
-  // in Wide (the exact hull keeps vertices 1e-43 m apart next to 0.45 m coordinates), and the
-  // sweep's feature order derailed on it (a fuzz finding: d_j 1.3 units short of the zone, SC-1).
-  using std::abs;
-  const W q_given = static_cast<W>(q_in);
-  const W merge = (farthest + q_given) / W(1099511627776.0);
-  const auto close = [&merge](const SamplingVertexT<W>& a, const SamplingVertexT<W>& b) {
-    return abs(a.x - b.x) <= merge && abs(a.y - b.y) <= merge;
-  };
-  std::int32_t kept = 1;
-  for (std::int32_t i = 1; i < ng; ++i) {
-    if (!close(work[static_cast<std::size_t>(i)], work[static_cast<std::size_t>(kept - 1)])) {
-      work[static_cast<std::size_t>(kept++)] = work[static_cast<std::size_t>(i)];
-    }
-  }
-  while (kept > 1 && close(work[static_cast<std::size_t>(kept - 1)], work[0])) {
-    --kept;
-  }
-  const W q = kept < ng ? q_given + merge : q_given;
-  const std::span<SamplingVertexT<W>> v = work.first(static_cast<std::size_t>(kept));
+  const W q = static_cast<W>(q_in);
+  const std::span<SamplingVertexT<W>> v = work.first(static_cast<std::size_t>(ng));
   const std::span<const SamplingVertexT<W>> cv(v.data(), v.size());
   const auto& rays = scanner.rays;
-  // The neighbours of kept vertex i around the hull.
-  const auto next_of = [kept](std::int32_t i) { return static_cast<std::size_t>(i + 1 < kept ? i + 1 : 0); };
-  const auto prev_of = [kept](std::int32_t i) { return static_cast<std::size_t>(i > 0 ? i - 1 : kept - 1); };
+  // The neighbours of vertex i around the hull.
+  const auto next_of = [ng](std::int32_t i) { return static_cast<std::size_t>(i + 1 < ng ? i + 1 : 0); };
+  const auto prev_of = [ng](std::int32_t i) { return static_cast<std::size_t>(i > 0 ? i - 1 : ng - 1); };
   const W scale = (W(1) + W(1) / W(1048576)) / static_cast<W>(c.unit);
-  // q == 0 only for a zone of subnormal size: every sector is bounded by the farthest vertex.
-  if (!(q > W(0))) {
+  // The sweep's rounding bound (a grazing ray loses up to farthest / q * 2^-52 relative, below the
+  // 2^-20 raise) needs q >= 2^-12 (farthest + q), which every q of compute_zone meets (q >= q_num
+  // = 0.1 % of the zone's largest coordinate M, and farthest <= 2 sqrt(2) M since the scanner lies
+  // in conv(W)). A direct call with a smaller q (or q = 0) gets the bound of the farthest vertex
+  // in every sector: covering, not tight.
+  if (!(q >= (farthest + q) / W(4096))) {
     for (std::int32_t j = 0; j < sectors; ++j) {
-      if (const Status st = store_sector(farthest, scale, j, &out[static_cast<std::size_t>(j)], d);
+      if (const Status st = store_sector(farthest + q, scale, j, &out[static_cast<std::size_t>(j)], d);
           st != Status::safe) {
         return st;
       }
     }
     return accept(d);
   }
-  if (kept == 1) {
-    // The zone is one disk, and its centre is within merge of the scanner (the scanner lies in
-    // conv(R), inside conv(W), and W collapsed to one point): |P| + q bounds every sector, within
-    // 2^-40 of the exact extent.
+  if (ng == 1) {
+    // The zone is one disk, around the scanner (which lies in conv(W), here one point): |P| + q
+    // bounds every sector, and is its exact extent up to the rounding of |P|.
     const W bound = v[0].norm + q;
     for (std::int32_t j = 0; j < sectors; ++j) {
       if (const Status st = store_sector(bound, scale, j, &out[static_cast<std::size_t>(j)], d);
@@ -281,7 +265,7 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
   }
   // Outward normals, offset edge lines, and the pseudo-angles where each arc and each offset
   // edge begin.
-  for (std::int32_t i = 0; i < kept; ++i) {
+  for (std::int32_t i = 0; i < ng; ++i) {
     SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
     const SamplingVertexT<W>& next = v[next_of(i)];
     // The edge vector rotated from the difference of the C0 vertices (exact in Wide for most
@@ -293,14 +277,14 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
     const W ex = scanner.cos_theta * ecx + scanner.sin_theta * ecy;
     const W ey = scanner.cos_theta * ecy - scanner.sin_theta * ecx;
     const W length = sqrt(ex * ex + ey * ey);
-    // After the merge every edge is longer than merge > 0; only a direct caller with q below
-    // ~1e-150 could see length underflow to 0: its normal then stays 0, so edge_extent falls
+    // Distinct float vertices give length >= ~2^-150; a repeated vertex of a direct caller's hull,
+    // or wider coordinates 2^-1074 apart, give 0: the normal then stays 0, so edge_extent falls
     // back to the support bound instead of dividing by zero.
     p.nx = length > W(0) ? ey / length : W(0);
     p.ny = length > W(0) ? -ex / length : W(0);
     p.support = p.nx * p.x + p.ny * p.y + q;
   }
-  for (std::int32_t i = 0; i < kept; ++i) {
+  for (std::int32_t i = 0; i < ng; ++i) {
     SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
     const SamplingVertexT<W>& prev = v[prev_of(i)];
     p.arc_start = pseudo_angle(p.x + q * prev.nx, p.y + q * prev.ny);
@@ -309,7 +293,7 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
   // Features f = 2i (arc around P_i) and 2i+1 (offset edge P_i P_{i+1}) in angular order. The
   // walk starts at the feature with the smallest pseudo-angle, so one turn of features from there
   // increases within [start, start + 4); `turn` adds 4 each time the walk comes round again.
-  const std::int32_t nf = 2 * kept;
+  const std::int32_t nf = 2 * ng;
   const auto start_of = [&v](std::int32_t f) -> const W& {
     const SamplingVertexT<W>& p = v[static_cast<std::size_t>(f >> 1)];
     return (f & 1) == 0 ? p.arc_start : p.edge_start;
