@@ -95,6 +95,9 @@ void judge_num1(const reference::ReferenceZone<float>& f, const reference::Refer
     if (static_cast<oracle::Real>(r.scan[j]) > d.ref_extent * 1.002L + 1 + 1e-6L * d.ref_extent) {
       fuzz::report_finding("SC-1", "d_j of the double instantiation exceeds its zone's exact extent by more than 0.2 % + 1 unit");
     }
+    if (static_cast<oracle::Real>(r.scan[j]) < d.ref_extent * (1 - 1e-12L)) {
+      fuzz::report_finding("SC-1", "d_j of the double instantiation does not cover its zone (a reference fault)");
+    }
     fuzz::report_finding("NUM-1", "a float32 output (d) is beyond the NUM-1 bound of the double reference");
   }
 }

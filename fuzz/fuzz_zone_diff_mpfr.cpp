@@ -173,6 +173,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (static_cast<oracle::Real>(ref.scan[j]) > e * 1.002L + 1 + 1e-6L * e) {
         fuzz::report_finding("SC-1", "d_j of the MPFR instantiation exceeds its zone's exact extent by more than 0.2 % + 1 unit");
       }
+      if (static_cast<oracle::Real>(ref.scan[j]) < e * (1 - 1e-12L)) {
+        fuzz::report_finding("SC-1", "d_j of the MPFR instantiation does not cover its zone (a reference fault)");
+      }
     }
     static std::string what;
     what = "a float32 output (" + (kind == "W" ? std::string("W") : kind) + ") is beyond the NUM-1 bound of the MPFR reference";

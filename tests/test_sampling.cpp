@@ -551,6 +551,29 @@ TEST(Sampling, BufferAboveItsFloorIsSweptTightly) {
   EXPECT_LT(out[0], 110000) << "the sector above the edge S -> (1, 0) reaches ~1 m, not sqrt(2) m";
 }
 
+TEST(Sampling, BufferFloorIsExactlyOneIn4096OfTheZone) {
+  // The floor of the contract, q >= (farthest + q) / 4096, i.e. q >= farthest / 4095, on both
+  // sides of it: the farthest vertex 4095 q away on the x axis (exact in double, theta = 0)
+  // is swept, at 4095.5 q it takes the fallback.
+  const float q = 0x1p-10f;
+  const ScannerConfig sc{0.0f, 0.0f, 0.0f, -0.25f, 0.5f, 16, 1e-4f};
+  for (const float far : {4095.0f * q, 4095.5f * q}) {
+    const std::vector<Vec2> hull{{0.0f, -1.0f}, {far, 0.0f}, {0.0f, 1.0f}};
+    const std::vector<std::int32_t> out = direct_scan(hull, q, sc);
+    ASSERT_EQ(out.size(), 16U);
+    const auto fallback = static_cast<std::int32_t>(std::ceil((far + q) * (1 + 0x1p-20) / 1e-4f));
+    if (far == 4095.0f * q) {
+      std::vector<P2> poly;
+      for (const Vec2& p : hull) poly.push_back(to_p2(p));
+      expect_scan(sc, out.data(), [&](double lo, double hi) { return sector_max_extent(poly, q, {0.0, 0.0}, 0.0, lo, hi); },
+                  "farthest = 4095 q");
+      EXPECT_LT(out[15], fallback) << "at the floor the sweep runs";
+    } else {
+      for (const std::int32_t d : out) EXPECT_EQ(d, fallback) << "below the floor every sector is |P|max + q";
+    }
+  }
+}
+
 TEST(Sampling, RepeatedHullVertexChangesNoSector) {
   // A direct caller's hull that lists a vertex twice: the zero-length edge between the copies
   // gets a zero normal (its extent falls back to the support bound) instead of 0 / 0, and the
