@@ -363,6 +363,10 @@ TEST(InvalidInput, BrakingTableEmpty) {
   VehicleSpec s = demo_spec();
   s.braking.clear();
   expect_config_rejected(s, Status::braking_table_empty, "braking", -1);
+  Diagnostic d;
+  ASSERT_EQ(validate_vehicle(s.config(), &d), Status::braking_table_empty);
+  EXPECT_EQ(d.value, 0.0) << "the value is the table's size";
+  EXPECT_EQ(d.limit, 1.0) << "the limit is the smallest size allowed";
 }
 
 TEST(InvalidInput, BrakingTableTooLarge) {
@@ -393,6 +397,10 @@ TEST(InvalidInput, BrakingSpeedsNotIncreasing) {
     expect_config_rejected(s, Status::braking_speeds_not_increasing, "braking", 1, "v");
     s.braking[1].v = down(s.braking[0].v);  // one ulp below
     expect_config_rejected(s, Status::braking_speeds_not_increasing, "braking", 1, "v");
+    Diagnostic d;
+    (void)validate_vehicle(s.config(), &d);
+    EXPECT_EQ(d.value, static_cast<double>(s.braking[1].v));  // the speed found
+    EXPECT_EQ(d.limit, static_cast<double>(s.braking[0].v));  // the previous speed it must exceed
     s.braking[1].v = up(s.braking[0].v);  // one ulp above: increasing; slope (1.05 - 0.3) / ulp is huge
     expect_config_accepted(s, "v_2 = v_1 + 1 ulp");
   }
@@ -443,6 +451,12 @@ TEST(InvalidInput, BrakingTableNotConvex) {
   (void)validate_vehicle(s.config(), &d);
   EXPECT_DOUBLE_EQ(d.value, 0.5);  // the slope found
   EXPECT_DOUBLE_EQ(d.limit, 1.0);  // the previous slope it must not fall below
+  // Measurements 2 m/s apart: slopes 0.5 then 0.25; the limit is the previous slope, 1 / 2.
+  s.braking = {{2.0f, 1.0f}, {4.0f, 1.5f}};
+  expect_config_rejected(s, Status::braking_table_not_convex, "braking", 1, "slope");
+  (void)validate_vehicle(s.config(), &d);
+  EXPECT_DOUBLE_EQ(d.value, 0.25);
+  EXPECT_DOUBLE_EQ(d.limit, 0.5);
   // Equal slopes (collinear with the origin) are convex: accepted.
   s.braking = {{1.0f, 1.0f}, {2.0f, 2.0f}};
   expect_config_accepted(s, "equal slopes");

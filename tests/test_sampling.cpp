@@ -343,18 +343,13 @@ TEST(Sampling, DemoZonesAgainstTheirHull) {
 
 /// SC-1 of sams::sampling on `hull` (convex_hull's output) against the exact extents.
 void expect_sampling(const std::vector<Vec2>& hull, const ScannerConfig& sc, float q, const std::string& what) {
-  VehicleSpec spec = square_vehicle(1.0f);
-  spec.shape = hull;
-  spec.has_scanner = true;
-  spec.scanner = sc;
-  const auto vehicle = prepare(spec);
-  ASSERT_NE(vehicle, nullptr) << what;
-  std::vector<SamplingVertexOf<float>> work(hull.size());
-  std::vector<std::int32_t> out(static_cast<std::size_t>(sc.sectors), -1);
-  ASSERT_EQ(sampling<float>(vehicle->scanner, hull, q, work, out), Status::safe) << what;
+  const DirectRun r = run_sampling(hull, q, sc);
+  ASSERT_EQ(r.status, Status::safe) << what;
+  ASSERT_EQ(r.scan.size(), static_cast<std::size_t>(sc.sectors)) << what;
+  const std::int32_t* out = r.scan.data();
   std::vector<P2> poly;
   for (const Vec2& p : hull) poly.push_back(to_p2(p));
-  expect_scan(sc, out.data(),
+  expect_scan(sc, out,
               [&](double lo, double hi) { return sector_max_extent(poly, q, {sc.x, sc.y}, sc.theta, lo, hi); }, what);
 }
 
@@ -499,19 +494,11 @@ TEST(Sampling, ZeroBufferBoundsEverySectorByTheFarthestVertex) {
   for (std::size_t j = static_cast<std::size_t>(sc.sectors); j < out.size(); ++j) EXPECT_EQ(out[j], -77) << "past the scan";
 }
 
-/// sams::sampling called directly on `hull` with buffer q (the scanner's pose in `sc`).
+/// run_sampling's scan, which must be safe.
 std::vector<std::int32_t> direct_scan(const std::vector<Vec2>& hull, float q, const ScannerConfig& sc) {
-  VehicleSpec spec = square_vehicle(1.0f);
-  spec.shape = hull;
-  spec.has_scanner = true;
-  spec.scanner = sc;
-  const auto vehicle = prepare(spec);
-  EXPECT_NE(vehicle, nullptr);
-  if (!vehicle) return {};
-  std::vector<SamplingVertexOf<float>> work(hull.size());
-  std::vector<std::int32_t> out(static_cast<std::size_t>(sc.sectors), -1);
-  EXPECT_EQ(sampling<float>(vehicle->scanner, hull, q, work, out), Status::safe);
-  return out;
+  const DirectRun r = run_sampling(hull, q, sc);
+  EXPECT_EQ(r.status, Status::safe);
+  return r.scan;
 }
 
 TEST(Sampling, BufferBelowItsFloorTakesTheFarthestVertexEverywhere) {
