@@ -916,6 +916,16 @@ TEST(InvalidInput, EveryStatusHasItsOwnName) {
   EXPECT_STREQ(status_name(Status::capacity_exceeded), "capacity_exceeded");
 }
 
+TEST(InvalidInput, DescribeSaysWhatWasFoundAndTheRule) {
+  // The sentence names the value found and the rule with its limit; the scanner outside the
+  // shape is a position, printed as the point (value, limit) = (x, y).
+  const std::string slope = describe_string(Diagnostic{Status::braking_table_not_convex, "braking", 2, "slope", 0.75, 1.0});
+  EXPECT_EQ(slope.find("is outside"), std::string::npos) << slope;
+  EXPECT_NE(slope.find("= 0.75 "), std::string::npos) << slope;
+  const std::string pose = describe_string(Diagnostic{Status::scanner_outside_shape, "scanner.pose", -1, nullptr, 0.5, -0.25});
+  EXPECT_NE(pose.find("scanner.pose = (0.5, -0.25) is outside the convex hull of the shape."), std::string::npos) << pose;
+}
+
 TEST(InvalidInput, DescribeTruncatesSafely) {
   const Diagnostic d{Status::braking_table_not_convex, "braking", 2, "slope", 0.75, 1.0};
   const std::string full = describe_string(d);
