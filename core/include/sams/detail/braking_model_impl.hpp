@@ -91,10 +91,14 @@ S round_up(const WideOf<S>& x) {
   }
 }
 
+/// 1.5 v_m in Wide, where the product of a float and 3/2 is exact. In float it rounds, up as well
+/// as down: at v_m = 2^-149 it gave 2^-148, and a box reaching u = 2^-148 was accepted (a
+/// nightly fuzz finding, IN-1).
 template <class S>
-S speed_limit(const VehicleT<S>& vehicle) {
-  return vehicle.braking[static_cast<std::size_t>(vehicle.braking_count - 1)].v *
-         (S(3) / S(2));
+WideOf<S> speed_limit(const VehicleT<S>& vehicle) {
+  using W = WideOf<S>;
+  return static_cast<W>(vehicle.braking[static_cast<std::size_t>(vehicle.braking_count - 1)].v) *
+         (W(3) / W(2));
 }
 
 template <class S>
@@ -124,7 +128,7 @@ Status braking_model(const VehicleT<S>& vehicle, const S& v, const S& w, Braking
   }
   using W = WideOf<S>;
   const W u = equivalent_speed_as<S, W>(vehicle, v, w);
-  const W limit = static_cast<W>(speed_limit(vehicle));
+  const W limit = speed_limit(vehicle);
   if (u > limit) {
     return reject(d, Status::speed_beyond_braking_table, "velocity", -1, "u", to_double(u),
                   to_double(limit));
@@ -177,7 +181,7 @@ Status braking_model_interval(const VehicleT<S>& vehicle, const VelocityBoxT<S>&
   S ws[3];
   const std::int32_t nv = interval_candidates(box.v_min, box.v_max, vs);
   const std::int32_t nw = interval_candidates(box.w_min, box.w_max, ws);
-  const W limit = static_cast<W>(speed_limit(vehicle));
+  const W limit = speed_limit(vehicle);
   const W latency = static_cast<W>(vehicle.latency);
   W s_min(0);
   W s_max(0);
