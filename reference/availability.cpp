@@ -11,6 +11,7 @@
 #include <boost/geometry/geometries/multi_polygon.hpp>
 #include <nlohmann/json.hpp>
 
+#include "reference/oracle_geometry.hpp"
 #include "sams/pipeline.hpp"
 
 namespace sams::sim {
@@ -42,18 +43,10 @@ std::vector<P> hull(std::vector<P> p) {
   std::sort(p.begin(), p.end(), [](P a, P b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   p.erase(std::unique(p.begin(), p.end(), [](P a, P b) { return a.x == b.x && a.y == b.y; }), p.end());
   if (p.size() < 3) return p;
-  std::vector<P> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross3(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross3(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  h.resize(k - 1);
-  return h;
+  return oracle::monotone_chain(p, [](const P& a, const P& b, const P& c) {
+    const double o = cross3(a, b, c);
+    return o > 0 ? 1 : (o < 0 ? -1 : 0);
+  });
 }
 
 double polygon_area(const std::vector<P>& h) {

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reference/oracle_geometry.hpp"
 #include "sams/braking_model.hpp"
 #include "sams/vehicle.hpp"
 
@@ -33,18 +34,10 @@ std::vector<Vec2T<double>> hull_of(std::vector<Vec2T<double>> p) {
   if (p.size() < 3) {
     return p;
   }
-  std::vector<Vec2T<double>> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  h.resize(k - 1);
-  return h;
+  return oracle::monotone_chain(p, [](const Vec2T<double>& a, const Vec2T<double>& b, const Vec2T<double>& c) {
+    const double o = cross(a, b, c);
+    return o > 0 ? 1 : (o < 0 ? -1 : 0);
+  });
 }
 
 /// How the braking motion is integrated: coordinate q (the reference point's arc length s, or the
