@@ -85,19 +85,11 @@ void judge_num1(const reference::ReferenceZone<float>& f, const reference::Refer
   std::vector<oracle::P2> wd;
   wd.reserve(r.points.size());
   for (const Vec2T<double>& p : r.points) wd.push_back({p.x, p.y});
-  const fuzz::ScanNum1 d = fuzz::judge_scan_num1(f, r.scan, wd, r.radius.q, scanner);
+  const fuzz::ScanNum1 d = fuzz::judge_scan_num1(f, r.scan, wd, r.radius.q, scanner, "double");
   if (d.worst >= 0) {
     const std::size_t j = static_cast<std::size_t>(d.worst);
     std::fprintf(stderr, "d[%zu]: f32 %d, double %d, %.4Lg units beyond the bound; exact extent of the f32 zone %.9Lg units, of the double zone %.9Lg units\n",
                  j, f.scan[j], r.scan[j], d.excess, d.float_extent, d.ref_extent);
-    // A reference d_j beyond 0.2 % + 1 unit of its zone's extent is an SC-1 failure of the
-    // core's algorithm in double (the float32 result cannot be judged against it).
-    if (static_cast<oracle::Real>(r.scan[j]) > d.ref_extent * 1.002L + 1 + 1e-6L * d.ref_extent) {
-      fuzz::report_finding("SC-1", "d_j of the double instantiation exceeds its zone's exact extent by more than 0.2 % + 1 unit");
-    }
-    if (static_cast<oracle::Real>(r.scan[j]) < d.ref_extent * (1 - 1e-12L)) {
-      fuzz::report_finding("SC-1", "d_j of the double instantiation does not cover its zone (a reference fault)");
-    }
     fuzz::report_finding("NUM-1", "a float32 output (d) is beyond the NUM-1 bound of the double reference");
   }
 }

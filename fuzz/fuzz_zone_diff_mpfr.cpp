@@ -144,39 +144,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (core.status != Status::safe) return 0;
   reference::Comparison cmp = reference::compare_zones(core.zone, ref);
-  if (!cmp.num1_holds && cmp.worst_name != "status" && within_float_resolution(core.zone, ref, cmp)) {
-    // Only bounds below float32's resolution (fuzz_input.hpp), or d_j, were missed.
-    const std::vector<oracle::P2> wr = oracle::to_oracle_points(ref.points);
-    const fuzz::ScanNum1 d = fuzz::judge_scan_num1(core.zone, ref.scan, wr, static_cast<oracle::Real>(ref.radius.q),
-                                                   in.config.scanner);
-    if (d.worst < 0) {
-      cmp.num1_holds = true;
-    } else {
+  if (!cmp.num1_holds && cmp.worst_name != "status") {
+    // The d_j by fuzz::judge_scan_num1 (which also judges the MPFR d_j against the MPFR zone),
+    // every other output with its bound raised to float32's resolution (fuzz_input.hpp).
+    fuzz::ScanNum1 d;
+    if (fuzz::scans_differ(core.zone.scan, ref.scan)) {
+      d = fuzz::judge_scan_num1(core.zone, ref.scan, oracle::to_oracle_points(ref.points),
+                                static_cast<oracle::Real>(ref.radius.q), in.config.scanner, "MPFR");
+    }
+    if (d.worst >= 0) {
       cmp.worst_name = "d[" + std::to_string(d.worst) + "]";
       cmp.worst_index = static_cast<int>(d.worst);
       std::fprintf(stderr, "d[%ld]: %.4Lg units beyond the bound; exact extent of the f32 zone %.9Lg units, of the MPFR zone %.9Lg units\n",
                    d.worst, d.excess, d.float_extent, d.ref_extent);
+    } else if (within_float_resolution(core.zone, ref, cmp)) {
+      cmp.num1_holds = true;
     }
   }
   if (!cmp.num1_holds) {
     std::fprintf(stderr, "%s\n", reference::comparison_json(cmp).substr(0, 2000).c_str());
     std::fprintf(stderr, "worst %s: normalised error %.4g\n", cmp.worst_name.c_str(), cmp.worst_error);
     const std::string kind = cmp.worst_name.substr(0, cmp.worst_name.find('['));
-    if (kind == "d") {
-      // A reference d_j beyond 0.2 % + 1 unit of its own zone's exact extent: SC-1 of the
-      // core's algorithm in MPFR, not a float32 error.
-      const std::size_t j = static_cast<std::size_t>(cmp.worst_index);
-      std::vector<oracle::P2> wr = oracle::to_oracle_points(ref.points);
-      fuzz::ScanGeometry g = fuzz::scan_geometry_of_hull(fuzz::exact_hull(wr), static_cast<oracle::Real>(ref.radius.q), in.config.scanner);
-      const oracle::Real e = fuzz::sector_extent(g, j) / in.config.scanner.unit;
-      std::fprintf(stderr, "sector %zu: exact extent of the MPFR zone %.9Lg units, reference d %d\n", j, e, ref.scan[j]);
-      if (static_cast<oracle::Real>(ref.scan[j]) > e * 1.002L + 1 + 1e-6L * e) {
-        fuzz::report_finding("SC-1", "d_j of the MPFR instantiation exceeds its zone's exact extent by more than 0.2 % + 1 unit");
-      }
-      if (static_cast<oracle::Real>(ref.scan[j]) < e * (1 - 1e-12L)) {
-        fuzz::report_finding("SC-1", "d_j of the MPFR instantiation does not cover its zone (a reference fault)");
-      }
-    }
     static std::string what;
     what = "a float32 output (" + (kind == "W" ? std::string("W") : kind) + ") is beyond the NUM-1 bound of the MPFR reference";
     fuzz::report_finding("NUM-1", what.c_str());

@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <random>
+#include <string>
 
 #include <mpfr.h>
 
@@ -341,7 +342,8 @@ ScanCheck judge_scan(ScanGeometry& g, std::span<const std::int32_t> scan, const 
 }
 
 ScanNum1 judge_scan_num1(const reference::ReferenceZone<float>& f, std::span<const std::int32_t> ref_scan,
-                         std::span<const P2> ref_points, Real ref_q, const ScannerConfig& scanner) {
+                         std::span<const P2> ref_points, Real ref_q, const ScannerConfig& scanner,
+                         const char* reference) {
   static const bool strict = [] {
     const char* v = std::getenv("SAMS_FUZZ_STRICT_NUM1");
     return v != nullptr && v[0] == '1';
@@ -361,6 +363,16 @@ ScanNum1 judge_scan_num1(const reference::ReferenceZone<float>& f, std::span<con
     judge_scan(gf, f.scan, scanner, j, f.scan.size());
     const Real ef = sector_extent(gf, j) / scanner.unit;
     const Real er = sector_extent(gr, j) / scanner.unit;
+    const Real given = static_cast<Real>(ref_scan[j]);
+    if (given > er * 1.002L + 1 + 1e-6L * er || given < er * (1 - 1e-12L)) {
+      std::fprintf(stderr, "sector %zu: %s d = %d units, exact extent of its zone %.9Lg units\n", j, reference,
+                   ref_scan[j], er);
+      static std::string what;
+      what = std::string("d_j of the ") + reference + " instantiation " +
+             (given < er ? "does not cover its zone (a reference fault)"
+                         : "exceeds its zone's exact extent by more than 0.2 % + 1 unit");
+      report_finding("SC-1", what.c_str());
+    }
     // (1 + 2^-19): the sweep raises each extent by 2^-20 before its ceiling, on both sides.
     const Real bound = strict ? Real(1) : 1 + std::fabs(ef - er) * (1 + Real(1.9073486328125e-06L));
     if (diff <= bound) {

@@ -119,8 +119,10 @@ ScanCheck judge_scan(ScanGeometry& g, std::span<const std::int32_t> scan, const 
 /// corpus/README.md). No float32 core can do better, so a sector's bound is 1 unit plus the
 /// distance between the exact extents of the two zones there: float_resolution's analogue for
 /// d_j, a harness decision (reference/compare.hpp and the properties keep the SPEC's 1 unit).
-/// Every sector beyond 1 unit is also judged by SC-1 (judge_scan, aborts), so a sweep error still
-/// shows. SAMS_FUZZ_STRICT_NUM1=1 in the environment restores the plain 1 unit.
+/// Every sector beyond 1 unit is also judged by SC-1, the float32 d_j against its zone
+/// (judge_scan) and the reference's d_j against the reference zone (`reference` names the
+/// instantiation in the finding), so a sweep error on either side shows. SAMS_FUZZ_STRICT_NUM1=1
+/// in the environment restores the plain 1 unit.
 struct ScanNum1 {
   long worst = -1;         ///< the sector farthest beyond its bound, -1 when every d_j holds
   Real excess = 0;         ///< |d_f32 - d_ref| - bound there (units)
@@ -137,7 +139,8 @@ inline bool scans_differ(std::span<const std::int32_t> a, std::span<const std::i
   return false;
 }
 ScanNum1 judge_scan_num1(const reference::ReferenceZone<float>& f, std::span<const std::int32_t> ref_scan,
-                         std::span<const P2> ref_points, Real ref_q, const ScannerConfig& scanner);
+                         std::span<const P2> ref_points, Real ref_q, const ScannerConfig& scanner,
+                         const char* reference);
 
 /// The harness's extents against oracle::sector_extents (a self-check; aborts on disagreement).
 void cross_check_extents(ScanGeometry& g, const ScannerConfig& scanner);
