@@ -375,6 +375,52 @@ TEST(HullPrefilter, KeepsExactlyThePointsNotStrictlyInsideTheOctagon) {
   EXPECT_GT(on_edge, 200);
 }
 
+TEST(HullPrefilter, NeedleWithATiedDiagonalKeepsThePointsBesideItsTopEdge) {
+  // The fast box inside the octagon reaches right to the nearest of the right-facing corners
+  // (max x, max x+y, max x-y), not to another corner. A needle 2^20 m tall and 2^-3 m wide:
+  // L = (0, 0), R = (2^-3, 0) (max x, max x-y), P5 = (2^-5, 2^20 - 2^-4) and P6 = (2^-4, 2^20)
+  // (max y), whose float sums x + y both round to 2^20 (ties to even), so P5, first in input
+  // order, is the max-(x+y) corner although it lies left of P6; T = (0, 2^20) (min x-y). The
+  // points (x, y) with 2^-5 < x < 2^-4 just right of the edge R -> P5 are outside the octagon
+  // and must be kept; a box bounded by P6 instead of P5 (x < 2^-4) would drop them unchecked.
+  // Such a point is never a hull vertex (a box from any of those corners lies inside the
+  // hull's chords between them), so convex_hull's output cannot show the slip: only the
+  // prefilter's documented output, against expected_prefilter (exact 128-bit signs). Checked
+  // in all eight symmetries of the square (negation is exact and rounding symmetric), which
+  // move the tie to each side of the box. The prefilter serves the exact hull conv(W) that
+  // A(W; q) of SZ-2 and SC-1 is built on.
+  const float top = 0x1p20f;
+  ASSERT_EQ(0x1p-5f + (top - 0x1p-4f), top);  // the tie: both sums round to 2^20
+  ASSERT_EQ(0x1p-4f + top, top);
+  std::vector<Vec2> needle{{0.0f, 0.0f}, {0x1p-3f, 0.0f}, {0x1p-5f, top - 0x1p-4f}, {0x1p-4f, top}, {0.0f, top}};
+  // Beside the edge R -> P5 (where it passes x = 0.0412 .. 0.0325), left of P6.
+  const std::vector<Vec2> beside{{0.046875f, 937500.0f}, {0.0546875f, 1000000.0f}, {0.0390625f, 1040000.0f}};
+  needle.insert(needle.end(), beside.begin(), beside.end());
+  int kept_beside = 0;
+  for (int symmetry = 0; symmetry < 8; ++symmetry) {
+    std::vector<Vec2> points = needle;
+    for (Vec2& v : points) {
+      if (symmetry & 1) v.x = -v.x;
+      if (symmetry & 2) v.y = -v.y;
+      if (symmetry & 4) std::swap(v.x, v.y);
+    }
+    for (const Vec2& v : points) ASSERT_TRUE(on_fixed_grid(v.x) && on_fixed_grid(v.y));
+    std::vector<Vec2> out(points.size() + 4, kSentinel);
+    std::int32_t kept = -1;
+    ASSERT_EQ(hull_prefilter<float>(points, std::span<Vec2>(out.data(), points.size()), &kept), Status::safe);
+    for (std::size_t i = points.size(); i < out.size(); ++i) EXPECT_TRUE(is_sentinel(out[i])) << "out[" << i << "]";
+    const std::vector<Vec2> expected = expected_prefilter(points);
+    ASSERT_EQ(static_cast<std::size_t>(kept), expected.size()) << "symmetry " << symmetry;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      EXPECT_TRUE(out[i].x == expected[i].x && out[i].y == expected[i].y) << "symmetry " << symmetry << " point " << i;
+    }
+    for (std::size_t i = needle.size() - beside.size(); i < points.size(); ++i) {
+      for (const Vec2& e : expected) kept_beside += (e.x == points[i].x && e.y == points[i].y) ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(kept_beside, 8 * static_cast<int>(beside.size())) << "every point beside the edge is outside the octagon";
+}
+
 TEST(HullPrefilter, RefusesEmptyInputAndShortBuffers) {
   const std::vector<Vec2> points{{0, 0}, {1, 0}, {0, 1}};
   std::vector<Vec2> out(3, kSentinel);

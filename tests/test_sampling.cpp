@@ -581,6 +581,59 @@ TEST(Sampling, RepeatedHullVertexChangesNoSector) {
               "square");
 }
 
+TEST(Sampling, ArcBesideAClusterAtTheFirstVertexIsBoundedTightly) {
+  // SC-1 where the sweep's support-bound fallback decides the sectors of some 70 degrees and the
+  // hull's first vertex is the maximiser. The hull starts at P_0 = (0, 0) (convex_hull's lexicographically
+  // smallest) and ends at P_3 = (2^-100, 2^-98): distinct floats, but seen from a scanner 1 to
+  // 1.5 cm away the same point in Wide. The sweep's last feature, the offset edge P_3 -> P_0
+  // (1e-30 m long), then starts where its first (the arc around P_0) does and takes every ray
+  // of the arc around P_3, some 70 degrees from the normal of the edge into P_3 (-65 degrees in
+  // the scanner frame) to its own (+3 degrees); there the edge's line is hit far beyond its ends,
+  // so the value is the support bound max_i P_i . u + q, attained at P_0. The scanner frame puts
+  // P_0 above its x axis (at 12 degrees) and those rays below it: P_0.y u_y < 0, u_x in
+  // [0.42, 1]. A support bound that lost P_0's y term, or divided P_i.x by u_x, exceeds the
+  // exact extent there by up to 0.19 |P_0| (28 units at 1.5 cm) or more, against the allowed 0.2 % + 1
+  // unit (11 units); the true one is within q - sqrt(q^2 - |P_0|^2) < 0.25 mm (2.3 units) of the
+  // disk around P_0. Exact extents: sector_max_extent, the pieces of A(hull; q) in double.
+  const std::vector<Vec2> points{{0.0f, 0.0f}, {0.94f, -0.342f}, {0.9945f, 0.1045f}, {0x1p-100f, 0x1p-98f}};
+  std::vector<Vec2> scratch(points.size());
+  std::vector<Vec2> hull(static_cast<std::size_t>(hull_capacity(static_cast<std::int32_t>(points.size()))));
+  std::int32_t count = 0;
+  ASSERT_EQ(convex_hull<float>(points, scratch, hull, &count), Status::safe);
+  hull.resize(static_cast<std::size_t>(count));
+  ASSERT_EQ(hull.size(), 4U);  // the case needs the cluster first and last: P_0, (0.94, ..), (0.9945, ..), P_3
+  EXPECT_TRUE(hull[0].x == 0.0f && hull[0].y == 0.0f && hull[3].x == 0x1p-100f && hull[3].y == 0x1p-98f);
+  // The scanner frame's x axis 0.05 rad clockwise of the normal (-4, 1) of the edge P_3 -> P_0.
+  const auto theta = static_cast<float>(std::atan2(1.0, -4.0) - 0.05);
+  const double toward = -5.0 * kPi / 180;  // the scanner seen from P_0, inside the hull's corner
+  for (const double r : {0.01, 0.015}) {
+    for (const std::int32_t n : {360, 97}) {
+      const ScannerConfig sc{static_cast<float>(r * std::cos(toward)), static_cast<float>(r * std::sin(toward)), theta,
+                             -kPiF, kPiF, n, 1e-4f};
+      expect_sampling(hull, sc, 0.5f, "cluster at P_0, |P_0| = " + std::to_string(r) + " N=" + std::to_string(n));
+    }
+  }
+}
+
+TEST(Sampling, ClusterClosingTheHullLeavesTheLastArcTight) {
+  // SC-1 tightness, a finding of the harness written for the test above: the hull's last vertex
+  // P_3 and its first P_0 are 1e-27 m apart, one point once moved into the scanner frame, so the
+  // offset edge P_3 -> P_0 has no width and starts exactly where the arc around P_0 starts, the
+  // smallest start of all. The walk began at the arc around P_0 and took the edge for the first
+  // feature of its turn, not the last: the rays of the arc around P_3 (sector 57 among them) were
+  // then judged by that edge's line, capped by the support bound, which is loose by up to
+  // q - sqrt(q^2 - |P_0|^2): d_57 = 430 units where the zone reaches 424.7 (the bound is 1.002
+  // extent + 1 = 426.6). Coverage held. The walk now starts after the largest backward step of
+  // the features' starts (the wrap of the turn), which puts a zero-width feature last.
+  const std::vector<Vec2> hull{{0x1.42382ap-91f, 0x1.83b906p-93f},
+                               {0x1.078386p+0f, -0x1.573beep-2f},
+                               {0x1.157ca6p+0f, -0x1.7e5552p-3f},
+                               {0x1.620f54p-91f, 0x1.b23074p-93f}};
+  const ScannerConfig sc{0x1.0504a2p-5f, -0x1.c6a8e6p-8f, 0x1.eddb0ap+0f, -0x1.651d28p-1f,
+                         0x1.29a546p+1f, 549, 0x1.157ca6p-11f};
+  expect_sampling(hull, sc, 0x1.c43cb2p-3f, "cluster closing the hull, q = 0.22 m");
+}
+
 TEST(Sampling, EmptyHullIsRefusedNamingTheHull) {
   // A direct call with no hull vertex: shape_empty, the diagnostic names the whole hull (index
   // -1, not vertex 0) and the scan stays untouched.

@@ -290,17 +290,25 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
     p.arc_start = pseudo_angle(p.x + q * prev.nx, p.y + q * prev.ny);
     p.edge_start = pseudo_angle(p.x + q * p.nx, p.y + q * p.ny);
   }
-  // Features f = 2i (arc around P_i) and 2i+1 (offset edge P_i P_{i+1}) in angular order. The
-  // walk starts at the feature with the smallest pseudo-angle, so one turn of features from there
-  // increases within [start, start + 4); `turn` adds 4 each time the walk comes round again.
+  // Features f = 2i (arc around P_i) and 2i+1 (offset edge P_i P_{i+1}) in angular order. Around
+  // the hull their starts increase except once, where the pseudo-angle wraps; the walk starts
+  // after that step, so one turn of features from there increases within [start, start + 4);
+  // `turn` adds 4 each time the walk comes round again. The wrap is the largest backward step, not
+  // merely the smallest start: a feature of zero width (an edge between vertices that coincide in
+  // the scanner frame) can start exactly where, or a rounding behind where, the feature after it
+  // does, and taken first it held the rays of the whole last arc (a harness finding: d_61 = 479
+  // units where the zone reaches 426, SC-1 tightness).
   const std::int32_t nf = 2 * ng;
   const auto start_of = [&v](std::int32_t f) -> const W& {
     const SamplingVertexT<W>& p = v[static_cast<std::size_t>(f >> 1)];
     return (f & 1) == 0 ? p.arc_start : p.edge_start;
   };
   std::int32_t first = 0;
+  W wrap = start_of(0) - start_of(nf - 1);
   for (std::int32_t f = 1; f < nf; ++f) {
-    if (start_of(f) < start_of(first)) {
+    const W back = start_of(f) - start_of(f - 1);
+    if (back < wrap) {
+      wrap = back;
       first = f;
     }
   }
