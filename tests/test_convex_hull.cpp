@@ -3,9 +3,12 @@
 // collinear points dropped, caller buffers never overrun.
 #include <gtest/gtest.h>
 
+#include <boost/multiprecision/cpp_int.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "sams/convex_hull.hpp"
@@ -133,6 +136,60 @@ TEST(ConvexHull, CounterClockwiseAndContainsEveryPoint) {
   std::vector<P2> poly;
   for (const Vec2& p : r.hull) poly.push_back(to_p2(p));
   for (const Vec2& p : points) EXPECT_LE(distance_to_convex(poly, to_p2(p)), 0.0);
+}
+
+/// The exact sign of orient(a, b, c) for float points: each coordinate times 2^160 is an integer.
+int exact_orientation(const Vec2& a, const Vec2& b, const Vec2& c) {
+  using boost::multiprecision::cpp_int;
+  const auto big = [](float v) {
+    int e = 0;
+    const double m = std::frexp(static_cast<double>(v), &e);  // v = m 2^e, |m| in [0.5, 1)
+    cpp_int i(static_cast<std::int64_t>(std::ldexp(m, 24)));   // exact: 24 significant bits
+    return cpp_int(i << (e - 24 + 160));                         // e >= -148 for every float
+  };
+  const cpp_int det = (big(a.x) - big(c.x)) * (big(b.y) - big(c.y)) - (big(a.y) - big(c.y)) * (big(b.x) - big(c.x));
+  return det > 0 ? 1 : (det < 0 ? -1 : 0);
+}
+
+TEST(ConvexHull, TriplesThatDoubleOrientsWronglyAreOrientedExactly) {
+  // orientation_sign's orient2d filter trusts the double determinant when |det| exceeds
+  // (3 + 16 eps) eps (|left| + |right|), eps = 2^-53, and otherwise sums exact products. For float
+  // points whose coordinate differences round in double (magnitudes 2^25 to 2^45 apart) the
+  // bound is needed almost in full: c = mu a (mu ~ 2^-35) beside the line through a and
+  // b = lambda a has a determinant of about 2^-64 |a|^2, below double's rounding, and the double
+  // sign comes out wrong on about one triple in eight with |det| up to about 2 eps (|left| +
+  // |right|). A filter with a smaller bound would return those signs, and the hull of the three
+  // points would come out clockwise. The hull must be the exact counter-clockwise triangle.
+  std::mt19937 rng(20261213);
+  std::uniform_real_distribution<float> coordinate(-2.0f, 2.0f);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  std::uniform_int_distribution<int> exponent(-45, -25);
+  const float lambdas[] = {2.0f, -1.0f, 0.5f, 3.0f, -2.0f, 4.0f, -0.5f, 1.5f};
+  int wrong_in_double = 0;
+  double largest_ratio = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec2 a{coordinate(rng), coordinate(rng)};
+    const float lambda = lambdas[i % 8];
+    const Vec2 b{a.x * lambda, a.y * lambda};
+    const float mu = std::ldexp(unit(rng), exponent(rng));
+    const Vec2 c{a.x * mu, a.y * mu};
+    const int exact = exact_orientation(a, b, c);
+    if (exact == 0) continue;
+    const double left = (static_cast<double>(a.x) - c.x) * (static_cast<double>(b.y) - c.y);
+    const double right = (static_cast<double>(a.y) - c.y) * (static_cast<double>(b.x) - c.x);
+    const double det = left - right;
+    if ((det > 0 ? 1 : (det < 0 ? -1 : 0)) != exact) {
+      ++wrong_in_double;
+      largest_ratio = std::max(largest_ratio, std::abs(det) / (0x1p-53 * (std::abs(left) + std::abs(right))));
+    }
+    const HullRun r = run_hull({a, b, c});
+    ASSERT_EQ(r.status, Status::safe);
+    ASSERT_EQ(r.hull.size(), 3U) << "three points that are not collinear, case " << i;
+    EXPECT_EQ(exact_orientation(r.hull[0], r.hull[1], r.hull[2]), 1) << "clockwise hull, case " << i;
+  }
+  // The premise: the family reaches far into the filter's band.
+  EXPECT_GT(wrong_in_double, 1000);
+  EXPECT_GT(largest_ratio, 1.5);
 }
 
 TEST(ConvexHull, EmptyInputIsShapeEmpty) {

@@ -320,10 +320,43 @@ TEST(InvalidInput, ValueNotFiniteInTheCycle) {
   expect_diagnostic(d, Status::value_not_finite, "alpha_min", -1, nullptr);
 }
 
+TEST(InvalidInput, NonFiniteValueIsReportedAsGiven) {
+  // The diagnostic's value is the offending input itself (Abseil-style messages name the value):
+  // +inf, -inf or NaN, read from the float's bits so that a signalling NaN raises nothing. A NaN
+  // with any payload, the smallest included, stays NaN, and an infinity keeps its sign.
+  std::uint32_t snan_bits = 0x7f800001u;
+  float snan;
+  std::memcpy(&snan, &snan_bits, sizeof snan);
+  const struct {
+    float latency;
+    double expected;  // NaN: any NaN
+  } cases[] = {{kInf, std::numeric_limits<double>::infinity()},
+               {-kInf, -std::numeric_limits<double>::infinity()},
+               {kNaN, std::numeric_limits<double>::quiet_NaN()},
+               {snan, std::numeric_limits<double>::quiet_NaN()}};
+  for (const auto& c : cases) {
+    VehicleSpec s = demo_spec();
+    s.latency = c.latency;
+    auto vehicle = std::make_unique<Vehicle>();
+    Diagnostic d;
+    ASSERT_EQ(prepare_vehicle(s.config(), vehicle.get(), &d), Status::value_not_finite);
+    expect_diagnostic(d, Status::value_not_finite, "latency", -1, nullptr);
+    if (std::isnan(c.expected)) {
+      EXPECT_TRUE(std::isnan(d.value)) << "latency " << c.latency << " reported as " << d.value;
+    } else {
+      EXPECT_EQ(d.value, c.expected) << "latency " << c.latency << " reported as " << d.value;
+    }
+  }
+}
+
 TEST(InvalidInput, ShapeEmpty) {
   VehicleSpec s = no_scanner(demo_spec());
   s.shape.clear();
   expect_config_rejected(s, Status::shape_empty, "shape", -1);
+  Diagnostic d;
+  ASSERT_EQ(validate_vehicle(s.config(), &d), Status::shape_empty);
+  EXPECT_EQ(d.value, 0.0) << "the number of points given";
+  EXPECT_EQ(d.limit, 1.0) << "the fewest points allowed";
   // One point is the smallest valid footprint.
   s.shape = {{0.1f, 0.2f}};
   expect_config_accepted(s, "one point");
