@@ -419,6 +419,10 @@ TEST(InvalidInput, BrakingSpeedNotPositive) {
     VehicleSpec s = base;
     s.braking[0].v = v;
     expect_config_rejected(s, Status::braking_speed_not_positive, "braking", 0, "v");
+    Diagnostic d;
+    (void)validate_vehicle(s.config(), &d);
+    EXPECT_EQ(d.value, static_cast<double>(v));  // the speed found
+    EXPECT_EQ(d.limit, 0.0);                     // the bound it must exceed
   }
 }
 
@@ -453,10 +457,19 @@ TEST(InvalidInput, BrakingDistanceOutOfRange) {
     VehicleSpec s = base;
     s.braking[0].s = bad;
     expect_config_rejected(s, Status::braking_distance_out_of_range, "braking", 0, "s");
+    Diagnostic d;
+    (void)validate_vehicle(s.config(), &d);
+    EXPECT_EQ(d.value, static_cast<double>(bad));
+    EXPECT_EQ(d.limit, 0.0) << "a distance not above 0 names the lower end of (0, 1000]";
   }
   VehicleSpec s = base;
   s.braking[1] = {30.0f, up(1000.0f)};
   expect_config_rejected(s, Status::braking_distance_out_of_range, "braking", 1, "s");
+  {
+    Diagnostic d;
+    (void)validate_vehicle(s.config(), &d);
+    EXPECT_EQ(d.limit, 1000.0) << "a distance above 1000 m names the upper end";
+  }
   s.braking[1].s = 1000.0f;  // (0, 1000]: the limit itself is in; s/v = 33 s
   expect_config_accepted(s, "s = 1000");
   s = base;
