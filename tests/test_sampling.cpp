@@ -581,42 +581,49 @@ TEST(Sampling, RepeatedHullVertexChangesNoSector) {
               "square");
 }
 
-TEST(Sampling, ArcBesideAClusterAtTheFirstVertexIsBoundedTightly) {
-  // SC-1 where the sweep's support-bound fallback decides the sectors of some 70 degrees and the
-  // hull's first vertex is the maximiser. The hull starts at P_0 = (0, 0) (convex_hull's lexicographically
-  // smallest) and ends at P_3 = (2^-100, 2^-98): distinct floats, but seen from a scanner 1 to
-  // 1.5 cm away the same point in Wide. The sweep's last feature, the offset edge P_3 -> P_0
-  // (1e-30 m long), then starts where its first (the arc around P_0) does and takes every ray
-  // of the arc around P_3, some 70 degrees from the normal of the edge into P_3 (-65 degrees in
-  // the scanner frame) to its own (+3 degrees); there the edge's line is hit far beyond its ends,
-  // so the value is the support bound max_i P_i . u + q, attained at P_0. The scanner frame puts
-  // P_0 above its x axis (at 12 degrees) and those rays below it: P_0.y u_y < 0, u_x in
-  // [0.42, 1]. A support bound that lost P_0's y term, or divided P_i.x by u_x, exceeds the
-  // exact extent there by up to 0.19 |P_0| (28 units at 1.5 cm) or more, against the allowed 0.2 % + 1
-  // unit (11 units); the true one is within q - sqrt(q^2 - |P_0|^2) < 0.25 mm (2.3 units) of the
-  // disk around P_0. Exact extents: sector_max_extent, the pieces of A(hull; q) in double.
-  const std::vector<Vec2> points{{0.0f, 0.0f}, {0.94f, -0.342f}, {0.9945f, 0.1045f}, {0x1p-100f, 0x1p-98f}};
-  std::vector<Vec2> scratch(points.size());
-  std::vector<Vec2> hull(static_cast<std::size_t>(hull_capacity(static_cast<std::int32_t>(points.size()))));
-  std::int32_t count = 0;
-  ASSERT_EQ(convex_hull<float>(points, scratch, hull, &count), Status::safe);
-  hull.resize(static_cast<std::size_t>(count));
-  ASSERT_EQ(hull.size(), 4U);  // the case needs the cluster first and last: P_0, (0.94, ..), (0.9945, ..), P_3
-  EXPECT_TRUE(hull[0].x == 0.0f && hull[0].y == 0.0f && hull[3].x == 0x1p-100f && hull[3].y == 0x1p-98f);
-  // The scanner frame's x axis 0.05 rad clockwise of the normal (-4, 1) of the edge P_3 -> P_0.
-  const auto theta = static_cast<float>(std::atan2(1.0, -4.0) - 0.05);
-  const double toward = -5.0 * kPi / 180;  // the scanner seen from P_0, inside the hull's corner
-  for (const double r : {0.01, 0.015}) {
-    for (const std::int32_t n : {360, 97}) {
-      const ScannerConfig sc{static_cast<float>(r * std::cos(toward)), static_cast<float>(r * std::sin(toward)), theta,
-                             -kPiF, kPiF, n, 1e-4f};
-      expect_sampling(hull, sc, 0.5f, "cluster at P_0, |P_0| = " + std::to_string(r) + " N=" + std::to_string(n));
+TEST(Sampling, RepeatedVertexWhoseDirectionLiesOutsideItsArc) {
+  // SC-1 on two hulls that list a vertex C twice, found by the harness searching for inputs where
+  // support_bound decides a sector: C's direction from the scanner lies outside C's arc. With a
+  // zero normal on the edge C -> C, that edge and the second copy's arc started at C's direction,
+  // the walk began at the wrong feature and the whole field of view fell to a disk around C,
+  // whose value the sweep replaced by the support bound (covering, 1.2 units and 0.07 % above
+  // the exact extent). Now the zero-length edge takes the normal of the edge before it and the
+  // walk meets the features in order. Each hull is also checked without the copy.
+  const auto run = [](const std::vector<Vec2>& hull, const ScannerConfig& sc, float q,
+                      const std::string& what) {
+    expect_sampling(hull, sc, q, what);
+    std::vector<Vec2> once;  // the hull without the copy: SC-1 too
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+      const Vec2& next = hull[(i + 1) % hull.size()];
+      if (hull[i].x != next.x || hull[i].y != next.y) once.push_back(hull[i]);
     }
+    ASSERT_EQ(once.size() + 1, hull.size()) << what;
+    expect_sampling(once, sc, q, what + " without the copy");
+  };
+  // (a) q = 0.22 m, 160 sectors of -143 .. -134 degrees; C 0.59 m from the scanner.
+  {
+    const std::vector<Vec2> hull{{-0x1.743586p-1f, 0x1.667f1p+0f}, {-0x1.046768p+0f, 0x1.4107bcp-2f},
+                                 {-0x1.3d94dp-1f, -0x1.f7f9ap-4f},  {-0x1.3d94dp-1f, -0x1.f7f9ap-4f},
+                                 {0x1.33c2b4p+0f, -0x1.7d3188p-1f}, {0x1.aad85ep-1f, 0x1.19cd2p+0f}};
+    const ScannerConfig sc{-0x1.01f364p+0f, 0x1.4a30a6p-2f, -0x1.ca5a14p-1f, -0x1.3f99eap+1f, -0x1.2ab2b8p+1f,
+                           160, 0x1.667f1p-14f};
+    run(hull, sc, 0x1.c5b072p-3f, "(a) q = 0.22 m");
+  }
+  // (b) q = 2.03 m, 28 sectors of -51 .. -48 degrees; C 48 mm from the scanner.
+  {
+    const std::vector<Vec2> hull{{-0x1.cdc4ep-1f, 0x1.f63d1cp+0f},
+                                 {-0x1.903db6p-3f, -0x1.4102a6p+1f},
+                                 {0x1.4ea268p-2f, -0x1.281798p+1f},
+                                 {0x1.4ea268p-2f, -0x1.281798p+1f},
+                                 {0x1.fa2aeap+0f, -0x1.c963fcp-1f}};
+    const ScannerConfig sc{0x1.6d9578p-2f, -0x1.233ef4p+1f, -0x1.b663f2p+0f, -0x1.ca5d78p-1f, -0x1.ad4526p-1f,
+                           28, 0x1.4102a6p-16f};
+    run(hull, sc, 0x1.037c08p+1f, "(b) q = 2.03 m");
   }
 }
 
 TEST(Sampling, ClusterClosingTheHullLeavesTheLastArcTight) {
-  // SC-1 tightness, a finding of the harness written for the test above: the hull's last vertex
+  // SC-1 tightness, a harness finding (the commit that fixed it, 772ac21): the hull's last vertex
   // P_3 and its first P_0 are 1e-27 m apart, one point once moved into the scanner frame, so the
   // offset edge P_3 -> P_0 has no width and starts exactly where the arc around P_0 starts, the
   // smallest start of all. The walk began at the arc around P_0 and took the edge for the first
@@ -632,6 +639,27 @@ TEST(Sampling, ClusterClosingTheHullLeavesTheLastArcTight) {
   const ScannerConfig sc{0x1.0504a2p-5f, -0x1.c6a8e6p-8f, 0x1.eddb0ap+0f, -0x1.651d28p-1f,
                          0x1.29a546p+1f, 549, 0x1.157ca6p-11f};
   expect_sampling(hull, sc, 0x1.c43cb2p-3f, "cluster closing the hull, q = 0.22 m");
+}
+
+TEST(Sampling, RepeatedVertexOutsideItsOwnArcIsCovered) {
+  // SC-1 coverage (safety), a finding of the harness written for the support-bound survivors:
+  // a direct caller's hull listing (5, -0.01) twice, scanner at (1, 1). The zero-length edge
+  // between the copies had a zero normal, so it and the second copy's arc started at the
+  // vertex's own direction from the scanner, which lies outside the vertex's arc; the rays
+  // between the arc's end and that direction stayed on the first copy's disk, whose exit check
+  // the zero normal disarmed, and got the disk's far intersection instead of the offset edge:
+  // d_164 = 4206 units where the zone reaches 4287.6 (0.08 m short). 1.4 % of random hulls with a
+  // repeated vertex failed, 4.2 % with the scanner on it. The zero-length edge now takes the
+  // normal of the edge before it. Each hull is also checked without the copy.
+  const std::vector<Vec2> hull{{0.0f, 0.0f}, {5.0f, -0.01f}, {5.0f, -0.01f}, {10.0f, 0.0f}, {10.0f, 3.0f}, {0.0f, 3.0f}};
+  const ScannerConfig sc{1.0f, 1.0f, 0.0f, -kPiF, kPiF, 360, 0.001f};
+  expect_sampling(hull, sc, 0.1f, "repeated (5, -0.01), scanner (1, 1)");
+  std::vector<Vec2> once = hull;
+  once.erase(once.begin() + 2);
+  expect_sampling(once, sc, 0.1f, "the same hull without the copy");
+  // The scanner on the repeated vertex, where the harness found most failures.
+  const ScannerConfig on{5.0f, -0.01f, 0.3f, -kPiF, kPiF, 360, 0.001f};
+  expect_sampling(hull, on, 0.1f, "repeated (5, -0.01), scanner on it");
 }
 
 TEST(Sampling, EmptyHullIsRefusedNamingTheHull) {

@@ -278,11 +278,35 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
     const W ey = scanner.cos_theta * ecy - scanner.sin_theta * ecx;
     const W length = sqrt(ex * ex + ey * ey);
     // Distinct float vertices give length >= ~2^-150; a repeated vertex of a direct caller's hull,
-    // or wider coordinates 2^-1074 apart, give 0: the normal then stays 0, so edge_extent falls
-    // back to the support bound instead of dividing by zero.
+    // or wider coordinates 2^-1074 apart, give 0: no division then, and the normal is taken from
+    // the edge before (below).
     p.nx = length > W(0) ? ey / length : W(0);
     p.ny = length > W(0) ? -ex / length : W(0);
     p.support = p.nx * p.x + p.ny * p.y + q;
+  }
+  // A zero-length edge (a vertex repeated in a direct caller's hull) takes the normal of the edge
+  // before it: it and the copy's arc then have zero width where the vertex's arc begins. With the
+  // zero normal both started at the vertex's own direction, out of the walk's order, and rays
+  // stayed on a disk whose exit check the zero normal disarmed (a harness finding: d_164 = 4206
+  // units where the zone reaches 4287.6, SC-1 coverage). A hull of one repeated point keeps 0.
+  std::int32_t last_edge = -1;
+  for (std::int32_t i = 0; i < ng; ++i) {
+    const SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
+    if (p.nx != W(0) || p.ny != W(0)) {
+      last_edge = i;
+    }
+  }
+  if (last_edge >= 0) {
+    for (std::int32_t k = 1; k < ng; ++k) {
+      const std::int32_t i = (last_edge + k) % ng;
+      SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
+      if (p.nx == W(0) && p.ny == W(0)) {
+        const SamplingVertexT<W>& prev = v[prev_of(i)];
+        p.nx = prev.nx;
+        p.ny = prev.ny;
+        p.support = p.nx * p.x + p.ny * p.y + q;
+      }
+    }
   }
   for (std::int32_t i = 0; i < ng; ++i) {
     SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
