@@ -5,6 +5,9 @@
 
 #include <boost/multiprecision/cpp_int.hpp>
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -138,14 +141,14 @@ TEST(ConvexHull, CounterClockwiseAndContainsEveryPoint) {
   for (const Vec2& p : points) EXPECT_LE(distance_to_convex(poly, to_p2(p)), 0.0);
 }
 
-/// The exact sign of orient(a, b, c) for float points: each coordinate times 2^160 is an integer.
+/// The exact sign of orient(a, b, c) for float points: each coordinate times 2^172 is an integer.
 int exact_orientation(const Vec2& a, const Vec2& b, const Vec2& c) {
   using boost::multiprecision::cpp_int;
   const auto big = [](float v) {
     int e = 0;
     const double m = std::frexp(static_cast<double>(v), &e);  // v = m 2^e, |m| in [0.5, 1)
     cpp_int i(static_cast<std::int64_t>(std::ldexp(m, 24)));   // exact: 24 significant bits
-    return cpp_int(i << (e - 24 + 160));                         // e >= -148 for every float
+    return cpp_int(i << (e - 24 + 172));                         // e >= -148 (2^-149 = 0.5 2^-148)
   };
   const cpp_int det = (big(a.x) - big(c.x)) * (big(b.y) - big(c.y)) - (big(a.y) - big(c.y)) * (big(b.x) - big(c.x));
   return det > 0 ? 1 : (det < 0 ? -1 : 0);
@@ -190,6 +193,65 @@ TEST(ConvexHull, TriplesThatDoubleOrientsWronglyAreOrientedExactly) {
   // The premise: the family reaches far into the filter's band.
   EXPECT_GT(wrong_in_double, 1000);
   EXPECT_GT(largest_ratio, 1.5);
+}
+
+TEST(ConvexHull, NearlyCollinearTripleWhoseOnlyExactPartIsTheSmallestProduct) {
+  // (e, 1), (0.5, e), (1, -1) bends left by exactly e^2 (the exact determinant is
+  // (0.5 - e)(-2) - (e - 1)(1 - e) = e^2), while double's left - right is (e^2 - 1) - (-1) = 0 for
+  // e <= 2^-27: only the exact expansion sees the turn. Its six products are e^2, e, -e, -0.5, 1
+  // and -0.5; all but e^2 cancel exactly, so the expansion's one nonzero component is its lowest,
+  // expansion[0], and a sign scan that stopped above it would call the triple collinear and
+  // drop (0.5, e). Mirrored in y the middle point bends the upper chain instead. The hull of three
+  // non-collinear points is all three, counter-clockwise from the lexicographically smallest,
+  // checked against exact_orientation (cpp_int). Serves the exact hull conv(W) of SZ-2 and SC-1.
+  for (const float e : {0x1p-30f, 0x1.8p-100f, 0x1p-126f, 0x1p-149f}) {
+    for (const float flip : {1.0f, -1.0f}) {
+      const Vec2 p0{e, flip};
+      const Vec2 p1{0.5f, flip * e};
+      const Vec2 p2{1.0f, -flip};
+      const double left = (static_cast<double>(p0.x) - p2.x) * (static_cast<double>(p1.y) - p2.y);
+      const double right = (static_cast<double>(p0.y) - p2.y) * (static_cast<double>(p1.x) - p2.x);
+      ASSERT_EQ(left - right, 0.0) << "the premise: double calls it collinear, e = " << e;
+      const int turn = exact_orientation(p0, p1, p2);
+      ASSERT_EQ(turn, flip > 0 ? 1 : -1) << "e = " << e;
+      for (const std::vector<Vec2>& points : {std::vector<Vec2>{p0, p1, p2}, std::vector<Vec2>{p2, p1, p0}}) {
+        const HullRun r = run_hull(points);
+        ASSERT_EQ(r.status, Status::safe);
+        ASSERT_EQ(r.hull.size(), 3U) << "e = " << e << " flip " << flip;
+        EXPECT_EQ(exact_orientation(r.hull[0], r.hull[1], r.hull[2]), 1) << "e = " << e << " flip " << flip;
+        expect_vertices(r.hull, turn > 0 ? std::vector<Vec2>{p0, p1, p2} : std::vector<Vec2>{p0, p2, p1});
+      }
+    }
+  }
+}
+
+TEST(ConvexHull, ScannerCheckUsesTheExactSignJustOutsideAFootprintEdge) {
+  // validate_vehicle decides "scanner inside conv(shape) or on its boundary" (SPEC §3, IN-1)
+  // with the hull's orientation predicate: a scanner strictly right of a counter-clockwise edge
+  // is outside and must get scanner_outside_shape, never "safe", however little it is outside.
+  // The scanner S = (0.5, e) and the edge (e, 1) -> (1, -1) of the triangle with (2, 2): the
+  // exact orientation is -e^2 (see the test above; checked with exact_orientation), where double
+  // computes 0, so only the exact expansion says "outside"; a predicate that returned 0 for a
+  // negative expansion would let S pass as on the edge. The same edge of the two-point footprint
+  // (segment case: orientation must be exactly 0) and of the triangle with (-1, -1), which has S
+  // inside by e^2 and must be accepted, complete the picture.
+  for (const float e : {0x1p-30f, 0x1.8p-100f, 0x1p-149f}) {
+    const Vec2 a{e, 1.0f};
+    const Vec2 b{1.0f, -1.0f};
+    const Vec2 scanner{0.5f, e};
+    ASSERT_EQ(exact_orientation(a, b, scanner), -1) << "e = " << e;
+    VehicleSpec spec = square_vehicle(0.3f);
+    spec.has_scanner = true;
+    spec.scanner = ScannerConfig{scanner.x, scanner.y, 0.0f, -1.0f, 1.0f, 16, 0.001f};
+    spec.shape = {a, b, {2.0f, 2.0f}};
+    ASSERT_EQ(exact_orientation(a, b, {2.0f, 2.0f}), 1);
+    EXPECT_EQ(validate_vehicle(spec.config()), Status::scanner_outside_shape) << "triangle, e = " << e;
+    spec.shape = {a, b};
+    EXPECT_EQ(validate_vehicle(spec.config()), Status::scanner_outside_shape) << "segment, e = " << e;
+    spec.shape = {a, b, {-1.0f, -1.0f}};
+    ASSERT_EQ(exact_orientation(b, a, {-1.0f, -1.0f}), 1);
+    EXPECT_EQ(validate_vehicle(spec.config()), Status::safe) << "inside by e^2, e = " << e;
+  }
 }
 
 TEST(ConvexHull, EmptyInputIsShapeEmpty) {
@@ -316,6 +378,76 @@ TEST(ConvexHull, MatchesAnExactReferenceOnRandomIntegerPoints) {
     ++cases;
   }
   EXPECT_EQ(cases, 600);
+}
+
+/// n Vec2 in their own mapping, with an inaccessible page right after the last element (or right
+/// before the first), so that reading or writing one element outside the span faults: the
+/// sentinels of run_hull catch stray writes only, this catches stray reads (OVF-1).
+class GuardedPoints {
+ public:
+  GuardedPoints(const std::vector<Vec2>& values, bool guard_front) : n_(values.size()) {
+    const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    const std::size_t bytes = (n_ * sizeof(Vec2) + page - 1) / page * page;
+    size_ = bytes + page;
+    void* base = mmap(nullptr, size_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    EXPECT_NE(base, MAP_FAILED);
+    base_ = static_cast<unsigned char*>(base);
+    EXPECT_EQ(mprotect(guard_front ? base_ : base_ + bytes, page, PROT_NONE), 0);
+    data_ = guard_front ? reinterpret_cast<Vec2*>(base_ + page) : reinterpret_cast<Vec2*>(base_ + bytes) - n_;
+    std::copy(values.begin(), values.end(), data_);
+  }
+  GuardedPoints(const GuardedPoints&) = delete;
+  GuardedPoints& operator=(const GuardedPoints&) = delete;
+  ~GuardedPoints() { munmap(base_, size_); }
+  [[nodiscard]] std::span<Vec2> span() const { return {data_, n_}; }
+
+ private:
+  std::size_t n_;
+  std::size_t size_ = 0;
+  unsigned char* base_ = nullptr;
+  Vec2* data_ = nullptr;
+};
+
+TEST(ConvexHull, ReadsNothingOutsideItsBuffers) {
+  // Input, scratch (n) and hull (hull_capacity(n)) each exactly as large as documented and
+  // each against an inaccessible page, once behind its end and once before its start: an access
+  // outside them (OVF-1: no out-of-bounds access) ends the test with a fault. The point sets are
+  // ones the prefilter passes through whole (every point a hull vertex, or fewer than three octagon
+  // corners), so the sort and the chain work on all n points, up to the buffers' last elements:
+  // the three orders of a triangle whose sort starts a run at the last element, shuffles of the
+  // twelve integer points on the circle of radius 5, and points on one line. Results against
+  // exact_hull (integers).
+  std::vector<std::vector<std::array<std::int64_t, 2>>> sets{
+      {{0, 0}, {2, 0}, {1, 1}}, {{2, 0}, {0, 0}, {1, 1}}, {{1, 1}, {2, 0}, {0, 0}}, {{0, 0}, {3, 3}, {1, 1}, {2, 2}}};
+  const std::vector<std::array<std::int64_t, 2>> circle{{5, 0}, {4, 3}, {3, 4}, {0, 5}, {-3, 4}, {-4, 3},
+                                                       {-5, 0}, {-4, -3}, {-3, -4}, {0, -5}, {3, -4}, {4, -3}};
+  Rng rng{4242};
+  for (int shuffle = 0; shuffle < 40; ++shuffle) {
+    std::vector<std::array<std::int64_t, 2>> p = circle;
+    for (std::size_t i = p.size() - 1; i > 0; --i) std::swap(p[i], p[static_cast<std::size_t>(rng.in(0, static_cast<std::int64_t>(i)))]);
+    sets.push_back(p);
+  }
+  for (const auto& set : sets) {
+    std::vector<Vec2> points;
+    for (const auto& q : set) points.push_back({static_cast<float>(q[0]), static_cast<float>(q[1])});
+    const auto expected = exact_hull(set);
+    const std::size_t n = points.size();
+    for (const bool front : {false, true}) {
+      const GuardedPoints input(points, front);
+      const GuardedPoints scratch(std::vector<Vec2>(n, kSentinel), front);
+      const GuardedPoints hull(std::vector<Vec2>(static_cast<std::size_t>(hull_capacity(static_cast<std::int32_t>(n))), kSentinel), front);
+      std::int32_t count = -1;
+      ASSERT_EQ(convex_hull<float>(input.span(), scratch.span(), hull.span(), &count), Status::safe);
+      ASSERT_EQ(static_cast<std::size_t>(count), expected.size());
+      for (std::size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_EQ(hull.span()[i].x, static_cast<float>(expected[i][0])) << "vertex " << i;
+        EXPECT_EQ(hull.span()[i].y, static_cast<float>(expected[i][1])) << "vertex " << i;
+      }
+      std::int32_t kept = -1;
+      ASSERT_EQ(hull_prefilter<float>(input.span(), scratch.span(), &kept), Status::safe);
+      EXPECT_EQ(static_cast<std::size_t>(kept), n) << "the prefilter passes these sets through whole";
+    }
+  }
 }
 
 // ----- the Akl-Toussaint prefilter: removes what it may, keeps what it must ------------------------

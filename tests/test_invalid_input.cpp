@@ -320,6 +320,60 @@ TEST(InvalidInput, ValueNotFiniteInTheCycle) {
   expect_diagnostic(d, Status::value_not_finite, "alpha_min", -1, nullptr);
 }
 
+TEST(InvalidInput, NonFiniteBrakingBoxFieldInStepTwoStar) {
+  // Step 2* on its own checks each of its four numbers: a NaN or inf in s_min, s_max, alpha_min
+  // or alpha_max is value_not_finite naming that field (IN-1), with no point written and a
+  // count of 0. A NaN s_min would otherwise pass the reversed-box test (NaN compares false) and
+  // yield NaN points with status safe.
+  auto vehicle = prepare(no_scanner(demo_spec()));
+  ASSERT_NE(vehicle, nullptr);
+  const char* names[4] = {"s_min", "s_max", "alpha_min", "alpha_max"};
+  for (int i = 0; i < 4; ++i) {
+    for (float bad : {kNaN, -kInf, kInf}) {
+      float f[4] = {0.5f, 1.0f, 0.1f, 0.2f};
+      f[i] = bad;
+      std::vector<Vec2> out(static_cast<std::size_t>(zone_point_count(4, 8)), kSentinelPoint);
+      std::int32_t count = -1;
+      BufferRadius radius;
+      Diagnostic d;
+      EXPECT_EQ(safety_zone_interval(*vehicle, BrakingBox{f[0], f[1], f[2], f[3]}, std::span(out), &count, &radius, &d),
+                Status::value_not_finite)
+          << names[i] << " = " << bad;
+      expect_diagnostic(d, Status::value_not_finite, names[i], -1, nullptr);
+      EXPECT_EQ(count, 0) << names[i];
+      for (const Vec2& p : out) EXPECT_TRUE(GuardedBuffers::same(p, kSentinelPoint)) << names[i];
+    }
+  }
+}
+
+TEST(InvalidInput, RejectedStepTwoStarReportsNoPoints) {
+  // Whatever the reason step 2* rejects its input, the count it returns is 0, not a value left
+  // over from the caller's variable (IN-1: a rejected call yields no zone). Demo vehicle, L = 8:
+  // |alpha| < 8 pi/2 = 12.57, alpha range <= 2 pi, K = 148.
+  auto vehicle = prepare(no_scanner(demo_spec()));
+  ASSERT_NE(vehicle, nullptr);
+  const struct {
+    BrakingBox box;
+    std::size_t capacity;
+    Status status;
+  } cases[] = {
+      {{kNaN, 1.0f, 0.1f, 0.2f}, 148, Status::value_not_finite},
+      {{1.0f, 0.5f, 0.1f, 0.2f}, 148, Status::velocity_interval_reversed},
+      {{0.5f, 1.0f, -13.0f, 0.2f}, 148, Status::arc_segments_too_few},
+      {{0.5f, 1.0f, 0.1f, 13.0f}, 148, Status::arc_segments_too_few},
+      {{0.5f, 1.0f, -4.0f, 4.0f}, 148, Status::braking_angle_range_too_wide},
+      {{0.5f, 1.0f, 0.1f, 0.2f}, 147, Status::capacity_exceeded},
+  };
+  for (const auto& c : cases) {
+    std::vector<Vec2> out(148);
+    std::int32_t count = 77;
+    BufferRadius radius;
+    Diagnostic d;
+    EXPECT_EQ(safety_zone_interval(*vehicle, c.box, std::span(out.data(), c.capacity), &count, &radius, &d), c.status);
+    EXPECT_EQ(count, 0) << status_name(c.status);
+  }
+}
+
 TEST(InvalidInput, NonFiniteValueIsReportedAsGiven) {
   // The diagnostic's value is the offending input itself (Abseil-style messages name the value):
   // +inf, -inf or NaN, read from the float's bits so that a signalling NaN raises nothing. A NaN
@@ -483,6 +537,15 @@ TEST(InvalidInput, BrakingTimeTooLong) {
   expect_config_accepted(s, "s/v = 1000");
   s.braking = {{0.5f, up(500.0f)}};
   expect_config_rejected(s, Status::braking_time_too_long, "braking", 0, "s/v");
+  // The diagnostic names the characteristic time found, s / v, and the limit 1000 s: for
+  // (0.5, 501) that is 1002 s (SPEC §3 messages say by how much).
+  s.braking = {{0.5f, 501.0f}};
+  {
+    Diagnostic d;
+    ASSERT_EQ(validate_vehicle(s.config(), &d), Status::braking_time_too_long);
+    EXPECT_DOUBLE_EQ(d.value, 1002.0) << "the value is s / v";
+    EXPECT_EQ(d.limit, 1000.0) << "the limit is the longest characteristic time";
+  }
   // A subnormal speed with a normal distance would make tau = s_1 / v_1 overflow float.
   s.braking = {{kDenorm, 1.0f}};
   expect_config_rejected(s, Status::braking_time_too_long, "braking", 0, "s/v");
@@ -526,6 +589,11 @@ TEST(InvalidInput, LatencyOutOfRange) {
   for (float bad : {-kDenorm, -1.0f, up(10.0f), 1e30f}) {
     s.latency = bad;
     expect_config_rejected(s, Status::latency_out_of_range, "latency", -1);
+    // The limit is the end of [0, 10] s that the latency is beyond.
+    Diagnostic d;
+    (void)validate_vehicle(s.config(), &d);
+    EXPECT_EQ(d.value, static_cast<double>(bad));
+    EXPECT_EQ(d.limit, bad < 0.0f ? 0.0 : 10.0) << bad;
   }
 }
 
@@ -538,6 +606,11 @@ TEST(InvalidInput, ArcSegmentsOutOfRange) {
   for (std::int32_t bad : {4, 65, 0, -1, std::numeric_limits<std::int32_t>::min()}) {
     s.arc_segments = bad;
     expect_config_rejected(s, Status::arc_segments_out_of_range, "arc_segments", -1);
+    // The limit is the end of [5, 64] that L is beyond.
+    Diagnostic d;
+    (void)validate_vehicle(s.config(), &d);
+    EXPECT_EQ(d.value, static_cast<double>(bad));
+    EXPECT_EQ(d.limit, bad < 5 ? 5.0 : 64.0) << bad;
   }
 }
 
@@ -550,6 +623,11 @@ TEST(InvalidInput, ScannerUnitOutOfRange) {
   for (float bad : {down(1e-6f), up(1.0f), 0.0f, -0.001f, kDenorm}) {
     s.scanner.unit = bad;
     expect_config_rejected(s, Status::scanner_unit_out_of_range, "scanner.unit", -1);
+    // The limit is the end of [1e-6, 1] that the unit is beyond.
+    Diagnostic d;
+    (void)validate_vehicle(s.config(), &d);
+    EXPECT_EQ(d.value, static_cast<double>(bad));
+    EXPECT_EQ(d.limit, bad < 1e-6f ? static_cast<double>(1e-6f) : 1.0) << bad;
   }
 }
 
@@ -562,6 +640,11 @@ TEST(InvalidInput, ScannerSectorsOutOfRange) {
   for (std::int32_t bad : {0, -1, 4097}) {
     s.scanner.sectors = bad;
     expect_config_rejected(s, Status::scanner_sectors_out_of_range, "scanner.sectors", -1);
+    // The limit is the end of [1, 4096] that N is beyond.
+    Diagnostic d;
+    (void)validate_vehicle(s.config(), &d);
+    EXPECT_EQ(d.value, static_cast<double>(bad));
+    EXPECT_EQ(d.limit, bad < 1 ? 1.0 : 4096.0) << bad;
   }
 }
 
@@ -590,6 +673,14 @@ TEST(InvalidInput, ScannerFovReversed) {
   expect_config_rejected(s, Status::scanner_fov_reversed, "scanner.fov", 1);
   s.scanner.fov_max = up(0.5f);
   expect_config_accepted(s, "fov one ulp wide");
+  // An empty field of view at either end of [-pi, pi]: both angles are in range, so the rule
+  // broken is phi_0 < phi_1 (reversed), not the range.
+  s.scanner.fov_min = kPiF;
+  s.scanner.fov_max = kPiF;
+  expect_config_rejected(s, Status::scanner_fov_reversed, "scanner.fov", 1);
+  s.scanner.fov_min = -kPiF;
+  s.scanner.fov_max = -kPiF;
+  expect_config_rejected(s, Status::scanner_fov_reversed, "scanner.fov", 1);
 }
 
 TEST(InvalidInput, ScannerOutsideShape) {
@@ -649,8 +740,14 @@ TEST(InvalidInput, VelocityIntervalReversed) {
   BufferRadius radius;
   EXPECT_EQ(safety_zone_interval(*vehicle, BrakingBox{1.0f, 0.5f, 0.0f, 0.0f}, std::span(w), &count, &radius, &d),
             Status::velocity_interval_reversed);
+  // The braking box is not an array: index -1; the value is the s_max found, the limit the
+  // s_min it must not fall below.
+  expect_diagnostic(d, Status::velocity_interval_reversed, "braking_box", -1, nullptr);
+  EXPECT_EQ(d.value, 0.5);
+  EXPECT_EQ(d.limit, 1.0);
   EXPECT_EQ(safety_zone_interval(*vehicle, BrakingBox{0.5f, 1.0f, 0.1f, 0.0f}, std::span(w), &count, &radius, &d),
             Status::velocity_interval_reversed);
+  expect_diagnostic(d, Status::velocity_interval_reversed, "braking_box", -1, nullptr);
 }
 
 /// Table v_m = 20 m/s (1.5 v_m = 30 = the speed limit) and L = 16, so the speed and turn-rate
@@ -744,6 +841,26 @@ TEST(InvalidInput, BrakingAngleRangeTooWide) {
   ASSERT_NE(vehicle, nullptr);
   expect_cycle_rejected(*vehicle, {0.0f, 0.0f, -0.7f, 0.7f}, Status::braking_angle_range_too_wide, "alpha", -1);
   expect_cycle_safe(*vehicle, {0.0f, 0.0f, -0.31f, 0.31f}, "alpha range 6.262");
+
+  // Step 2* on its own, at the limit: a range of exactly one turn (the float 2 pi) is in, one
+  // ulp more is out, and the diagnostic names the range found and the limit 2 pi.
+  const float turn = static_cast<float>(2 * kPi);
+  std::vector<Vec2> w(static_cast<std::size_t>(zone_point_count(4, 5)));
+  std::int32_t count = -1;
+  BufferRadius radius;
+  Diagnostic d;
+  EXPECT_EQ(safety_zone_interval(*vehicle, BrakingBox{0.5f, 1.0f, 0.0f, turn}, std::span(w), &count, &radius, &d),
+            Status::safe)
+      << describe_string(d);
+  EXPECT_EQ(safety_zone_interval(*vehicle, BrakingBox{0.5f, 1.0f, 0.0f, up(turn)}, std::span(w), &count, &radius, &d),
+            Status::braking_angle_range_too_wide);
+  expect_diagnostic(d, Status::braking_angle_range_too_wide, "alpha", -1, nullptr);
+  EXPECT_EQ(d.value, static_cast<double>(up(turn)));
+  EXPECT_EQ(d.limit, static_cast<double>(turn));
+  // The value is the width alpha_max - alpha_min, not an end: [-3, 3.5] is 6.5 rad wide.
+  EXPECT_EQ(safety_zone_interval(*vehicle, BrakingBox{0.5f, 1.0f, -3.0f, 3.5f}, std::span(w), &count, &radius, &d),
+            Status::braking_angle_range_too_wide);
+  EXPECT_EQ(d.value, 6.5);
 }
 
 TEST(InvalidInput, ScanOverflow) {

@@ -291,6 +291,30 @@ TEST(SafetyZoneInterval, BufferRadiusOnAKnownBox) {
   EXPECT_NEAR(r.radius.q_b, (1.0 - std::cos(0.2)) * 1.25, 1e-7);
 }
 
+TEST(SafetyZoneInterval, BufferRadiusPartsAreUpperBoundsWithoutSlack) {
+  // SZ-2 needs q_A >= h^2/6 max(|s_min|, |s_max|) and q_B >= (1 - cos h) D themselves (q_num is
+  // numerical margin for W, not for q): each part must bound its exact value on the float box,
+  // with no tolerance below. Evaluated here in long double (h and h^2 are exact there). The
+  // first box was found by a search for inputs where the float evaluation of h^2/6 |s| rounds
+  // down by 0.8 ulp in total, so an enclosure needs more than one ulp of widening; D = 1.25.
+  auto vehicle = prepare(points_vehicle(table_vehicle().shape, 5));
+  ASSERT_NE(vehicle, nullptr);
+  const BrakingBox boxes[] = {{0.0f, 6.95f, -1.815f, 0.199f},
+                              {0.0f, 6.933f, -2.242f, 2.3f},
+                              {-0.285f, 0.1f, -0.793f, 0.366f},
+                              {0.5f, 1.5f, 0.2f, 0.6f}};
+  for (const BrakingBox& box : boxes) {
+    const IntervalResult r = run_interval(*vehicle, box);
+    const long double h = (static_cast<long double>(box.alpha_max) - box.alpha_min) / 2;
+    const long double s_abs = std::max(std::abs(static_cast<long double>(box.s_min)),
+                                       std::abs(static_cast<long double>(box.s_max)));
+    const long double q_a = h * h / 6 * s_abs;
+    const long double q_b = 2 * std::sin(h / 2) * std::sin(h / 2) * 1.25L;
+    EXPECT_GE(static_cast<long double>(r.radius.q_a), q_a) << "q_A below h^2/6 max|s|, alpha_min " << box.alpha_min;
+    EXPECT_GE(static_cast<long double>(r.radius.q_b), q_b) << "q_B below (1 - cos h) D, alpha_min " << box.alpha_min;
+  }
+}
+
 TEST(SafetyZoneInterval, BufferRadiusUsesTheLargerAbsoluteArcLength) {
   // s in [-2, 1]: max(|s_min|, |s_max|) = 2, not s_max = 1; alpha in [-0.4, 0.8]: h = 0.6.
   // q_A = 0.36 / 6 * 2 = 0.12.
@@ -337,6 +361,28 @@ TEST(SafetyZoneInterval, NumericalMarginIsTheSpecFormulaForASmallZone) {
   const double q_num = 0.001 * double(a);
   EXPECT_NEAR(r.radius.q_num, q_num, kEps * q_num);
   EXPECT_NEAR(r.radius.q, q_num, 2 * kEps * q_num);
+}
+
+TEST(SafetyZoneInterval, FootprintRadiusIsAnUpperBound) {
+  // q_B = (1 - cos h) D needs an upper bound of D = max_i |R_i| (SPEC §1; SZ-2). For R = (1, 2^-30)
+  // D = sqrt(1 + 2^-60) > 1, but 1 + 2^-60 rounds to 1 in double: the prepared D must still be
+  // above 1, i.e. at least the next float 1 + 2^-23, and never below the long double value.
+  auto vehicle = prepare(points_vehicle({{1.0f, 0x1p-30f}, {-0.5f, 0.0f}}, 5));
+  ASSERT_NE(vehicle, nullptr);
+  EXPECT_GT(vehicle->max_radius, 1.0f);
+  EXPECT_GE(static_cast<long double>(vehicle->max_radius), std::sqrt(1.0L + 0x1p-60L));
+}
+
+TEST(SafetyZoneInterval, NumericalMarginCountsTheFootprintItself) {
+  // SPEC §2 step 2*: q_num = 0.001 max_k max(|W_k.x|, |W_k.y|) over all of W, and W starts with
+  // R. Here the largest coordinate is R_0 itself: R_0 = (-2, 0.25) is the rearmost point and the
+  // box only drives straight ahead by 1 m, so every moved point has |x| <= 1.9 (and |y| = 0.25).
+  // So q_num = 0.001 * 2, and q = q_num (h = 0).
+  auto vehicle = prepare(points_vehicle({{-2.0f, 0.25f}, {0.5f, 0.25f}, {0.5f, -0.25f}}, 5));
+  ASSERT_NE(vehicle, nullptr);
+  const IntervalResult r = run_interval(*vehicle, BrakingBox{1.0f, 1.0f, 0.0f, 0.0f});
+  EXPECT_NEAR(r.radius.q_num, 0.002, kEps * 0.002);
+  EXPECT_NEAR(r.radius.q, 0.002, kEps * 0.002);
 }
 
 TEST(SafetyZoneInterval, CoversEveryMotionOfTheBox) {
