@@ -154,6 +154,16 @@ int exact_orientation(const Vec2& a, const Vec2& b, const Vec2& c) {
   return det > 0 ? 1 : (det < 0 ? -1 : 0);
 }
 
+/// orient2d's double determinant as orientation_sign's filter computes it: (left - right, left, right).
+struct DoubleDet {
+  double det, left, right;
+};
+DoubleDet double_det(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double left = (static_cast<double>(a.x) - c.x) * (static_cast<double>(b.y) - c.y);
+  const double right = (static_cast<double>(a.y) - c.y) * (static_cast<double>(b.x) - c.x);
+  return {left - right, left, right};
+}
+
 TEST(ConvexHull, TriplesThatDoubleOrientsWronglyAreOrientedExactly) {
   // orientation_sign's orient2d filter trusts the double determinant when |det| exceeds
   // (3 + 16 eps) eps (|left| + |right|), eps = 2^-53, and otherwise sums exact products. For float
@@ -178,12 +188,10 @@ TEST(ConvexHull, TriplesThatDoubleOrientsWronglyAreOrientedExactly) {
     const Vec2 c{a.x * mu, a.y * mu};
     const int exact = exact_orientation(a, b, c);
     if (exact == 0) continue;
-    const double left = (static_cast<double>(a.x) - c.x) * (static_cast<double>(b.y) - c.y);
-    const double right = (static_cast<double>(a.y) - c.y) * (static_cast<double>(b.x) - c.x);
-    const double det = left - right;
-    if ((det > 0 ? 1 : (det < 0 ? -1 : 0)) != exact) {
+    const DoubleDet d = double_det(a, b, c);
+    if ((d.det > 0 ? 1 : (d.det < 0 ? -1 : 0)) != exact) {
       ++wrong_in_double;
-      largest_ratio = std::max(largest_ratio, std::abs(det) / (0x1p-53 * (std::abs(left) + std::abs(right))));
+      largest_ratio = std::max(largest_ratio, std::abs(d.det) / (0x1p-53 * (std::abs(d.left) + std::abs(d.right))));
     }
     const HullRun r = run_hull({a, b, c});
     ASSERT_EQ(r.status, Status::safe);
@@ -209,9 +217,7 @@ TEST(ConvexHull, NearlyCollinearTripleWhoseOnlyExactPartIsTheSmallestProduct) {
       const Vec2 p0{e, flip};
       const Vec2 p1{0.5f, flip * e};
       const Vec2 p2{1.0f, -flip};
-      const double left = (static_cast<double>(p0.x) - p2.x) * (static_cast<double>(p1.y) - p2.y);
-      const double right = (static_cast<double>(p0.y) - p2.y) * (static_cast<double>(p1.x) - p2.x);
-      ASSERT_EQ(left - right, 0.0) << "the premise: double calls it collinear, e = " << e;
+      ASSERT_EQ(double_det(p0, p1, p2).det, 0.0) << "the premise: double calls it collinear, e = " << e;
       const int turn = exact_orientation(p0, p1, p2);
       ASSERT_EQ(turn, flip > 0 ? 1 : -1) << "e = " << e;
       for (const std::vector<Vec2>& points : {std::vector<Vec2>{p0, p1, p2}, std::vector<Vec2>{p2, p1, p0}}) {
@@ -452,20 +458,6 @@ TEST(ConvexHull, ReadsNothingOutsideItsBuffers) {
 
 // ----- the Akl-Toussaint prefilter: removes what it may, keeps what it must ------------------------
 
-/// Exact orientation sign of float points that are multiples of 2^-40 below 2^21 in magnitude:
-/// scaled by 2^40 they are integers below 2^61, so the determinant fits in 128 bits.
-int exact_sign(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const auto fixed = [](float v) { return static_cast<__int128>(std::ldexp(static_cast<double>(v), 40)); };
-  const __int128 det = (fixed(a.x) - fixed(c.x)) * (fixed(b.y) - fixed(c.y)) -
-                       (fixed(a.y) - fixed(c.y)) * (fixed(b.x) - fixed(c.x));
-  return det > 0 ? 1 : (det < 0 ? -1 : 0);
-}
-
-bool on_fixed_grid(float v) {
-  const double scaled = std::ldexp(static_cast<double>(v), 40);
-  return std::fabs(v) < 0x1p21f && scaled == std::trunc(scaled);
-}
-
 /// The contract of hull_prefilter, from its documentation alone: the octagon's corners, then the
 /// points not strictly left of each of its edges, in input order.
 std::vector<Vec2> expected_prefilter(const std::vector<Vec2>& p) {
@@ -499,7 +491,7 @@ std::vector<Vec2> expected_prefilter(const std::vector<Vec2>& p) {
   for (const Vec2& v : p) {
     bool inside = true;
     for (std::size_t i = 0; i < corners.size(); ++i) {
-      inside = inside && exact_sign(corners[i], corners[(i + 1) % corners.size()], v) > 0;
+      inside = inside && exact_orientation(corners[i], corners[(i + 1) % corners.size()], v) > 0;
     }
     if (!inside) kept.push_back(v);
   }
@@ -540,7 +532,7 @@ TEST(HullPrefilter, KeepsExactlyThePointsNotStrictlyInsideTheOctagon) {
         const float step = std::ldexp(1.0f, -static_cast<int>(rng.in(0, 1)) - 40) * static_cast<float>(rng.in(0, 2));
         // On the diagonal, or a step inside it.
         const Vec2 v = kind == 4 ? Vec2{t + step, t} : Vec2{t, t + step};
-        if (on_fixed_grid(v.x) && on_fixed_grid(v.y)) points.push_back(v);
+        points.push_back(v);
       }
     }
     std::vector<Vec2> out(points.size() + 4, kSentinel);
@@ -574,7 +566,7 @@ TEST(HullPrefilter, NeedleWithATiedDiagonalKeepsThePointsBesideItsTopEdge) {
   // and must be kept; a box bounded by P6 instead of P5 (x < 2^-4) would drop them unchecked.
   // Such a point is never a hull vertex (a box from any of those corners lies inside the
   // hull's chords between them), so convex_hull's output cannot show the slip: only the
-  // prefilter's documented output, against expected_prefilter (exact 128-bit signs). Checked
+  // prefilter's documented output, against expected_prefilter (exact signs). Checked
   // in all eight symmetries of the square (negation is exact and rounding symmetric), which
   // move the tie to each side of the box. The prefilter serves the exact hull conv(W) that
   // A(W; q) of SZ-2 and SC-1 is built on.
@@ -593,7 +585,6 @@ TEST(HullPrefilter, NeedleWithATiedDiagonalKeepsThePointsBesideItsTopEdge) {
       if (symmetry & 2) v.y = -v.y;
       if (symmetry & 4) std::swap(v.x, v.y);
     }
-    for (const Vec2& v : points) ASSERT_TRUE(on_fixed_grid(v.x) && on_fixed_grid(v.y));
     std::vector<Vec2> out(points.size() + 4, kSentinel);
     std::int32_t kept = -1;
     ASSERT_EQ(hull_prefilter<float>(points, std::span<Vec2>(out.data(), points.size()), &kept), Status::safe);
