@@ -740,14 +740,16 @@ TEST(InvalidInput, VelocityIntervalReversed) {
   BufferRadius radius;
   EXPECT_EQ(safety_zone_interval(*vehicle, BrakingBox{1.0f, 0.5f, 0.0f, 0.0f}, std::span(w), &count, &radius, &d),
             Status::velocity_interval_reversed);
-  // The braking box is not an array: index -1; the value is the s_max found, the limit the
-  // s_min it must not fall below.
-  expect_diagnostic(d, Status::velocity_interval_reversed, "braking_box", -1, nullptr);
+  // The braking box is not an array: index -1; the component names the reversed pair, the
+  // value is its upper end found, the limit the lower end it must not fall below.
+  expect_diagnostic(d, Status::velocity_interval_reversed, "braking_box", -1, "s");
   EXPECT_EQ(d.value, 0.5);
   EXPECT_EQ(d.limit, 1.0);
   EXPECT_EQ(safety_zone_interval(*vehicle, BrakingBox{0.5f, 1.0f, 0.1f, 0.0f}, std::span(w), &count, &radius, &d),
             Status::velocity_interval_reversed);
-  expect_diagnostic(d, Status::velocity_interval_reversed, "braking_box", -1, nullptr);
+  expect_diagnostic(d, Status::velocity_interval_reversed, "braking_box", -1, "alpha");
+  EXPECT_EQ(d.value, static_cast<double>(0.0f));
+  EXPECT_EQ(d.limit, static_cast<double>(0.1f));
 }
 
 /// Table v_m = 20 m/s (1.5 v_m = 30 = the speed limit) and L = 16, so the speed and turn-rate

@@ -133,9 +133,13 @@ Status safety_zone_interval(const VehicleT<S>& vehicle, const BrakingBoxT<S>& bo
       return reject(d, Status::value_not_finite, kNames[i], -1, nullptr, to_double(*fields[i]), 0.0);
     }
   }
-  if (box.s_max < box.s_min || box.alpha_max < box.alpha_min) {
-    return reject(d, Status::velocity_interval_reversed, "braking_box", -1, nullptr,
-                  to_double(box.s_max), to_double(box.s_min));
+  if (box.s_max < box.s_min) {
+    return reject(d, Status::velocity_interval_reversed, "braking_box", -1, "s", to_double(box.s_max),
+                  to_double(box.s_min));
+  }
+  if (box.alpha_max < box.alpha_min) {
+    return reject(d, Status::velocity_interval_reversed, "braking_box", -1, "alpha",
+                  to_double(box.alpha_max), to_double(box.alpha_min));
   }
   if (const Status st = check_arc_angle(vehicle, box.alpha_min, 0, d); st != Status::safe) {
     return st;
