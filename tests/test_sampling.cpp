@@ -712,5 +712,257 @@ TEST(Sampling, SupportBoundIsTheLargestProjectionPlusQ) {
   }
 }
 
+// ----- the sweep's fallbacks, called directly ------------------------------------------------------
+// The walk reaches these only where rounding has put the zone's features out of order, which no
+// known input does since 772ac21 (the walk starts after the wrap) and 4aae658 (a zero-length edge
+// takes its predecessor's normal): the scenes above cannot tell them from a wrong copy. Each is
+// checked here against its contract (SC-1): an upper bound of the zone's extent along the ray,
+// and the value documented for it, on a 4 x 2 rectangle seen from its centre.
+
+constexpr double kHalfWidth = 2;   // the rectangle [-2, 2] x [-1, 1]
+constexpr double kHalfHeight = 1;
+
+/// The rectangle's corners counter-clockwise from (2, -1), prepared as the sweep prepares its
+/// vertices: the outward unit normal of the edge to the next corner, |P| and n . P + q.
+std::vector<SamplingVertexT<double>> rectangle_vertices(double q) {
+  const double xs[4] = {kHalfWidth, kHalfWidth, -kHalfWidth, -kHalfWidth};
+  const double ys[4] = {-kHalfHeight, kHalfHeight, kHalfHeight, -kHalfHeight};
+  // Right, top, left, bottom: the edges from each corner face these directions.
+  const double nxs[4] = {1, 0, -1, 0};
+  const double nys[4] = {0, 1, 0, -1};
+  std::vector<SamplingVertexT<double>> v(4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    v[i].x = xs[i];
+    v[i].y = ys[i];
+    v[i].nx = nxs[i];
+    v[i].ny = nys[i];
+    v[i].norm = std::hypot(xs[i], ys[i]);
+    v[i].support = (nxs[i] != 0 ? kHalfWidth : kHalfHeight) + q;
+  }
+  return v;
+}
+
+/// The rectangle's support function plus q: max over the corners of P . u, + q.
+double rectangle_support(double q, double ux, double uy) {
+  return kHalfWidth * std::abs(ux) + kHalfHeight * std::abs(uy) + q;
+}
+
+/// Extent of A(rectangle; q) along the unit ray t u from the centre, by bisection on the
+/// distance to the rectangle (independent of the sweep's features).
+double rectangle_extent(double q, double ux, double uy) {
+  const auto distance = [](double x, double y) {
+    return std::hypot(std::max(std::abs(x) - kHalfWidth, 0.0), std::max(std::abs(y) - kHalfHeight, 0.0));
+  };
+  double inside = 0;
+  double outside = kHalfWidth + kHalfHeight + q + 1;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (inside + outside);
+    (distance(mid * ux, mid * uy) <= q ? inside : outside) = mid;
+  }
+  return inside;
+}
+
+using CVertices = std::span<const SamplingVertexT<double>>;
+
+/// Directions every 1/8 degree (none on an axis or a diagonal: those are the exact cases below).
+std::vector<double> fallback_angles() {
+  std::vector<double> a;
+  for (int k = 0; k < 2880; ++k) a.push_back(-kPi + (k + 0.37) * kPi / 1440);
+  return a;
+}
+
+TEST(SamplingFallback, DiskExtentIsTheFarIntersectionOrTheSupportBound) {
+  int hits = 0, misses = 0;
+  for (const double q : {0.5, 1.5, 2.5}) {
+    const std::vector<SamplingVertexT<double>> v = rectangle_vertices(q);
+    for (const double phi : fallback_angles()) {
+      const double ux = std::cos(phi), uy = std::sin(phi);
+      for (const SamplingVertexT<double>& p : v) {
+        const double t = detail::disk_extent<double>(CVertices(v), p, ux, uy, q);
+        const double extent = rectangle_extent(q, ux, uy);
+        // The ray passes the corner at distance |u x P|: within q it leaves the corner's disk at
+        // the far root, at distance q from the corner and beyond the foot of the perpendicular; the
+        // disk lies in the zone, so that is at most the zone's extent. On a miss, the support
+        // bound is at least the extent.
+        if (std::abs(ux * p.y - uy * p.x) < q) {
+          ++hits;
+          EXPECT_LE(t, extent + kRefSlack) << "q " << q << " phi " << phi;
+          EXPECT_NEAR(std::hypot(t * ux - p.x, t * uy - p.y), q, 1e-12) << "phi " << phi;
+          EXPECT_GE(t, p.x * ux + p.y * uy) << "phi " << phi;
+        } else {
+          ++misses;
+          EXPECT_GE(t, extent - kRefSlack) << "q " << q << " phi " << phi;
+          EXPECT_NEAR(t, rectangle_support(q, ux, uy), 1e-12) << "q " << q << " phi " << phi;
+        }
+      }
+    }
+  }
+  EXPECT_GT(hits, 1000);
+  EXPECT_GT(misses, 1000);
+  // A ray tangent to the disk (q = 1 from the corner (2, 1) along +x, exact in double) touches
+  // it at its foot: t = 2, not the support bound 3.
+  const std::vector<SamplingVertexT<double>> v = rectangle_vertices(1);
+  EXPECT_EQ(detail::disk_extent<double>(CVertices(v), v[1], 1.0, 0.0, 1.0), 2.0);
+}
+
+TEST(SamplingFallback, CheckedDiskExtentKeepsOnlyAnExitInsideTheNormalCone) {
+  int kept = 0, replaced = 0, by_a_line = 0;
+  for (const double q : {0.5, 1.5, 2.5}) {
+    const std::vector<SamplingVertexT<double>> v = rectangle_vertices(q);
+    for (const double phi : fallback_angles()) {
+      const double ux = std::cos(phi), uy = std::sin(phi);
+      const double extent = rectangle_extent(q, ux, uy);
+      const double support = rectangle_support(q, ux, uy);
+      for (std::size_t i = 0; i < 4; ++i) {
+        const SamplingVertexT<double>& before = v[(i + 3) % 4];
+        const SamplingVertexT<double>& p = v[i];
+        if (!(std::abs(ux * p.y - uy * p.x) < q)) continue;  // the ray misses this disk
+        const double t = detail::disk_extent<double>(CVertices(v), p, ux, uy, q);
+        const double got = detail::checked_disk_extent<double>(CVertices(v), before, p, ux, uy, q, t);
+        EXPECT_GE(got, extent - kRefSlack) << "q " << q << " phi " << phi << " corner " << i;
+        // The corner's normal cone is the quarter turn from the normal before it to its own: an
+        // exit point there is on the zone's boundary, and t is the extent.
+        const double exit_angle = std::atan2(t * uy - p.y, t * ux - p.x);
+        const double from = std::atan2(before.ny, before.nx);
+        const double turn = std::remainder(exit_angle - from, 2 * kPi);
+        if (turn > 0 && turn < kPi / 2) {
+          ++kept;
+          EXPECT_EQ(got, t) << "q " << q << " phi " << phi << " corner " << i;
+          EXPECT_NEAR(got, extent, 1e-9) << "q " << q << " phi " << phi << " corner " << i;
+          continue;
+        }
+        // Elsewhere t is inside the zone only: the bound is the least of the support bound and
+        // the offset lines of the two edges at the corner that face the ray.
+        ++replaced;
+        double expected = support;
+        for (const SamplingVertexT<double>* e : {&before, &p}) {
+          const double facing = e->nx * ux + e->ny * uy;
+          if (facing > 0) expected = std::min(expected, e->support / facing);
+        }
+        by_a_line += expected < support ? 1 : 0;
+        EXPECT_NEAR(got, expected, 1e-12) << "q " << q << " phi " << phi << " corner " << i;
+      }
+    }
+  }
+  EXPECT_GT(kept, 1000);
+  EXPECT_GT(replaced, 1000);
+  EXPECT_GT(by_a_line, 500);
+}
+
+TEST(SamplingFallback, EdgeExtentCapsAHitBeyondTheEdgeByTheSupportBound) {
+  int on_edge = 0, capped = 0, away = 0;
+  for (const double q : {0.5, 1.5, 2.5}) {
+    const std::vector<SamplingVertexT<double>> v = rectangle_vertices(q);
+    for (const double phi : fallback_angles()) {
+      const double ux = std::cos(phi), uy = std::sin(phi);
+      const double extent = rectangle_extent(q, ux, uy);
+      const double support = rectangle_support(q, ux, uy);
+      for (std::size_t i = 0; i < 4; ++i) {
+        const SamplingVertexT<double>& p = v[i];
+        const double got = detail::edge_extent<double>(CVertices(v), p, v[(i + 1) % 4], ux, uy, q);
+        EXPECT_GE(got, extent - kRefSlack) << "q " << q << " phi " << phi << " edge " << i;
+        const double facing = p.nx * ux + p.ny * uy;
+        if (!(facing > 0)) {  // the ray runs away from the edge's line
+          ++away;
+          EXPECT_NEAR(got, support, 1e-12) << "q " << q << " phi " << phi << " edge " << i;
+          continue;
+        }
+        // The offset edge reaches |P| + q = sqrt(5) + q from the centre at most: a farther line
+        // hit is off the edge, and the support bound is the tighter bound there.
+        const double line = p.support / facing;
+        if (line > std::sqrt(5.0) + q) {
+          ++capped;
+          EXPECT_NEAR(got, std::min(line, support), 1e-12) << "q " << q << " phi " << phi << " edge " << i;
+          EXPECT_LT(got, line) << "q " << q << " phi " << phi << " edge " << i;
+        } else {
+          ++on_edge;
+          EXPECT_NEAR(got, line, 1e-12) << "q " << q << " phi " << phi << " edge " << i;
+        }
+      }
+    }
+  }
+  EXPECT_GT(on_edge, 1000);
+  EXPECT_GT(capped, 1000);
+  EXPECT_GT(away, 1000);
+}
+
+// ----- the sweep's angles and its rounding to units -------------------------------------------------
+
+TEST(SamplingAngles, PseudoAngleRisesFromZeroAtPlusXToBelowFour) {
+  // 0 at +x, 1 at +y, 2 at -x, 3 at -y, in [0, 4) and strictly rising with the angle: the sweep
+  // orders rays and features by it. +x is 0 at every length (not 4, the same direction a turn on).
+  EXPECT_EQ(detail::pseudo_angle(0.0, 0.0), 0.0);
+  for (const double r : {1e-300, 0x1p-30, 1.0, 7.5, 1e300}) {
+    EXPECT_EQ(detail::pseudo_angle(r, 0.0), 0.0) << r;
+    EXPECT_EQ(detail::pseudo_angle(0.0, r), 1.0) << r;
+    EXPECT_EQ(detail::pseudo_angle(-r, 0.0), 2.0) << r;
+    EXPECT_EQ(detail::pseudo_angle(0.0, -r), 3.0) << r;
+  }
+  double previous = -1;
+  for (int k = 0; k < 4000; ++k) {
+    const double phi = k * (2 * kPi / 4000);
+    const double a = detail::pseudo_angle(3 * std::cos(phi), 3 * std::sin(phi));
+    EXPECT_GE(a, 0.0) << "phi " << phi;
+    EXPECT_LT(a, 4.0) << "phi " << phi;
+    EXPECT_GT(a, previous) << "phi " << phi;
+    previous = a;
+  }
+}
+
+TEST(SamplingAngles, RayPseudoAnglesUnwrapLikeTheirAngles) {
+  // Ray j's pseudo-angle, unwrapped, follows 2 phi_j / pi (the diamond angle departs from it by
+  // less than 0.05 within a turn): whole turns of phi count 4, and phi < 0 gives a value < 0.
+  auto scanner = std::make_unique<PreparedScannerT<float>>();
+  const struct {
+    float fov_min, fov_max;
+    std::int32_t sectors;
+  } cases[] = {{-kPiF, kPiF, 360}, {-2.0f, 1.0f, 7}, {0.5f, 3.0f, 1}, {-3.1f, -0.2f, 4096}, {0.0f, kPiF, 181}};
+  for (const auto& c : cases) {
+    scanner->config = ScannerConfig{0.0f, 0.0f, 0.3f, c.fov_min, c.fov_max, c.sectors, 0.001f};
+    detail::prepare_scan_rays(scanner.get());
+    for (std::int32_t j = 0; j <= c.sectors; ++j) {
+      const ScanRayT<double>& ray = scanner->rays[static_cast<std::size_t>(j)];
+      const double phi = c.fov_min + (static_cast<double>(c.fov_max) - c.fov_min) * j / c.sectors;
+      EXPECT_NEAR(ray.pseudo, 2 * phi / kPi, 0.05) << "fov [" << c.fov_min << ", " << c.fov_max << "] ray " << j;
+      EXPECT_NEAR(ray.ux, std::cos(phi), 1e-12);
+      EXPECT_NEAR(ray.uy, std::sin(phi), 1e-12);
+      if (j > 0) {
+        EXPECT_GE(ray.pseudo, scanner->rays[static_cast<std::size_t>(j - 1)].pseudo);
+      }
+    }
+    EXPECT_NEAR(scanner->cos_theta, std::cos(static_cast<double>(0.3f)), 1e-15);
+    EXPECT_NEAR(scanner->sin_theta, std::sin(static_cast<double>(0.3f)), 1e-15);
+  }
+}
+
+TEST(SamplingStore, StoreSectorIsTheSmallestCoveringCountUpToTheLimit) {
+  // d = ceil(extent * scale), 0 for an extent <= 0, refused (scan_overflow, naming the sector)
+  // above kMaxScanUnits; exactly kMaxScanUnits is still a scan value.
+  const auto store = [](double extent, double scale, std::int32_t* out, Diagnostic* d) {
+    return detail::store_sector(extent, scale, 5, out, d);
+  };
+  Diagnostic d;
+  std::int32_t out = -1;
+  const struct {
+    double extent, scale;
+    std::int32_t expected;
+  } accepted[] = {{3.0, 1.0, 3},         {std::nextafter(3.0, 4.0), 1.0, 4}, {2.5, 2.0, 5},
+                  {0.0, 1000.0, 0},      {-1.0, 1000.0, 0},                {0x1p-1000, 1.0, 1},
+                  {1.0, kMaxScanUnits, kMaxScanUnits}, {kMaxScanUnits - 0.5, 1.0, kMaxScanUnits}};
+  for (const auto& a : accepted) {
+    out = -1;
+    EXPECT_EQ(store(a.extent, a.scale, &out, &d), Status::safe) << a.extent << " x " << a.scale;
+    EXPECT_EQ(out, a.expected) << a.extent << " x " << a.scale;
+  }
+  for (const double extent : {std::nextafter(double{kMaxScanUnits}, 1e300), 1e300, static_cast<double>(NAN)}) {
+    out = -1;
+    EXPECT_EQ(store(extent, 1.0, &out, &d), Status::scan_overflow) << extent;
+    EXPECT_EQ(out, -1) << "a refused sector is not written";
+    EXPECT_STREQ(d.field, "scan");
+    EXPECT_EQ(d.index, 5);
+    EXPECT_EQ(d.limit, kMaxScanUnits);
+  }
+}
+
 }  // namespace
 }  // namespace sams::test

@@ -155,11 +155,14 @@ W edge_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p
 /// Smallest integer d with d * unit >= extent, as d = ceil(extent * scale) where scale is
 /// (1 + 2^-20) / unit, at most kMaxScanUnits: the extent is raised by 2^-20 relative because the Wide evaluation of a
 /// grazing ray loses up to rho/q * 2^-52 < 2^-40 relative; the allowed excess is 0.2 % + 1 unit.
-/// The ceiling is taken by truncation and one step up (no libm call on the hot path).
+/// The ceiling is taken by truncation and one step up (no libm call on the hot path). A NaN
+/// extent (none is known) is refused with the overflow, never clamped to 0: max_of keeps its first
+/// argument when the comparison fails (a test finding: the clamp's operands the other way round
+/// stored d = 0).
 template <class W>
 Status store_sector(const W& extent, const W& scale, std::int32_t sector, std::int32_t* out,
                     Diagnostic* d) {
-  const W units = max_of(W(0), extent) * scale;
+  const W units = max_of(extent, W(0)) * scale;
   if (!(units <= W(kMaxScanUnits))) {
     return reject(d, Status::scan_overflow, "scan", sector, nullptr, to_double(units), kMaxScanUnits);
   }
