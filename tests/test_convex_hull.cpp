@@ -601,6 +601,50 @@ TEST(HullPrefilter, NeedleWithATiedDiagonalKeepsThePointsBesideItsTopEdge) {
   EXPECT_EQ(kept_beside, 8 * static_cast<int>(beside.size())) << "every point beside the edge is outside the octagon";
 }
 
+TEST(HullPrefilter, PointsOnAnEdgeKeepTheirPlaceWhereTheDoubleTestRoundsInward) {
+  // The edge L -> R = -L passes through the origin; p = t L with t = m 2^-k (k from 40 to 90) lies
+  // exactly on it, so it is not strictly inside the octagon and must be kept. Its differences
+  // p - L span more than 53 bits, so the Wide determinant is rounded and comes out nonzero, of
+  // either sign, up to about 2^-52 M^2: the error band (16 eps M (|ex| + |ey|)) must cover it and
+  // hand the sign to the exact test. A band scaled wrongly (by 1 / M^2, or by 1 / (|ex| + |ey|)^2
+  // instead of (|ex| + |ey|)) is far narrower for a zone of metres to kilometres, and would drop
+  // the points whose rounded determinant came out positive.
+  Rng rng{4242};
+  int rounded_inward = 0;
+  for (int round = 0; round < 200; ++round) {
+    // Integer corners of at most 10 bits, so that t L is exact in float for m of 13 bits.
+    const float lx = -static_cast<float>(rng.in(500, 1000));
+    const float ly = -static_cast<float>(rng.in(300, 600));
+    // L is min x, min x+y and min y; R = -L max x-y, max x and max x+y; T max y and min x-y.
+    std::vector<Vec2> points{{lx, ly}, {-lx, -ly}, {0.875f * lx, -1.25f * ly}};
+    const double largest = std::max(-static_cast<double>(lx), -1.25 * static_cast<double>(ly));
+    const double ex = -2.0 * lx;
+    const double ey = -2.0 * ly;
+    const double band = 16 * 0x1p-52 * largest * (std::abs(ex) + std::abs(ey));
+    for (int i = 0; i < 30; ++i) {
+      const float t = std::ldexp(static_cast<float>(2 * rng.in(0, 4095) + 1), -static_cast<int>(rng.in(40, 90)));
+      const Vec2 v{t * lx, t * ly};
+      ASSERT_EQ(static_cast<double>(v.x), static_cast<double>(t) * lx);  // exact: on the line
+      ASSERT_EQ(static_cast<double>(v.y), static_cast<double>(t) * ly);
+      points.push_back(v);
+      const double det = ex * (static_cast<double>(v.y) - ly) - ey * (static_cast<double>(v.x) - lx);
+      ASSERT_LE(std::abs(det), band) << "the band covers the rounding";
+      // Inward by more than 2^-20 of the band: what a band narrowed by 1 / M^2 would drop.
+      rounded_inward += det > 0x1p-20 * band ? 1 : 0;
+    }
+    std::vector<Vec2> out(points.size(), kSentinel);
+    std::int32_t kept = -1;
+    ASSERT_EQ(hull_prefilter<float>(points, std::span<Vec2>(out), &kept), Status::safe);
+    const std::vector<Vec2> expected = expected_prefilter(points);
+    ASSERT_EQ(expected.size(), points.size()) << "every point is a corner or on the edge L -> R";
+    ASSERT_EQ(static_cast<std::size_t>(kept), expected.size()) << "round " << round;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      EXPECT_TRUE(out[i].x == expected[i].x && out[i].y == expected[i].y) << "round " << round << " point " << i;
+    }
+  }
+  EXPECT_GT(rounded_inward, 200) << "points whose Wide determinant rounded to the inside";
+}
+
 TEST(HullPrefilter, RefusesEmptyInputAndShortBuffers) {
   const std::vector<Vec2> points{{0, 0}, {1, 0}, {0, 1}};
   std::vector<Vec2> out(3, kSentinel);
