@@ -645,6 +645,85 @@ TEST(HullPrefilter, PointsOnAnEdgeKeepTheirPlaceWhereTheDoubleTestRoundsInward) 
   EXPECT_GT(rounded_inward, 200) << "points whose Wide determinant rounded to the inside";
 }
 
+TEST(HullPrefilter, PointsOnEveryEdgeOfAnOffCentreOctagonAreKept) {
+  // An octagon of integer corners (multiples of 4) around a random centre away from the origin,
+  // and the points a quarter, a half and three quarters along each edge: exactly on it, with an
+  // exact (zero) Wide determinant, so the exact orientation of the edge's own two corners decides
+  // (a slip in which corner ends an edge, the last edge's wrap to the first corner above all,
+  // shows as a dropped point). Corner k lies on a circle in the k-th support direction (within
+  // 10 degrees), so it is that direction's only extreme and the prefilter's octagon is exactly
+  // these eight; corners first, so that a point on an edge never takes an extreme from them.
+  // Every other round centres the octagon so that edge (round / 2) mod 8 passes through the
+  // origin at its midpoint, and adds points m 2^-64 n (n the edge's inner normal, m odd, of
+  // either sign) beside it: the Wide determinant is then inside the error band and the exact
+  // test of that edge decides that they are inside or outside.
+  Rng rng{8080};
+  int beside_inside = 0;
+  for (int round = 0; round < 300; ++round) {
+    const double radius = static_cast<double>(rng.in(400, 4000));
+    // The support directions in the prefilter's counter-clockwise order: min x, min x+y, min y,
+    // max x-y, max x, max x+y, max y, min x-y.
+    std::int64_t corner[8][2];
+    for (int k = 0; k < 8; ++k) {
+      const double angle = kPi * (1 + k / 4.0) + static_cast<double>(rng.in(-10, 10)) * kPi / 180;
+      corner[k][0] = 4 * std::llround(radius * std::cos(angle) / 4);
+      corner[k][1] = 4 * std::llround(radius * std::sin(angle) / 4);
+    }
+    const bool through_origin = round % 2 == 0;
+    const int edge = (round / 2) % 8;
+    const std::int64_t* e0 = corner[edge];
+    const std::int64_t* e1 = corner[(edge + 1) % 8];
+    const std::int64_t cx = through_origin ? -(e0[0] + e1[0]) / 2 : 4 * rng.in(-5000, 5000);
+    const std::int64_t cy = through_origin ? -(e0[1] + e1[1]) / 2 : 4 * rng.in(-5000, 5000);
+    std::vector<Vec2> points;
+    for (const auto& c : corner) {
+      points.push_back({static_cast<float>(cx + c[0]), static_cast<float>(cy + c[1])});
+    }
+    for (int i = 0; i < 8; ++i) {
+      const auto& c0 = corner[i];
+      const auto& c1 = corner[(i + 1) % 8];
+      for (int k = 1; k <= 3; ++k) {
+        points.push_back({static_cast<float>(cx + c0[0] + k * (c1[0] - c0[0]) / 4),
+                          static_cast<float>(cy + c0[1] + k * (c1[1] - c0[1]) / 4)});
+      }
+    }
+    // And a few interior points, which go.
+    const auto inner = static_cast<std::int64_t>(radius / 2);
+    for (int i = 0; i < 5; ++i) {
+      points.push_back({static_cast<float>(cx + rng.in(-inner, inner)), static_cast<float>(cy + rng.in(-inner, inner))});
+    }
+    std::size_t inside_beside = 0;
+    if (through_origin) {
+      const double nx = -static_cast<double>(e1[1] - e0[1]);
+      const double ny = static_cast<double>(e1[0] - e0[0]);
+      double largest = 0;
+      for (const Vec2& v : points) largest = std::max({largest, std::fabs(static_cast<double>(v.x)), std::fabs(static_cast<double>(v.y))});
+      const double band = 16 * 0x1p-52 * largest * (std::abs(nx) + std::abs(ny));
+      for (const int m : {1, -1, 3, -3, 4095, -4095}) {
+        const Vec2 v{static_cast<float>(std::ldexp(m * nx, -64)), static_cast<float>(std::ldexp(m * ny, -64))};
+        ASSERT_EQ(static_cast<double>(v.x), std::ldexp(m * nx, -64));  // exact
+        ASSERT_EQ(static_cast<double>(v.y), std::ldexp(m * ny, -64));
+        // Its determinant m 2^-64 |e|^2 against the edge through the origin is inside the band.
+        ASSERT_LT(std::ldexp(std::abs(m) * (nx * nx + ny * ny), -64), band);
+        points.push_back(v);
+        inside_beside += m > 0 ? 1 : 0;
+      }
+      beside_inside += static_cast<int>(inside_beside);
+    }
+    std::vector<Vec2> out(points.size(), kSentinel);
+    std::int32_t kept = -1;
+    ASSERT_EQ(hull_prefilter<float>(points, std::span<Vec2>(out), &kept), Status::safe);
+    const std::vector<Vec2> expected = expected_prefilter(points);
+    ASSERT_EQ(expected.size(), through_origin ? 35u : 32u)
+        << "round " << round << ": the corners, the points on the edges, those just outside";
+    ASSERT_EQ(static_cast<std::size_t>(kept), expected.size()) << "round " << round;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      EXPECT_TRUE(out[i].x == expected[i].x && out[i].y == expected[i].y) << "round " << round << " point " << i;
+    }
+  }
+  EXPECT_EQ(beside_inside, 150 * 3);
+}
+
 TEST(HullPrefilter, RefusesEmptyInputAndShortBuffers) {
   const std::vector<Vec2> points{{0, 0}, {1, 0}, {0, 1}};
   std::vector<Vec2> out(3, kSentinel);
