@@ -12,7 +12,8 @@ set(SAMS_UNIT_TESTS
   test_no_allocation)
 
 foreach(name IN LISTS SAMS_UNIT_TESTS)
-  add_executable(${name} ${name}.cpp)
+  # watchdog.cpp: a case that hangs fails after 10 s, naming itself.
+  add_executable(${name} ${name}.cpp watchdog.cpp)
   target_link_libraries(${name} PRIVATE sams_core GTest::gtest GTest::gtest_main)
   # scenes/demo_vehicle.hpp is included as "scenes/..."; test_util.hpp from this folder.
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
