@@ -912,26 +912,30 @@ TEST(SamplingAngles, PseudoAngleRisesFromZeroAtPlusXToBelowFour) {
 TEST(SamplingAngles, RayPseudoAnglesUnwrapLikeTheirAngles) {
   // Ray j's pseudo-angle, unwrapped, follows 2 phi_j / pi (the diamond angle departs from it by
   // less than 0.05 within a turn): whole turns of phi count 4, and phi < 0 gives a value < 0.
-  auto scanner = std::make_unique<PreparedScannerT<float>>();
+  // Through prepare_vehicle, which fills the rays once per configuration.
   const struct {
     float fov_min, fov_max;
     std::int32_t sectors;
   } cases[] = {{-kPiF, kPiF, 360}, {-2.0f, 1.0f, 7}, {0.5f, 3.0f, 1}, {-3.1f, -0.2f, 4096}, {0.0f, kPiF, 181}};
   for (const auto& c : cases) {
-    scanner->config = ScannerConfig{0.0f, 0.0f, 0.3f, c.fov_min, c.fov_max, c.sectors, 0.001f};
-    detail::prepare_scan_rays(scanner.get());
+    VehicleSpec spec = square_vehicle(0.5f);
+    spec.has_scanner = true;
+    spec.scanner = scanner(0.0f, 0.0f, 0.3f, c.fov_min, c.fov_max, c.sectors);
+    const auto vehicle = prepare(spec);
+    ASSERT_NE(vehicle, nullptr) << "fov [" << c.fov_min << ", " << c.fov_max << "]";
+    const PreparedScannerT<float>& prepared = vehicle->scanner;
     for (std::int32_t j = 0; j <= c.sectors; ++j) {
-      const ScanRayT<double>& ray = scanner->rays[static_cast<std::size_t>(j)];
+      const ScanRayT<double>& ray = prepared.rays[static_cast<std::size_t>(j)];
       const double phi = c.fov_min + (static_cast<double>(c.fov_max) - c.fov_min) * j / c.sectors;
       EXPECT_NEAR(ray.pseudo, 2 * phi / kPi, 0.05) << "fov [" << c.fov_min << ", " << c.fov_max << "] ray " << j;
       EXPECT_NEAR(ray.ux, std::cos(phi), 1e-12);
       EXPECT_NEAR(ray.uy, std::sin(phi), 1e-12);
       if (j > 0) {
-        EXPECT_GE(ray.pseudo, scanner->rays[static_cast<std::size_t>(j - 1)].pseudo);
+        EXPECT_GE(ray.pseudo, prepared.rays[static_cast<std::size_t>(j - 1)].pseudo);
       }
     }
-    EXPECT_NEAR(scanner->cos_theta, std::cos(static_cast<double>(0.3f)), 1e-15);
-    EXPECT_NEAR(scanner->sin_theta, std::sin(static_cast<double>(0.3f)), 1e-15);
+    EXPECT_NEAR(prepared.cos_theta, std::cos(static_cast<double>(0.3f)), 1e-15);
+    EXPECT_NEAR(prepared.sin_theta, std::sin(static_cast<double>(0.3f)), 1e-15);
   }
 }
 
