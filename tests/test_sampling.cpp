@@ -717,7 +717,9 @@ TEST(Sampling, SupportBoundIsTheLargestProjectionPlusQ) {
 // known input does since 772ac21 (the walk starts after the wrap) and 4aae658 (a zero-length edge
 // takes its predecessor's normal): the scenes above cannot tell them from a wrong copy. Each is
 // checked here against its contract (SC-1): an upper bound of the zone's extent along the ray,
-// and the value documented for it, on a 4 x 2 rectangle seen from its centre.
+// and the value documented for it, on a 4 x 2 rectangle seen from its centre. These call the
+// templates from this file's own instantiation: they check the source the core is built from,
+// not the float core's objects (which the mutation run's overlay mode mutates alone).
 
 constexpr double kHalfWidth = 2;   // the rectangle [-2, 2] x [-1, 1]
 constexpr double kHalfHeight = 1;
