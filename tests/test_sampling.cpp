@@ -766,39 +766,48 @@ double rectangle_extent(double q, double ux, double uy) {
 
 using CVertices = std::span<const SamplingVertexT<double>>;
 
-/// Directions every 1/8 degree (none on an axis or a diagonal: those are the exact cases below).
-std::vector<double> fallback_angles() {
-  std::vector<double> a;
-  for (int k = 0; k < 2880; ++k) a.push_back(-kPi + (k + 0.37) * kPi / 1440);
-  return a;
+/// One direction u of the fallback tests, for one buffer radius q, with the rectangle's
+/// vertices, its exact extent along u and its support bound.
+struct FallbackRay {
+  double q, phi, ux, uy, extent, support;
+  const std::vector<SamplingVertexT<double>>& v;
+};
+
+/// Calls f(ray) for q = 0.5, 1.5, 2.5 and directions every 1/8 degree (none on an axis or a
+/// diagonal: those are the exact cases).
+template <class F>
+void for_each_fallback_ray(F&& f) {
+  for (const double q : {0.5, 1.5, 2.5}) {
+    const std::vector<SamplingVertexT<double>> v = rectangle_vertices(q);
+    for (int k = 0; k < 2880; ++k) {
+      const double phi = -kPi + (k + 0.37) * kPi / 1440;
+      const double ux = std::cos(phi), uy = std::sin(phi);
+      f(FallbackRay{q, phi, ux, uy, rectangle_extent(q, ux, uy), rectangle_support(q, ux, uy), v});
+    }
+  }
 }
 
 TEST(SamplingFallback, DiskExtentIsTheFarIntersectionOrTheSupportBound) {
   int hits = 0, misses = 0;
-  for (const double q : {0.5, 1.5, 2.5}) {
-    const std::vector<SamplingVertexT<double>> v = rectangle_vertices(q);
-    for (const double phi : fallback_angles()) {
-      const double ux = std::cos(phi), uy = std::sin(phi);
-      for (const SamplingVertexT<double>& p : v) {
-        const double t = detail::disk_extent<double>(CVertices(v), p, ux, uy, q);
-        const double extent = rectangle_extent(q, ux, uy);
-        // The ray passes the corner at distance |u x P|: within q it leaves the corner's disk at
-        // the far root, at distance q from the corner and beyond the foot of the perpendicular; the
-        // disk lies in the zone, so that is at most the zone's extent. On a miss, the support
-        // bound is at least the extent.
-        if (std::abs(ux * p.y - uy * p.x) < q) {
-          ++hits;
-          EXPECT_LE(t, extent + kRefSlack) << "q " << q << " phi " << phi;
-          EXPECT_NEAR(std::hypot(t * ux - p.x, t * uy - p.y), q, 1e-12) << "phi " << phi;
-          EXPECT_GE(t, p.x * ux + p.y * uy) << "phi " << phi;
-        } else {
-          ++misses;
-          EXPECT_GE(t, extent - kRefSlack) << "q " << q << " phi " << phi;
-          EXPECT_NEAR(t, rectangle_support(q, ux, uy), 1e-12) << "q " << q << " phi " << phi;
-        }
+  for_each_fallback_ray([&](const FallbackRay& r) {
+    for (const SamplingVertexT<double>& p : r.v) {
+      const double t = detail::disk_extent<double>(CVertices(r.v), p, r.ux, r.uy, r.q);
+      // The ray passes the corner at distance |u x P|: within q it leaves the corner's disk at
+      // the far root, at distance q from the corner and beyond the foot of the perpendicular; the
+      // disk lies in the zone, so that is at most the zone's extent. On a miss, the support
+      // bound is at least the extent.
+      if (std::abs(r.ux * p.y - r.uy * p.x) < r.q) {
+        ++hits;
+        EXPECT_LE(t, r.extent + kRefSlack) << "q " << r.q << " phi " << r.phi;
+        EXPECT_NEAR(std::hypot(t * r.ux - p.x, t * r.uy - p.y), r.q, 1e-12) << "phi " << r.phi;
+        EXPECT_GE(t, p.x * r.ux + p.y * r.uy) << "phi " << r.phi;
+      } else {
+        ++misses;
+        EXPECT_GE(t, r.extent - kRefSlack) << "q " << r.q << " phi " << r.phi;
+        EXPECT_NEAR(t, r.support, 1e-12) << "q " << r.q << " phi " << r.phi;
       }
     }
-  }
+  });
   EXPECT_GT(hits, 1000);
   EXPECT_GT(misses, 1000);
   // A ray tangent to the disk (q = 1 from the corner (2, 1) along +x, exact in double) touches
@@ -809,43 +818,36 @@ TEST(SamplingFallback, DiskExtentIsTheFarIntersectionOrTheSupportBound) {
 
 TEST(SamplingFallback, CheckedDiskExtentKeepsOnlyAnExitInsideTheNormalCone) {
   int kept = 0, replaced = 0, by_a_line = 0;
-  for (const double q : {0.5, 1.5, 2.5}) {
-    const std::vector<SamplingVertexT<double>> v = rectangle_vertices(q);
-    for (const double phi : fallback_angles()) {
-      const double ux = std::cos(phi), uy = std::sin(phi);
-      const double extent = rectangle_extent(q, ux, uy);
-      const double support = rectangle_support(q, ux, uy);
-      for (std::size_t i = 0; i < 4; ++i) {
-        const SamplingVertexT<double>& before = v[(i + 3) % 4];
-        const SamplingVertexT<double>& p = v[i];
-        if (!(std::abs(ux * p.y - uy * p.x) < q)) continue;  // the ray misses this disk
-        const double t = detail::disk_extent<double>(CVertices(v), p, ux, uy, q);
-        const double got = detail::checked_disk_extent<double>(CVertices(v), before, p, ux, uy, q, t);
-        EXPECT_GE(got, extent - kRefSlack) << "q " << q << " phi " << phi << " corner " << i;
-        // The corner's normal cone is the quarter turn from the normal before it to its own: an
-        // exit point there is on the zone's boundary, and t is the extent.
-        const double exit_angle = std::atan2(t * uy - p.y, t * ux - p.x);
-        const double from = std::atan2(before.ny, before.nx);
-        const double turn = std::remainder(exit_angle - from, 2 * kPi);
-        if (turn > 0 && turn < kPi / 2) {
-          ++kept;
-          EXPECT_EQ(got, t) << "q " << q << " phi " << phi << " corner " << i;
-          EXPECT_NEAR(got, extent, 1e-9) << "q " << q << " phi " << phi << " corner " << i;
-          continue;
-        }
-        // Elsewhere t is inside the zone only: the bound is the least of the support bound and
-        // the offset lines of the two edges at the corner that face the ray.
-        ++replaced;
-        double expected = support;
-        for (const SamplingVertexT<double>* e : {&before, &p}) {
-          const double facing = e->nx * ux + e->ny * uy;
-          if (facing > 0) expected = std::min(expected, e->support / facing);
-        }
-        by_a_line += expected < support ? 1 : 0;
-        EXPECT_NEAR(got, expected, 1e-12) << "q " << q << " phi " << phi << " corner " << i;
+  for_each_fallback_ray([&](const FallbackRay& r) {
+    for (std::size_t i = 0; i < 4; ++i) {
+      const SamplingVertexT<double>& before = r.v[(i + 3) % 4];
+      const SamplingVertexT<double>& p = r.v[i];
+      if (!(std::abs(r.ux * p.y - r.uy * p.x) < r.q)) continue;  // the ray misses this disk
+      const double t = detail::disk_extent<double>(CVertices(r.v), p, r.ux, r.uy, r.q);
+      const double got = detail::checked_disk_extent<double>(CVertices(r.v), before, p, r.ux, r.uy, r.q, t);
+      EXPECT_GE(got, r.extent - kRefSlack) << "q " << r.q << " phi " << r.phi << " corner " << i;
+      // The corner's normal cone is the quarter turn from the normal before it to its own: an
+      // exit point there is on the zone's boundary, and t is the extent.
+      const double exit_angle = std::atan2(t * r.uy - p.y, t * r.ux - p.x);
+      const double turn = std::remainder(exit_angle - std::atan2(before.ny, before.nx), 2 * kPi);
+      if (turn > 0 && turn < kPi / 2) {
+        ++kept;
+        EXPECT_EQ(got, t) << "q " << r.q << " phi " << r.phi << " corner " << i;
+        EXPECT_NEAR(got, r.extent, 1e-9) << "q " << r.q << " phi " << r.phi << " corner " << i;
+        continue;
       }
+      // Elsewhere t is inside the zone only: the bound is the least of the support bound and
+      // the offset lines of the two edges at the corner that face the ray.
+      ++replaced;
+      double expected = r.support;
+      for (const SamplingVertexT<double>* e : {&before, &p}) {
+        const double facing = e->nx * r.ux + e->ny * r.uy;
+        if (facing > 0) expected = std::min(expected, e->support / facing);
+      }
+      by_a_line += expected < r.support ? 1 : 0;
+      EXPECT_NEAR(got, expected, 1e-12) << "q " << r.q << " phi " << r.phi << " corner " << i;
     }
-  }
+  });
   EXPECT_GT(kept, 1000);
   EXPECT_GT(replaced, 1000);
   EXPECT_GT(by_a_line, 500);
@@ -853,36 +855,30 @@ TEST(SamplingFallback, CheckedDiskExtentKeepsOnlyAnExitInsideTheNormalCone) {
 
 TEST(SamplingFallback, EdgeExtentCapsAHitBeyondTheEdgeByTheSupportBound) {
   int on_edge = 0, capped = 0, away = 0;
-  for (const double q : {0.5, 1.5, 2.5}) {
-    const std::vector<SamplingVertexT<double>> v = rectangle_vertices(q);
-    for (const double phi : fallback_angles()) {
-      const double ux = std::cos(phi), uy = std::sin(phi);
-      const double extent = rectangle_extent(q, ux, uy);
-      const double support = rectangle_support(q, ux, uy);
-      for (std::size_t i = 0; i < 4; ++i) {
-        const SamplingVertexT<double>& p = v[i];
-        const double got = detail::edge_extent<double>(CVertices(v), p, v[(i + 1) % 4], ux, uy, q);
-        EXPECT_GE(got, extent - kRefSlack) << "q " << q << " phi " << phi << " edge " << i;
-        const double facing = p.nx * ux + p.ny * uy;
-        if (!(facing > 0)) {  // the ray runs away from the edge's line
-          ++away;
-          EXPECT_NEAR(got, support, 1e-12) << "q " << q << " phi " << phi << " edge " << i;
-          continue;
-        }
-        // The offset edge reaches |P| + q = sqrt(5) + q from the centre at most: a farther line
-        // hit is off the edge, and the support bound is the tighter bound there.
-        const double line = p.support / facing;
-        if (line > std::sqrt(5.0) + q) {
-          ++capped;
-          EXPECT_NEAR(got, std::min(line, support), 1e-12) << "q " << q << " phi " << phi << " edge " << i;
-          EXPECT_LT(got, line) << "q " << q << " phi " << phi << " edge " << i;
-        } else {
-          ++on_edge;
-          EXPECT_NEAR(got, line, 1e-12) << "q " << q << " phi " << phi << " edge " << i;
-        }
+  for_each_fallback_ray([&](const FallbackRay& r) {
+    for (std::size_t i = 0; i < 4; ++i) {
+      const SamplingVertexT<double>& p = r.v[i];
+      const double got = detail::edge_extent<double>(CVertices(r.v), p, r.v[(i + 1) % 4], r.ux, r.uy, r.q);
+      EXPECT_GE(got, r.extent - kRefSlack) << "q " << r.q << " phi " << r.phi << " edge " << i;
+      const double facing = p.nx * r.ux + p.ny * r.uy;
+      if (!(facing > 0)) {  // the ray runs away from the edge's line
+        ++away;
+        EXPECT_NEAR(got, r.support, 1e-12) << "q " << r.q << " phi " << r.phi << " edge " << i;
+        continue;
+      }
+      // The offset edge reaches |P| + q = sqrt(5) + q from the centre at most: a farther line
+      // hit is off the edge, and the support bound is the tighter bound there.
+      const double line = p.support / facing;
+      if (line > std::sqrt(5.0) + r.q) {
+        ++capped;
+        EXPECT_NEAR(got, std::min(line, r.support), 1e-12) << "q " << r.q << " phi " << r.phi << " edge " << i;
+        EXPECT_LT(got, line) << "q " << r.q << " phi " << r.phi << " edge " << i;
+      } else {
+        ++on_edge;
+        EXPECT_NEAR(got, line, 1e-12) << "q " << r.q << " phi " << r.phi << " edge " << i;
       }
     }
-  }
+  });
   EXPECT_GT(on_edge, 1000);
   EXPECT_GT(capped, 1000);
   EXPECT_GT(away, 1000);
