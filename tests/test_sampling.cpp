@@ -662,6 +662,46 @@ TEST(Sampling, RepeatedVertexOutsideItsOwnArcIsCovered) {
   expect_sampling(hull, on, 0.1f, "repeated (5, -0.01), scanner on it");
 }
 
+TEST(Sampling, RayThroughTheJunctionOfAnOffsetEdgeAndAnArc) {
+  // SC-1 where rounding decides the walk's feature: the offset edge A -> P, with edge vector
+  // (-b, a) k for a Pythagorean triple a^2 + b^2 = c^2 (so its length c k is exact and its
+  // normal is (a, b) / c up to one rounding of each part), ends at P + q n; with P.y = sy - b s
+  // and q = c s that point lies exactly on ray 0 of the scan (fov from 0, theta = 0: direction
+  // exactly (1, 0)). In double the junction's pseudo-angle comes out exactly 0, the ray's, and
+  // the ray is given P's arc; its exit point P + (a s, b s) is then exactly on the normal cone's
+  // edge, and the cone check's sign is that of fl(a/c) / a - fl(b/c) / b. For the triples below
+  // but (4, 3, 5) that is negative: the check fails and checked_disk_extent's replacement bound
+  // (the smaller of the support bound and the lines of the two edges) gives the value, a path
+  // no other scene of the suite reaches. The extent decreases along the ray's sector, so
+  // sector 0's value is that ray's, P.x + a s - sx from the offset edge's line; the support
+  // bound alone would be b k + (c - a) s beyond it.
+  struct Triple {
+    float a, b, c;
+  };
+  int scenes = 0;
+  for (const Triple tr : {Triple{3, 4, 5}, Triple{15, 8, 17}, Triple{24, 7, 25}, Triple{21, 20, 29}, Triple{4, 3, 5}}) {
+    for (const float px : {0.5f, 1.0f, 3.0f}) {
+      for (const float k : {0.03125f, 0.125f}) {
+        for (const float scale : {0x1p-6f, 0x1p-8f}) {
+          for (const float sy : {0.0f, 0.375f}) {
+            const float sx = -0.5f;
+            const Vec2 p{px, sy - tr.b * scale};
+            const Vec2 a{px + tr.b * k, p.y - tr.a * k};
+            const std::vector<Vec2> hull{a, p, {-2.0f, sy + 1.5f}, {-2.0f, a.y - 0.5f}};
+            const ScannerConfig sc{sx, sy, 0.0f, 0.0f, 1.5f, 24, 0.001f};
+            expect_sampling(hull, sc, tr.c * scale,
+                            "triple (" + std::to_string(tr.a) + ", " + std::to_string(tr.b) + ") P.x " +
+                                std::to_string(px) + " k " + std::to_string(k) + " s " + std::to_string(scale) +
+                                " sy " + std::to_string(sy));
+            ++scenes;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(scenes, 120);
+}
+
 TEST(Sampling, EmptyHullIsRefusedNamingTheHull) {
   // A direct call with no hull vertex: shape_empty, the diagnostic names the whole hull (index
   // -1, not vertex 0) and the scan stays untouched.
