@@ -702,6 +702,47 @@ TEST(Sampling, RayThroughTheJunctionOfAnOffsetEdgeAndAnArc) {
   EXPECT_EQ(scenes, 120);
 }
 
+TEST(Sampling, StoredCountIsTheSmallestCoveringOneUpToExactlyTheLimit) {
+  // A one-point hull at the scanner: every sector's extent is q. With the unit (1 + 2^-20) 2^-k
+  // the count d_j = ceil(q (1 + 2^-20) / unit) = ceil(q 2^k) is exact, so it can land exactly
+  // on an integer: d_j must be that integer (the smallest count that covers, SPEC step 3*), not
+  // one more; and exactly kMaxScanUnits (2^20) units is still a scan value, one unit more is
+  // scan_overflow naming the first sector.
+  const Vec2 at{0.25f, -0.5f};
+  const auto unit_for = [](int k) { return std::ldexp(1.0f + 0x1p-20f, -k); };
+  struct Case {
+    int k;
+    float q;
+    std::int32_t expected;
+  };
+  for (const Case c : {Case{10, 1.5f, 1536}, Case{10, 1.5f + 0x1p-20f, 1537}, Case{19, 2.0f, kMaxScanUnits},
+                       Case{12, 0.75f, 3072}}) {
+    const ScannerConfig sc{at.x, at.y, 0.0f, -kPiF, kPiF, 8, unit_for(c.k)};
+    const DirectRun r = run_sampling({at}, c.q, sc);
+    ASSERT_EQ(r.status, Status::safe) << "k " << c.k << " q " << c.q;
+    ASSERT_EQ(r.scan.size(), 8u);
+    for (const std::int32_t d : r.scan) EXPECT_EQ(d, c.expected) << "k " << c.k << " q " << c.q;
+  }
+  // 2^20 units and one ulp of q more: the count would be 2^20 + 1.
+  const ScannerConfig sc{at.x, at.y, 0.0f, -kPiF, kPiF, 8, unit_for(19)};
+  VehicleSpec spec = square_vehicle(1.0f);
+  spec.shape = {at};
+  spec.has_scanner = true;
+  spec.scanner = sc;
+  const auto vehicle = prepare(spec);
+  ASSERT_NE(vehicle, nullptr);
+  std::vector<SamplingVertexOf<float>> work(1);
+  std::vector<std::int32_t> scan(8, -77);
+  Diagnostic d;
+  const std::vector<Vec2> hull{at};
+  EXPECT_EQ(sampling(vehicle->scanner, std::span<const Vec2>(hull), std::nextafter(2.0f, 3.0f), std::span(work),
+                     std::span(scan), &d),
+            Status::scan_overflow);
+  EXPECT_STREQ(d.field, "scan");
+  EXPECT_EQ(d.index, 0);
+  EXPECT_EQ(d.limit, kMaxScanUnits);
+}
+
 TEST(Sampling, EmptyHullIsRefusedNamingTheHull) {
   // A direct call with no hull vertex: shape_empty, the diagnostic names the whole hull (index
   // -1, not vertex 0) and the scan stays untouched.
