@@ -904,6 +904,32 @@ TEST(InvalidInput, ScanOverflowOfTheCoordinates) {
   auto coarse = prepare(spec);
   ASSERT_NE(coarse, nullptr);
   expect_cycle_safe(*coarse, {0.0f, 0.0f, 0.0f, 0.0f}, "unit 0.1 mm");
+  // The largest |coordinate| counts whatever its sign and axis: 19.84 m as -x, +y or -y with the
+  // other coordinate 0.5 m (5e5 units, inside 2^20) is refused alike.
+  for (const Vec2 at : {Vec2{-19.8423767f, 0.5f}, Vec2{0.5f, 19.8423767f}, Vec2{0.5f, -19.8423767f}}) {
+    spec.shape = {at};
+    spec.scanner.x = at.x;
+    spec.scanner.y = at.y;
+    spec.scanner.unit = 1e-6f;
+    auto far = prepare(spec);
+    ASSERT_NE(far, nullptr);
+    expect_cycle_rejected(*far, {0.0f, 0.0f, 0.0f, 0.0f}, Status::scan_overflow, "scan", -1, "coordinates");
+  }
+  // Exactly 2^20 units is still resolvable: a coordinate of 2 m at the unit 2^-19 m is accepted,
+  // the next float above it refused.
+  for (const float x : {2.0f, std::nextafter(2.0f, 3.0f)}) {
+    spec.shape = {{x, 0.5f}};
+    spec.scanner.x = x;
+    spec.scanner.y = 0.5f;
+    spec.scanner.unit = 0x1p-19f;
+    auto edge = prepare(spec);
+    ASSERT_NE(edge, nullptr);
+    if (x == 2.0f) {
+      expect_cycle_safe(*edge, {0.0f, 0.0f, 0.0f, 0.0f}, "2 m at 2^-19 m: 2^20 units");
+    } else {
+      expect_cycle_rejected(*edge, {0.0f, 0.0f, 0.0f, 0.0f}, Status::scan_overflow, "scan", -1, "coordinates");
+    }
+  }
 }
 
 // ----- capacity ----------------------------------------------------------------------------------------
