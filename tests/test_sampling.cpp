@@ -743,6 +743,53 @@ TEST(Sampling, StoredCountIsTheSmallestCoveringOneUpToExactlyTheLimit) {
   EXPECT_EQ(d.limit, kMaxScanUnits);
 }
 
+TEST(Sampling, BufferRadiusAndHullOfADirectCallAreChecked) {
+  // IN-1 for step 3* on its own: q must be finite and >= 0, every hull coordinate finite; the
+  // diagnostic names q or the hull vertex and its coordinate, and no sector is written. A NaN q
+  // used to reach the sectors (and a negative one the coarse path's negative counts).
+  const std::vector<Vec2> square{{0.5f, 0.5f}, {-0.5f, 0.5f}, {-0.5f, -0.5f}, {0.5f, -0.5f}};
+  const ScannerConfig sc = scanner(0, 0, 0, -kPiF, kPiF, 16);
+  VehicleSpec spec = square_vehicle(0.5f);
+  spec.has_scanner = true;
+  spec.scanner = sc;
+  const auto vehicle = prepare(spec);
+  ASSERT_NE(vehicle, nullptr);
+  std::vector<SamplingVertexOf<float>> work(8);
+  const auto run = [&](const std::vector<Vec2>& hull, float q, Diagnostic* d) {
+    std::vector<std::int32_t> out(16, -77);
+    const Status st = sampling(vehicle->scanner, std::span<const Vec2>(hull), q, std::span(work), std::span(out), d);
+    for (const std::int32_t v : out) EXPECT_EQ(v, -77) << "a refused call writes no sector";
+    return st;
+  };
+  Diagnostic d;
+  for (const float q : {NAN, INFINITY, -INFINITY}) {
+    EXPECT_EQ(run(square, q, &d), Status::value_not_finite) << q;
+    EXPECT_STREQ(d.field, "q");
+    EXPECT_EQ(d.index, -1);
+  }
+  for (const float q : {-0x1p-149f, -1e-3f, -5.0f}) {
+    EXPECT_EQ(run(square, q, &d), Status::buffer_radius_negative) << q;
+    EXPECT_STREQ(d.field, "q");
+    EXPECT_EQ(d.value, static_cast<double>(q));
+    EXPECT_EQ(d.limit, 0.0);
+  }
+  // Zero is a buffer radius (the zone is the hull itself).
+  std::vector<std::int32_t> out(16, -77);
+  EXPECT_EQ(sampling(vehicle->scanner, std::span<const Vec2>(square), -0.0f, std::span(work), std::span(out), &d),
+            Status::safe);
+  for (std::size_t i = 0; i < square.size(); ++i) {
+    for (const int axis : {0, 1}) {
+      std::vector<Vec2> hull = square;
+      (axis == 0 ? hull[i].x : hull[i].y) = i % 2 == 0 ? NAN : -INFINITY;
+      EXPECT_EQ(run(hull, 0.1f, &d), Status::value_not_finite) << i << " " << axis;
+      EXPECT_STREQ(d.field, "hull");
+      EXPECT_EQ(d.index, static_cast<std::int32_t>(i));
+      EXPECT_STREQ(d.member, axis == 0 ? "x" : "y");
+    }
+  }
+  EXPECT_STREQ(status_name(Status::buffer_radius_negative), "buffer_radius_negative");
+}
+
 TEST(Sampling, EmptyHullIsRefusedNamingTheHull) {
   // A direct call with no hull vertex: shape_empty, the diagnostic names the whole hull (index
   // -1, not vertex 0) and the scan stays untouched.

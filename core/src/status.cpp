@@ -35,6 +35,7 @@ const char* status_name(Status status) noexcept {
     case Status::scan_overflow: return "scan_overflow";
     case Status::capacity_exceeded: return "capacity_exceeded";
     case Status::braking_angle_range_too_wide: return "braking_angle_range_too_wide";
+    case Status::buffer_radius_negative: return "buffer_radius_negative";
   }
   return "unknown_status";
 }
@@ -76,6 +77,7 @@ const char* rule_text(Status status) noexcept {
     case Status::capacity_exceeded: return "is the capacity given, but it needs";
     case Status::braking_angle_range_too_wide:
       return "rad of heading range is more than one turn (the zone would be meaningless), limit";
+    case Status::buffer_radius_negative: return "m is negative: a buffer radius must be at least";
   }
   return "is invalid";
 }

@@ -39,9 +39,10 @@ enum class Status : std::uint8_t {
   scan_overflow = 25,               ///< A sector distance beyond kMaxScanUnits units.
   capacity_exceeded = 26,           ///< A caller-provided buffer is too small; nothing was written.
   braking_angle_range_too_wide = 27,///< alpha_max - alpha_min above kMaxAngleRange (one turn).
+  buffer_radius_negative = 28,      ///< q < 0 given to step 3* (sampling) by a direct caller.
 };
 
-inline constexpr int kStatusCount = 28;
+inline constexpr int kStatusCount = 29;
 
 /// Canonical snake_case name of a status (the JSON `status` field), e.g. "braking_table_not_convex".
 [[nodiscard]] const char* status_name(Status status) noexcept;

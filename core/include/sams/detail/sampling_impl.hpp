@@ -202,6 +202,22 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
     return reject(d, Status::capacity_exceeded, "sampling_work", -1, nullptr,
                   static_cast<double>(work.size()), ng);
   }
+  // A direct caller's q and hull are inputs like any other (IN-1). A NaN would slip past the
+  // comparisons below (max_of keeps its first argument when they fail), and a negative q has
+  // no zone: the coarse path would store negative counts (a finding of the mutation review).
+  if (!is_finite(q_in)) {
+    return reject(d, Status::value_not_finite, "q", -1, nullptr, to_double(q_in), 0.0);
+  }
+  if (q_in < S(0)) {
+    return reject(d, Status::buffer_radius_negative, "q", -1, nullptr, to_double(q_in), 0.0);
+  }
+  for (std::int32_t i = 0; i < ng; ++i) {
+    const Vec2T<S>& p = hull[static_cast<std::size_t>(i)];
+    if (!is_finite(p.x) || !is_finite(p.y)) {
+      const bool x_bad = !is_finite(p.x);
+      return reject(d, Status::value_not_finite, "hull", i, x_bad ? "x" : "y", to_double(x_bad ? p.x : p.y), 0.0);
+    }
+  }
   // The zone's coordinates must be resolvable in scan units: float32 rounds W at ~2^-24 of its
   // largest coordinate M (the max over conv(W) is at a hull vertex), so d_j can stay within 1
   // unit of the exact zone (NUM-1) only while M / unit <= kMaxScanUnits (a property finding: a
