@@ -766,6 +766,9 @@ TEST(Sampling, BufferRadiusAndHullOfADirectCallAreChecked) {
     EXPECT_EQ(run(square, q, &d), Status::value_not_finite) << q;
     EXPECT_STREQ(d.field, "q");
     EXPECT_EQ(d.index, -1);
+    EXPECT_EQ(d.member, nullptr);
+    EXPECT_TRUE(std::isnan(q) ? std::isnan(d.value) : d.value == static_cast<double>(q)) << q;
+    EXPECT_EQ(d.limit, 0.0);
   }
   for (const float q : {-0x1p-149f, -1e-3f, -5.0f}) {
     EXPECT_EQ(run(square, q, &d), Status::buffer_radius_negative) << q;
@@ -785,8 +788,18 @@ TEST(Sampling, BufferRadiusAndHullOfADirectCallAreChecked) {
       EXPECT_STREQ(d.field, "hull");
       EXPECT_EQ(d.index, static_cast<std::int32_t>(i));
       EXPECT_STREQ(d.member, axis == 0 ? "x" : "y");
+      const double bad = axis == 0 ? hull[i].x : hull[i].y;
+      EXPECT_TRUE(std::isnan(bad) ? std::isnan(d.value) : d.value == bad) << i << " " << axis;
+      EXPECT_EQ(d.limit, 0.0);
     }
   }
+  // The degenerate zone of a direct call: a hull of two copies of the scanner's own point and
+  // q = 0 is that point, at distance 0 in every sector (no 0 / 0 on the way).
+  const std::vector<Vec2> point_twice{{0.0f, 0.0f}, {0.0f, 0.0f}};
+  std::fill(out.begin(), out.end(), -77);
+  EXPECT_EQ(sampling(vehicle->scanner, std::span<const Vec2>(point_twice), 0.0f, std::span(work), std::span(out), &d),
+            Status::safe);
+  for (const std::int32_t v : out) EXPECT_EQ(v, 0);
   EXPECT_STREQ(status_name(Status::buffer_radius_negative), "buffer_radius_negative");
 }
 
