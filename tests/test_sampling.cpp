@@ -660,6 +660,22 @@ TEST(Sampling, RepeatedVertexOutsideItsOwnArcIsCovered) {
   // The scanner on the repeated vertex, where the harness found most failures.
   const ScannerConfig on{5.0f, -0.01f, 0.3f, -kPiF, kPiF, 360, 0.001f};
   expect_sampling(hull, on, 0.1f, "repeated (5, -0.01), scanner on it");
+  // The same hull listed from each of its vertices: the zero-length edge then sits at every
+  // index, the first (whose normal comes from the last edge, across the wrap) and the last
+  // included, and every copy must inherit the normal before it whatever the list's start.
+  // Also with the vertex repeated three times (two zero-length edges in a row).
+  std::vector<Vec2> thrice_built = hull;
+  thrice_built.insert(thrice_built.begin() + 2, hull[1]);
+  const std::vector<Vec2>& thrice = thrice_built;
+  for (const std::vector<Vec2>* base : {&hull, &thrice}) {
+    for (std::size_t start = 0; start < base->size(); ++start) {
+      std::vector<Vec2> rotated(base->begin() + static_cast<std::ptrdiff_t>(start), base->end());
+      rotated.insert(rotated.end(), base->begin(), base->begin() + static_cast<std::ptrdiff_t>(start));
+      const std::string what = std::to_string(base->size()) + " vertices from index " + std::to_string(start);
+      expect_sampling(rotated, sc, 0.1f, what + ", scanner (1, 1)");
+      expect_sampling(rotated, on, 0.1f, what + ", scanner on the repeated vertex");
+    }
+  }
 }
 
 TEST(Sampling, RayThroughTheJunctionOfAnOffsetEdgeAndAnArc) {
@@ -773,6 +789,8 @@ TEST(Sampling, BufferRadiusAndHullOfADirectCallAreChecked) {
   for (const float q : {-0x1p-149f, -1e-3f, -5.0f}) {
     EXPECT_EQ(run(square, q, &d), Status::buffer_radius_negative) << q;
     EXPECT_STREQ(d.field, "q");
+    EXPECT_EQ(d.index, -1);
+    EXPECT_EQ(d.member, nullptr);
     EXPECT_EQ(d.value, static_cast<double>(q));
     EXPECT_EQ(d.limit, 0.0);
   }
