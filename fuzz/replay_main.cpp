@@ -3,7 +3,11 @@
 // file or a directory of files (recursively; *.md and *.txt notes are skipped), each passed once
 // to LLVMFuzzerTestOneInput in a child process, so that one failing input (a finding aborts)
 // does not hide the others. Prints every failure and a summary; exits 1 when any input failed.
-// SAMS_REPLAY_NOFORK=1 runs everything in this process (for a debugger).
+// As libFuzzer's -timeout, an input that runs longer than SAMS_REPLAY_TIMEOUT seconds (default
+// 10; 0 turns it off) fails: its child is ended by SIGALRM (status 142) and, as libFuzzer does,
+// the replay stops there (the rest would most likely hang alike, 10 s each). Every input of the
+// corpus takes milliseconds, so only a loop that never ends reaches the limit.
+// SAMS_REPLAY_NOFORK=1 runs everything in this process (for a debugger; no time limit).
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -28,6 +32,12 @@ void run(const std::filesystem::path& file) {
   LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
 }
 
+unsigned replay_timeout() {
+  const char* env = std::getenv("SAMS_REPLAY_TIMEOUT");
+  if (env == nullptr || *env == '\0') return 10;
+  return static_cast<unsigned>(std::strtoul(env, nullptr, 10));
+}
+
 /// 0 when the input passed; otherwise the exit status or signal.
 int replay(const std::filesystem::path& file, bool fork_each) {
   std::fprintf(stderr, "replay %s\n", file.c_str());
@@ -42,6 +52,7 @@ int replay(const std::filesystem::path& file, bool fork_each) {
     std::exit(2);
   }
   if (pid == 0) {
+    alarm(replay_timeout());  // the default action of SIGALRM ends the child
     run(file);
     std::fflush(nullptr);
     _exit(0);
@@ -52,6 +63,9 @@ int replay(const std::filesystem::path& file, bool fork_each) {
     std::exit(2);
   }
   if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM) {
+    std::fprintf(stderr, "TIMEOUT %s: still running after %u s (a loop that never ends?)\n", file.c_str(), replay_timeout());
+  }
   return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : 1;
 }
 
@@ -74,10 +88,18 @@ int main(int argc, char** argv) {
   }
   std::sort(files.begin(), files.end());
   std::vector<std::pair<std::filesystem::path, int>> failed;
+  std::size_t replayed = 0;
   for (const auto& file : files) {
-    if (const int st = replay(file, fork_each); st != 0) failed.emplace_back(file, st);
+    ++replayed;
+    if (const int st = replay(file, fork_each); st != 0) {
+      failed.emplace_back(file, st);
+      if (st == 128 + SIGALRM) break;
+    }
   }
-  std::printf("replayed %zu inputs, %zu failed\n", files.size(), failed.size());
+  if (replayed < files.size()) {
+    std::printf("stopped at a timeout: %zu of %zu inputs not replayed\n", files.size() - replayed, files.size());
+  }
+  std::printf("replayed %zu inputs, %zu failed\n", replayed, failed.size());
   for (const auto& [file, st] : failed) std::printf("FAILED %s (status %d)\n", file.c_str(), st);
   return failed.empty() ? 0 : 1;
 }
