@@ -272,12 +272,17 @@ struct DirectRun {
   std::vector<std::int32_t> scan;
 };
 
+/// `spec` prepared with the scanner `sc` (nullptr when prepare_vehicle refuses it).
+std::unique_ptr<Vehicle> prepare_with_scanner(VehicleSpec spec, const ScannerConfig& sc) {
+  spec.has_scanner = true;
+  spec.scanner = sc;
+  return prepare(spec);
+}
+
 DirectRun run_sampling(const std::vector<Vec2>& hull, float q, const ScannerConfig& sc) {
   VehicleSpec spec = square_vehicle(1.0f);
   spec.shape = hull;  // the scanner must lie in conv(shape), as it lies in conv(W) in a cycle
-  spec.has_scanner = true;
-  spec.scanner = sc;
-  auto vehicle = prepare(spec);
+  auto vehicle = prepare_with_scanner(spec, sc);
   DirectRun r{Status::safe, {}};
   if (!vehicle) return r;
   std::vector<SamplingVertexOf<float>> work(hull.size());
@@ -743,9 +748,7 @@ TEST(Sampling, StoredCountIsTheSmallestCoveringOneUpToExactlyTheLimit) {
   const ScannerConfig sc{at.x, at.y, 0.0f, -kPiF, kPiF, 8, unit_for(19)};
   VehicleSpec spec = square_vehicle(1.0f);
   spec.shape = {at};
-  spec.has_scanner = true;
-  spec.scanner = sc;
-  const auto vehicle = prepare(spec);
+  const auto vehicle = prepare_with_scanner(spec, sc);
   ASSERT_NE(vehicle, nullptr);
   std::vector<SamplingVertexOf<float>> work(1);
   std::vector<std::int32_t> scan(8, -77);
@@ -765,10 +768,7 @@ TEST(Sampling, BufferRadiusAndHullOfADirectCallAreChecked) {
   // used to reach the sectors (and a negative one the coarse path's negative counts).
   const std::vector<Vec2> square{{0.5f, 0.5f}, {-0.5f, 0.5f}, {-0.5f, -0.5f}, {0.5f, -0.5f}};
   const ScannerConfig sc = scanner(0, 0, 0, -kPiF, kPiF, 16);
-  VehicleSpec spec = square_vehicle(0.5f);
-  spec.has_scanner = true;
-  spec.scanner = sc;
-  const auto vehicle = prepare(spec);
+  const auto vehicle = prepare_with_scanner(square_vehicle(0.5f), sc);
   ASSERT_NE(vehicle, nullptr);
   std::vector<SamplingVertexOf<float>> work(8);
   const auto run = [&](const std::vector<Vec2>& hull, float q, Diagnostic* d) {
@@ -825,10 +825,7 @@ TEST(Sampling, EmptyHullIsRefusedNamingTheHull) {
   // A direct call with no hull vertex: shape_empty, the diagnostic names the whole hull (index
   // -1, not vertex 0) and the scan stays untouched.
   const ScannerConfig sc{0.0f, 0.0f, 0.0f, -kPiF, kPiF, 8, 0.01f};
-  VehicleSpec spec = square_vehicle(1.0f);
-  spec.has_scanner = true;
-  spec.scanner = sc;
-  const auto vehicle = prepare(spec);
+  const auto vehicle = prepare_with_scanner(square_vehicle(1.0f), sc);
   ASSERT_NE(vehicle, nullptr);
   std::vector<SamplingVertexOf<float>> work(4);
   std::vector<std::int32_t> out(static_cast<std::size_t>(sc.sectors), -77);
@@ -1075,10 +1072,7 @@ TEST(SamplingAngles, RayPseudoAnglesUnwrapLikeTheirAngles) {
     std::int32_t sectors;
   } cases[] = {{-kPiF, kPiF, 360}, {-2.0f, 1.0f, 7}, {0.5f, 3.0f, 1}, {-3.1f, -0.2f, 4096}, {0.0f, kPiF, 181}};
   for (const auto& c : cases) {
-    VehicleSpec spec = square_vehicle(0.5f);
-    spec.has_scanner = true;
-    spec.scanner = scanner(0.0f, 0.0f, 0.3f, c.fov_min, c.fov_max, c.sectors);
-    const auto vehicle = prepare(spec);
+    const auto vehicle = prepare_with_scanner(square_vehicle(0.5f), scanner(0.0f, 0.0f, 0.3f, c.fov_min, c.fov_max, c.sectors));
     ASSERT_NE(vehicle, nullptr) << "fov [" << c.fov_min << ", " << c.fov_max << "]";
     const PreparedScannerT<float>& prepared = vehicle->scanner;
     for (std::int32_t j = 0; j <= c.sectors; ++j) {
