@@ -38,8 +38,8 @@ unsigned replay_timeout() {
   return static_cast<unsigned>(std::strtoul(env, nullptr, 10));
 }
 
-/// 0 when the input passed; otherwise the exit status or signal.
-int replay(const std::filesystem::path& file, bool fork_each) {
+/// 0 when the input passed; otherwise the exit status or signal. `timeout` seconds per child.
+int replay(const std::filesystem::path& file, bool fork_each, unsigned timeout) {
   std::fprintf(stderr, "replay %s\n", file.c_str());
   if (!fork_each) {
     run(file);
@@ -52,7 +52,7 @@ int replay(const std::filesystem::path& file, bool fork_each) {
     std::exit(2);
   }
   if (pid == 0) {
-    alarm(replay_timeout());  // the default action of SIGALRM ends the child
+    alarm(timeout);  // the default action of SIGALRM ends the child
     run(file);
     std::fflush(nullptr);
     _exit(0);
@@ -64,7 +64,7 @@ int replay(const std::filesystem::path& file, bool fork_each) {
   }
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM) {
-    std::fprintf(stderr, "TIMEOUT %s: still running after %u s (a loop that never ends?)\n", file.c_str(), replay_timeout());
+    std::fprintf(stderr, "TIMEOUT %s: still running after %u s (a loop that never ends?)\n", file.c_str(), timeout);
   }
   return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : 1;
 }
@@ -88,10 +88,11 @@ int main(int argc, char** argv) {
   }
   std::sort(files.begin(), files.end());
   std::vector<std::pair<std::filesystem::path, int>> failed;
+  const unsigned timeout = replay_timeout();
   std::size_t replayed = 0;
   for (const auto& file : files) {
     ++replayed;
-    if (const int st = replay(file, fork_each); st != 0) {
+    if (const int st = replay(file, fork_each, timeout); st != 0) {
       failed.emplace_back(file, st);
       if (st == 128 + SIGALRM) break;
     }
