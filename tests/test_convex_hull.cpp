@@ -601,6 +601,12 @@ TEST(HullPrefilter, NeedleWithATiedDiagonalKeepsThePointsBesideItsTopEdge) {
   EXPECT_EQ(kept_beside, 8 * static_cast<int>(beside.size())) << "every point beside the edge is outside the octagon";
 }
 
+/// The prefilter's error band for an edge (ex, ey) of a point set whose largest |coordinate| is
+/// `largest` (convex_hull_impl.hpp): 16 eps M (|ex| + |ey|), eps = 2^-52.
+double prefilter_band(double largest, double ex, double ey) {
+  return 16 * 0x1p-52 * largest * (std::abs(ex) + std::abs(ey));
+}
+
 TEST(HullPrefilter, PointsOnAnEdgeKeepTheirPlaceWhereTheDoubleTestRoundsInward) {
   // The edge L -> R = -L passes through the origin; p = t L with t = m 2^-k (k from 40 to 90) lies
   // exactly on it, so it is not strictly inside the octagon and must be kept. Its differences
@@ -620,7 +626,7 @@ TEST(HullPrefilter, PointsOnAnEdgeKeepTheirPlaceWhereTheDoubleTestRoundsInward) 
     const double largest = std::max(-static_cast<double>(lx), -1.25 * static_cast<double>(ly));
     const double ex = -2.0 * lx;
     const double ey = -2.0 * ly;
-    const double band = 16 * 0x1p-52 * largest * (std::abs(ex) + std::abs(ey));
+    const double band = prefilter_band(largest, ex, ey);
     for (int i = 0; i < 30; ++i) {
       const float t = std::ldexp(static_cast<float>(2 * rng.in(0, 4095) + 1), -static_cast<int>(rng.in(40, 90)));
       const Vec2 v{t * lx, t * ly};
@@ -698,7 +704,7 @@ TEST(HullPrefilter, PointsOnEveryEdgeOfAnOffCentreOctagonAreKept) {
       const double ny = static_cast<double>(e1[0] - e0[0]);
       double largest = 0;
       for (const Vec2& v : points) largest = std::max({largest, std::fabs(static_cast<double>(v.x)), std::fabs(static_cast<double>(v.y))});
-      const double band = 16 * 0x1p-52 * largest * (std::abs(nx) + std::abs(ny));
+      const double band = prefilter_band(largest, nx, ny);
       for (const int m : {1, -1, 3, -3, 4095, -4095}) {
         const Vec2 v{static_cast<float>(std::ldexp(m * nx, -64)), static_cast<float>(std::ldexp(m * ny, -64))};
         ASSERT_EQ(static_cast<double>(v.x), std::ldexp(m * nx, -64));  // exact
