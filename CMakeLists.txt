@@ -18,6 +18,14 @@ if(SAMS_COVERAGE)
   add_link_options(--coverage)
 endif()
 
+# The fuzz replays' sanitizers (ASan + UBSan). Each folder builds the sanitized variant of its own
+# library with them (sams_core_sanitized, sams_reference_sanitized, sams_judge_sanitized,
+# sams_config_sanitized); fuzz/ only links them. _GLIBCXX_ASSERTIONS: std::span and std::array
+# bounds checks, which see an index past a span that ASan cannot (the core's spans view larger
+# caller buffers).
+set(SAMS_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+    -D_GLIBCXX_ASSERTIONS)
+
 enable_testing()
 
 add_subdirectory(core)

@@ -6,6 +6,11 @@ add_library(sams_config STATIC config_json.cpp)
 target_link_libraries(sams_config PUBLIC sams_core nlohmann_json::nlohmann_json)
 target_include_directories(sams_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(sams_config PRIVATE -Wall -Wextra)
+# The vehicle-file reader under ASan + UBSan: the code under test of the fuzz target `config_json`.
+add_library(sams_config_sanitized STATIC config_json.cpp)
+target_link_libraries(sams_config_sanitized PUBLIC sams_core_sanitized nlohmann_json::nlohmann_json)
+target_include_directories(sams_config_sanitized PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(sams_config_sanitized PRIVATE ${SAMS_SANITIZE})
 
 add_executable(sams main.cpp cli_common.cpp cmd_zone.cpp cmd_bench.cpp cmd_evidence.cpp svg.cpp)
 # sams evidence runs reports/evidence.py of this checkout against this build.
@@ -13,11 +18,9 @@ target_compile_definitions(sams PRIVATE SAMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" 
 target_link_libraries(sams PRIVATE sams_config)
 target_include_directories(sams PRIVATE ${PROJECT_SOURCE_DIR})  # scenes/demo_vehicle.hpp
 target_compile_options(sams PRIVATE -Wall -Wextra)
-# compare and replay: judged by reference/ (MPFR reference, oracles); alloc_count.cpp counts
-# operator new for replay's DET-1 check.
-target_sources(sams PRIVATE cmd_compare.cpp cmd_replay.cpp replay_case.cpp replay_checks.cpp replay_bm1.cpp
-                            alloc_count.cpp)
-target_link_libraries(sams PRIVATE sams_reference)
+# compare and replay: judged by judge/ (MPFR reference, oracles, the allocation counter of DET-1).
+target_sources(sams PRIVATE cmd_compare.cpp cmd_replay.cpp replay_case.cpp replay_checks.cpp replay_bm1.cpp)
+target_link_libraries(sams PRIVATE sams_judge)
 target_sources(sams PRIVATE cmd_simulate.cpp)  # the §6.2 simulator (reference/simulator.hpp, via sams_reference)
 
 # Tests (label "cli"): one ctest per malformed input of tests/error_cases.txt, plus the positive

@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fuzz/fuzz_input.hpp"
+#include "judge/fuzz_record.hpp"
 
 namespace sams::cli {
 namespace {
@@ -208,8 +208,8 @@ bool is_binary(const std::string& bytes) {
 }
 
 void decode_record(const std::string& bytes, ReplayCase* out) {
-  fuzz::ZoneInput in;
-  fuzz::decode_zone(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), &in);
+  judge::ZoneInput in;
+  judge::decode_zone(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), &in);
   out->format = "fuzz_zone_record";
   out->shape = in.shape;
   out->braking = in.braking;
@@ -218,7 +218,7 @@ void decode_record(const std::string& bytes, ReplayCase* out) {
   out->has_scanner = in.config.has_scanner;
   out->scanner = in.config.scanner;
   out->box = in.box;
-  constexpr std::size_t record = fuzz::Layout::kRecordSize;
+  constexpr std::size_t record = judge::Layout::kRecordSize;
   if (bytes.size() > record) {
     out->note = std::to_string(bytes.size() - record) + " bytes beyond the " + std::to_string(record) +
                 "-byte record are ignored, as decode_zone does";

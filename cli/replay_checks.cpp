@@ -11,10 +11,12 @@
 #include <memory>
 
 #include "reference/oracle_tangent.hpp"
-#include "reference/compare.hpp"
+#include "judge/num1.hpp"
 #include "reference/oracle_braking.hpp"
 #include "reference/oracle_geometry.hpp"
-#include "reference/oracle_suite.hpp"
+#include "judge/sc1.hpp"
+#include "judge/suite.hpp"
+#include "reference/oracle_points.hpp"
 #include "reference/reference.hpp"
 #include "sams/pipeline.hpp"
 
@@ -487,20 +489,13 @@ ReplayCheck bm2_check(const oracle::BrakingCoverageReport& r) {
   return verdict("BM-2", r.holds, d, r.worst_excess);
 }
 
-ReplayCheck sc1_check(const oracle::ScanReport& r) {
-  std::string d = std::to_string(r.sectors) + " sectors: worst shortfall " +
-                  num(static_cast<double>(r.worst_shortfall_units)) + " units (sector " +
-                  std::to_string(r.worst_short_sector) + "), worst excess over 1.002 extent + 1 unit " +
-                  num(static_cast<double>(r.worst_excess_units)) + " units (sector " +
-                  std::to_string(r.worst_excess_sector) + ")";
-  if (!r.covered) d = "A(W; q) in the field of view is not inside the scan field; " + d;
-  if (!r.tight) d = "a d_j is larger than the exact extent allows; " + d;
-  if (!r.sampling_agrees) d = "the sampled cross-check disagrees; " + d;
-  return verdict("SC-1", r.holds(), d,
-                 static_cast<double>(std::max(r.worst_shortfall_units, r.worst_excess_units)));
+ReplayCheck sc1_check(const judge::Verdict& v) {
+  return verdict("SC-1", !v.failed(), std::to_string(v.cases) + " sectors (judge/sc1.hpp): worst " + num(v.worst) +
+                                          " units beyond the limit; " + v.witness,
+                 v.worst);
 }
 
-std::string scalar_summary(const reference::Comparison& c) {
+std::string scalar_summary(const judge::Comparison& c) {
   return "worst " + c.worst_name + " at " + num(c.worst_error) + " of its bound (scale " + num(c.scale) +
          " m, point bound " + num(c.point_bound) + " m)";
 }
@@ -602,7 +597,7 @@ ReplayResult run_replay_checks(const VehicleConfig& config, const VelocityBox& b
       out.checks.push_back(not_run(id, why));
     }
     // NUM-1 still demands the same answer from the reference.
-    const reference::Comparison c = reference::compare(config, box);
+    const judge::Comparison c = judge::compare(config, box);
     out.reference_status = status_name(c.status_ref);
     out.checks.push_back(verdict("NUM-1", c.num1_holds,
                                  std::string("float32 core ") + status_name(c.status_f32) + ", MPFR reference " +
@@ -624,7 +619,7 @@ ReplayResult run_replay_checks(const VehicleConfig& config, const VelocityBox& b
                                      num(static_cast<double>(tangent.worst)) + " of the allowed distance, at W[" +
                                      std::to_string(tangent.worst_index) + "]";
   if (ref.status == Status::safe) {
-    const oracle::SuiteReport s = oracle::check_zone(config, box, f32, ref);
+    const judge::SuiteReport s = judge::check_zone(config, box, f32, ref);
     out.checks.push_back(bm2_check(s.bm2));
     out.checks.push_back(verdict("SZ-1", s.sz1.holds && tangent.holds,
                                  sweep_detail(s.sz1, "the reference's step 2, q = 0") + "; " + tangent_detail,
@@ -639,8 +634,8 @@ ReplayResult run_replay_checks(const VehicleConfig& config, const VelocityBox& b
     out.checks.push_back(s.has_scan ? sc1_check(s.sc1) : not_run("SC-1", "no scanner"));
   } else {
     // The reference rejects what the core accepted (NUM-1 fails below); the oracles that need
-    // only the float zone still run, as oracle::check_zone composes them.
-    const oracle::SuiteOptions o;
+    // only the float zone still run, as judge::check_zone composes them.
+    const judge::SuiteOptions o;
     out.checks.push_back(bm2_check(oracle::check_braking_box(config, box, f32.box, o.bm_grid, o.bm_random, o.sweep.seed)));
     out.checks.push_back(verdict("SZ-1", tangent.holds,
                                  tangent_detail + "; the sweep of the reference's step 2 not run (the reference "
@@ -655,7 +650,7 @@ ReplayResult run_replay_checks(const VehicleConfig& config, const VelocityBox& b
     out.checks.push_back(verdict("SZ-3", sz3.holds, sweep_detail(sz3, "A(W; q) over the velocity box"),
                                  static_cast<double>(sz3.worst_excess)));
     out.checks.push_back(config.has_scanner
-                             ? sc1_check(oracle::check_scan(w, f32.radius.q, config.scanner, f32.scan, o.scan_sampling))
+                             ? sc1_check(judge::judge_sc1(std::span<const oracle::P2>(w), f32.radius.q, config.scanner, f32.scan))
                              : not_run("SC-1", "no scanner"));
   }
   const std::string hull = hull_problem(first.points(), first.hull());
@@ -663,7 +658,7 @@ ReplayResult run_replay_checks(const VehicleConfig& config, const VelocityBox& b
                                                        std::to_string(first.points().size()) +
                                                        " points: counter-clockwise, convex, complete")
                                     : fail("HULL", hull));
-  const reference::Comparison c = reference::compare_zones(f32, ref);
+  const judge::Comparison c = judge::compare_zones(f32, ref, config.has_scanner ? &config.scanner : nullptr);
   if (!c.compared) {
     out.checks.push_back(fail("NUM-1", std::string("float32 core safe, MPFR reference ") + out.reference_status));
     out.checks.push_back(not_run("NUM-2", "the reference has no zone"));

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "alloc_count.hpp"
+#include "judge/alloc_count.hpp"
 #include "sams/types.hpp"
 #include "sams/vehicle.hpp"
 

@@ -1,5 +1,5 @@
 # The production core: float32, C++ standard library only, strict warnings.
-add_library(sams_core
+set(SAMS_CORE_SOURCES
   src/status.cpp
   src/vehicle.cpp
   src/braking_model.cpp
@@ -7,12 +7,19 @@ add_library(sams_core
   src/convex_hull.cpp
   src/sampling.cpp
   src/pipeline.cpp)
+add_library(sams_core ${SAMS_CORE_SOURCES})
 add_library(sams::core ALIAS sams_core)
 target_include_directories(sams_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(sams_core PUBLIC cxx_std_20)
 target_compile_options(sams_core PRIVATE
   -Wall -Wextra -Wconversion -Wdouble-promotion -Wswitch-enum -Wshadow -Werror
   -fno-exceptions -fno-rtti)
+
+# The same core under ASan + UBSan, for the fuzz replays (fuzz/CMakeLists.txt).
+add_library(sams_core_sanitized STATIC ${SAMS_CORE_SOURCES})
+target_include_directories(sams_core_sanitized PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(sams_core_sanitized PUBLIC cxx_std_20)
+target_compile_options(sams_core_sanitized PRIVATE ${SAMS_SANITIZE} -fno-exceptions)
 
 # Mutation testing (issue 7, reports/mutation/mutate.py): SAMS_CORE_OVERLAY names a full copy of
 # core/include into which the tool writes one mutant at a time. Every target that compiles

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <memory>
 
-#include "fuzz/domain_oracle.hpp"
 #include "fuzz/fuzz_input.hpp"
+#include "judge/bm.hpp"
+#include "judge/core_run.hpp"
+#include "judge/domain.hpp"
 #ifdef SAMS_LIBFUZZER
 #include "fuzz/zone_mutator.hpp"
 #endif
@@ -22,10 +24,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static auto vehicle = std::make_unique<Vehicle>();
   Status prepared;
   {
-    fuzz::FpTrap trap;
+    judge::FpTrap trap;
     prepared = prepare_vehicle(in.config, vehicle.get());
   }
-  const bool config_ok = fuzz::finite_config(in.config) && fuzz::table_and_shape_in_domain(in.config);
+  const judge::Domain config_domain = judge::config_in_domain(in.config);
+  if (config_domain == judge::Domain::borderline) return 0;  // the float core may go either way
+  const bool config_ok = config_domain == judge::Domain::inside;
   if (prepared != Status::safe) {
     if (config_ok) fuzz::report_finding("IN-1", "a configuration inside SPEC §3 was rejected");
     return 0;
@@ -34,20 +38,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   BrakingBox box;
   Status st;
   {
-    fuzz::FpTrap trap;
+    judge::FpTrap trap;
     st = braking_model_interval(*vehicle, in.box, &box);
   }
-  const fuzz::Domain domain =
-      fuzz::finite_box(in.box) ? fuzz::velocity_in_domain(in.config, in.box) : fuzz::Domain::outside;
+  const judge::Domain domain =
+      judge::finite_box(in.box) ? judge::velocity_in_domain(in.config, in.box) : judge::Domain::outside;
   if (st != Status::safe) {
-    if (domain == fuzz::Domain::inside) fuzz::report_finding("IN-1", "a velocity box inside SPEC §3 was rejected");
+    if (domain == judge::Domain::inside) fuzz::report_finding("IN-1", "a velocity box inside SPEC §3 was rejected");
     return 0;
   }
-  if (domain == fuzz::Domain::outside) fuzz::report_finding("IN-1", "a velocity box outside SPEC §3 answered safe");
+  if (domain == judge::Domain::outside) fuzz::report_finding("IN-1", "a velocity box outside SPEC §3 answered safe");
   if (!std::isfinite(box.s_min) || !std::isfinite(box.s_max) || !std::isfinite(box.alpha_min) ||
       !std::isfinite(box.alpha_max)) {
     fuzz::report_finding("OVF-1", "a braking box bound is not finite");
   }
-  fuzz::judge_bm2(in.config, in.box, box, 6);
+  fuzz::require(judge::judge_bm2_grid(in.config, in.box, box, 6));
   return 0;
 }

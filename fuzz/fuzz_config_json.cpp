@@ -4,7 +4,7 @@
 // Never a crash, always a status: a crash, an escaping exception, UB or a trapped FP exception is
 // a finding; so is a rejection without a status or a sentence, a status name that neither the CLI nor the
 // core defines, a core rejection whose sentence (cli::core_failure) does not carry the core's status
-// name, and an IN-1 disagreement with domain_oracle.hpp (a parsed configuration outside SPEC §3
+// name, and an IN-1 disagreement with judge/domain.hpp (a parsed configuration outside SPEC §3
 // accepted, or one inside rejected; borderline ones are not judged).
 #include <cstdio>
 #include <cstring>
@@ -13,8 +13,9 @@
 #include <string_view>
 
 #include "config_json.hpp"
-#include "fuzz/domain_oracle.hpp"
 #include "fuzz/fuzz_input.hpp"
+#include "judge/core_run.hpp"
+#include "judge/domain.hpp"
 #include "sams/vehicle.hpp"
 
 namespace {
@@ -54,15 +55,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Diagnostic diagnostic;
   Status st;
   {
-    fuzz::FpTrap trap;
+    judge::FpTrap trap;
     st = prepare_vehicle(config, vehicle.get(), &diagnostic);
   }
-  const fuzz::Domain domain = fuzz::config_in_domain(config);
+  const judge::Domain domain = judge::config_in_domain(config);
   if (st == Status::safe) {
-    if (domain == fuzz::Domain::outside) fuzz::report_finding("IN-1", "a configuration outside SPEC §3 was accepted");
+    if (domain == judge::Domain::outside) fuzz::report_finding("IN-1", "a configuration outside SPEC §3 was accepted");
     return 0;
   }
-  if (domain == fuzz::Domain::inside) {
+  if (domain == judge::Domain::inside) {
     std::fprintf(stderr, "prepare_vehicle: %s\n", status_name(st));
     fuzz::report_finding("IN-1", "a configuration inside SPEC §3 was rejected");
   }

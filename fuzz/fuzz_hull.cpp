@@ -5,7 +5,7 @@
 // Findings: a point outside the hull, a vertex not from the input, a collinear, clockwise or
 // reflex turn, a duplicate vertex, a first vertex that is not the lexicographically smallest, a
 // write past a buffer (sentinels), a crash or trapped FP exception. The core's predicate is exact
-// for float points, so every check is exact too: fuzz::orientation_sign_exact (long double with
+// for float points, so every check is exact too: judge::orientation_sign_exact (long double with
 // Shewchuk's error bound, then an exact expansion of the determinant; no core code).
 //
 // Cost (>= 50,000 exec/s on one core): the oracle runs without coverage or sanitizer
@@ -18,8 +18,9 @@
 #include <limits>
 #include <vector>
 
-#include "fuzz/domain_oracle.hpp"
 #include "fuzz/fuzz_input.hpp"
+#include "judge/core_run.hpp"
+#include "judge/domain.hpp"
 #include "sams/convex_hull.hpp"
 
 
@@ -28,7 +29,7 @@ namespace {
 constexpr std::size_t kMaxPoints = 64;
 
 SAMS_FUZZ_JUDGE int orientation(const sams::Vec2& a, const sams::Vec2& b, const sams::Vec2& c) {
-  return sams::fuzz::orientation_sign_exact(a, b, c);
+  return sams::judge::orientation_sign_exact(a, b, c);
 }
 
 SAMS_FUZZ_JUDGE bool less(const sams::Vec2& a, const sams::Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
@@ -166,7 +167,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::int32_t k = 0;
   sams::Status st;
   {
-    sams::fuzz::FpTrap trap;
+    sams::judge::FpTrap trap;
     st = sams::convex_hull(std::span<const Vec2>(points, n), std::span<Vec2>(scratch, n), std::span<Vec2>(hull, 2 * n), &k);
   }
   if (st != sams::Status::safe) sams::fuzz::report_finding("hull", "a non-empty point set was refused");

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Target `zone_diff_mpfr` (nightly): the zone record -> the float32 core (FP traps on) -> the MPFR
-// reference (reference_zone_mpfr, 30 digits) -> reference::compare_zones (NUM-1 with the bounds of
-// compare.hpp, NUM-2: A(W_ref; q_A,ref + q_B,ref) inside A(W_f32; q_f32)) -> oracle::check_zone
+// reference (reference_zone_mpfr, 30 digits) -> judge::compare_zones (NUM-1 with judge/num1.hpp's
+// bounds, NUM-2: A(W_ref; q_A,ref + q_B,ref) inside A(W_f32; q_f32)) -> judge::check_zone
 // (BM-2 in MPFR with its analytic extremes, SZ-1 on the reference's step 2, SZ-2 on the float zone
-// and on the margin-free reference zone, SZ-3, SC-1 on every sector).
-// Findings: as `zone_diff` (crash, UB, FP trap, IN-1 against domain_oracle.hpp), plus every
+// and on the margin-free reference zone, SZ-3, SC-1 on every sector). Every judge at Depth::exhaustive.
+// Findings: as `zone_diff` (crash, UB, FP trap, IN-1 against judge/domain.hpp), plus every
 // requirement of the suite; a status different from the reference's is NUM-1 unless the input is
 // borderline. Slow (MPFR): run nightly; the ctest replay of its corpus stays small.
 #include <cmath>
@@ -12,43 +12,24 @@
 #include <cstdlib>
 #include <string>
 
-#include "fuzz/zone_harness.hpp"
-#include "reference/compare.hpp"
-#include "reference/oracle_suite.hpp"
+#include "fuzz/fuzz_input.hpp"
+#include "judge/containment.hpp"
+#include "judge/core_run.hpp"
+#include "judge/domain.hpp"
+#include "judge/num1.hpp"
+#include "judge/suite.hpp"
+#include "reference/oracle_points.hpp"
 #ifdef SAMS_LIBFUZZER
 #include "fuzz/zone_mutator.hpp"
 #endif
 
 namespace {
 
-/// compare.hpp's NUM-1 verdict again on every output but d_j, with each bound raised to float32's
-/// resolution at the reference value (fuzz::float_resolution): true when they all hold. The d_j
-/// are judged by fuzz::judge_scan_num1.
-bool within_float_resolution(const sams::reference::ReferenceZone<float>& f, const sams::reference::ReferenceZone<sams::reference::Mp>& r,
-                             const sams::reference::Comparison& c) {
-  const auto holds = [](double fv, const sams::reference::Mp& rv, double bound) {
-    const double ref = static_cast<double>(rv);
-    const double allowed = std::fmax(bound, sams::fuzz::float_resolution(ref));
-    return static_cast<double>(abs(sams::reference::Mp(fv) - rv)) <= allowed;
-  };
-  const double pb = c.point_bound, ab = c.alpha_bound;
-  if (!holds(f.box.s_min, r.box.s_min, pb) || !holds(f.box.s_max, r.box.s_max, pb) ||
-      !holds(f.box.alpha_min, r.box.alpha_min, ab) || !holds(f.box.alpha_max, r.box.alpha_max, ab) ||
-      !holds(f.radius.q, r.radius.q, pb) || f.points.size() != r.points.size() || f.scan.size() != r.scan.size()) {
-    return false;
-  }
-  for (std::size_t k = 0; k < r.points.size(); ++k) {
-    if (!holds(f.points[k].x, r.points[k].x, pb) || !holds(f.points[k].y, r.points[k].y, pb)) return false;
-  }
-  return true;
-}
-
 /// A failure of the oracle suite is a finding when its own worst witness fails on the harness's
-/// zone too (fuzz::FastZone, fuzz::sector_extent: other membership and extent code on the same
-/// exact hull); a witness that holds there is a disagreement between two oracles, reported on
+/// zone too (judge::FastZone: other membership code on the same exact hull); a witness that holds there is a disagreement between two oracles, reported on
 /// stderr only (it was how the old gift-wrapping hull's dropped vertices showed).
 void confirm_suite(const sams::VehicleConfig& config, const sams::reference::ReferenceZone<float>& zone,
-                   const sams::reference::ReferenceZone<sams::reference::Mp>& ref, const sams::oracle::SuiteReport& suite) {
+                   const sams::reference::ReferenceZone<sams::reference::Mp>& ref, const sams::judge::SuiteReport& suite) {
   using namespace sams;
   using oracle::P2;
   using oracle::Real;
@@ -58,7 +39,7 @@ void confirm_suite(const sams::VehicleConfig& config, const sams::reference::Ref
     std::fprintf(stderr, "%s witness: s=%.12Lg alpha=%.12Lg lambda=%.6Lg p=(%.9Lg, %.9Lg) -> (%.12Lg, %.12Lg)\n", what, r.s,
                  r.alpha, r.lambda, r.footprint_point.x, r.footprint_point.y, r.image.x, r.image.y);
   };
-  const fuzz::FastZone a = fuzz::float_zone(zone);
+  const judge::FastZone a = judge::float_zone(zone);
   const std::vector<P2> w_ref = oracle::to_oracle_points(ref.points);
   if (!suite.sz1.holds) {
     witness("SZ-1", suite.sz1);
@@ -87,7 +68,7 @@ void confirm_suite(const sams::VehicleConfig& config, const sams::reference::Ref
       const std::vector<P2> m = oracle::to_oracle_points(mid);
       points.insert(points.end(), m.begin(), m.end());
     }
-    if (fuzz::FastZone(points, 0).excess(suite.sz1.image) > 0) fuzz::report_finding("SZ-1", "a motion leaves conv(R u its step-2 points)");
+    if (judge::FastZone(points, 0).excess(suite.sz1.image) > 0) fuzz::report_finding("SZ-1", "a motion leaves conv(R u its step-2 points)");
   }
   if (!suite.sz2.holds) {
     witness("SZ-2", suite.sz2);
@@ -95,7 +76,7 @@ void confirm_suite(const sams::VehicleConfig& config, const sams::reference::Ref
   }
   if (!suite.sz2_margin_free.holds) {
     witness("SZ-2 (margin-free)", suite.sz2_margin_free);
-    const fuzz::FastZone mf(w_ref, static_cast<Real>(Mp(ref.radius.q_a + ref.radius.q_b)));
+    const judge::FastZone mf(w_ref, static_cast<Real>(Mp(ref.radius.q_a + ref.radius.q_b)));
     if (mf.excess(suite.sz2_margin_free.image) > 0) {
       fuzz::report_finding("SZ-2", "a motion of the reference box leaves the margin-free reference zone A(W_ref; q_A + q_B)");
     }
@@ -104,12 +85,7 @@ void confirm_suite(const sams::VehicleConfig& config, const sams::reference::Ref
     witness("SZ-3", suite.sz3);
     if (a.excess(suite.sz3.image) > 0) fuzz::report_finding("SZ-3", "the area swept while braking leaves A(W; q)");
   }
-  if (suite.has_scan && !suite.sc1.holds()) {
-    fuzz::ScanGeometry g = fuzz::scan_geometry(zone.points, zone.radius.q, config.scanner);
-    for (const int j : {suite.sc1.worst_short_sector, suite.sc1.worst_excess_sector}) {
-      if (j >= 0) fuzz::judge_scan(g, zone.scan, config.scanner, static_cast<std::size_t>(j), zone.scan.size());
-    }
-  }
+  if (suite.has_scan) fuzz::require(suite.sc1);  // SC-1 is judge_sc1 itself: no second opinion
   std::fprintf(stderr, "the suite's witnesses hold on the harness's zone: an oracle disagreement, not a finding\n");
 }
 
@@ -117,17 +93,20 @@ void confirm_suite(const sams::VehicleConfig& config, const sams::reference::Ref
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace sams;
-  using fuzz::Domain;
-  fuzz::ZoneInput in;
-  fuzz::decode_zone(data, size, &in);
+  using judge::Domain;
+  judge::ZoneInput in;
+  judge::decode_zone(data, size, &in);
   fuzz::g_current_input = &in;
-  const fuzz::CoreZone core = fuzz::run_core(in.config, in.box);
-  const Domain domain = fuzz::input_domain(in.config, in.box);
-  fuzz::judge_domain(in.config, in.box, core, domain);
+  judge::CoreRunOptions run;
+  run.trap = true;
+  const judge::CoreZone core = judge::run_core(in.config, in.box, run);
+  fuzz::require(core.buffers);
+  const Domain domain = judge::input_domain(in.config, in.box);
+  fuzz::require(judge::judge_in1(in.config, in.box, core, domain));
   if (core.prepared != Status::safe) {
     // The reference prepares the same configuration (and must refuse it too); skip the MPFR cost
     // of a configuration that is plainly outside.
-    if (!fuzz::finite_config(in.config)) return 0;
+    if (!judge::finite_config(in.config)) return 0;
   }
   const reference::ReferenceZone<reference::Mp> ref = reference::reference_zone_mpfr(in.config, in.box);
   if (ref.status != core.status) {
@@ -136,54 +115,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (domain != Domain::inside || ref.status == Status::scan_overflow || core.status == Status::scan_overflow) return 0;
     }
     std::fprintf(stderr, "float32 %s, MPFR %s (domain: %s)\n", status_name(core.status), status_name(ref.status),
-                 fuzz::domain_name(domain));
+                 judge::domain_name(domain));
     static std::string what;
     what = std::string("the float32 status differs from the MPFR reference's (") + status_name(core.status) + " vs " +
            status_name(ref.status) + ")";
     fuzz::report_finding("NUM-1", what.c_str());
   }
   if (core.status != Status::safe) return 0;
-  reference::Comparison cmp = reference::compare_zones(core.zone, ref);
-  if (!cmp.num1_holds && cmp.worst_name != "status") {
-    // The d_j by fuzz::judge_scan_num1 (which also judges the MPFR d_j against the MPFR zone),
-    // every other output with its bound raised to float32's resolution (fuzz_input.hpp).
-    fuzz::ScanNum1 d;
-    if (fuzz::scans_differ(core.zone.scan, ref.scan)) {
-      d = fuzz::judge_scan_num1(core.zone, ref.scan, oracle::to_oracle_points(ref.points),
-                                static_cast<oracle::Real>(ref.radius.q), in.config.scanner, "MPFR");
-    }
-    if (d.worst >= 0) {
-      cmp.worst_name = "d[" + std::to_string(d.worst) + "]";
-      cmp.worst_index = static_cast<int>(d.worst);
-      std::fprintf(stderr, "d[%ld]: %.4Lg units beyond the bound; exact extent of the f32 zone %.9Lg units, of the MPFR zone %.9Lg units\n",
-                   d.worst, d.excess, d.float_extent, d.ref_extent);
-    } else if (within_float_resolution(core.zone, ref, cmp)) {
-      cmp.num1_holds = true;
-    }
-  }
-  if (!cmp.num1_holds) {
-    std::fprintf(stderr, "%s\n", reference::comparison_json(cmp).substr(0, 2000).c_str());
-    std::fprintf(stderr, "worst %s: normalised error %.4g\n", cmp.worst_name.c_str(), cmp.worst_error);
-    const std::string kind = cmp.worst_name.substr(0, cmp.worst_name.find('['));
-    static std::string what;
-    what = "a float32 output (" + (kind == "W" ? std::string("W") : kind) + ") is beyond the NUM-1 bound of the MPFR reference";
-    fuzz::report_finding("NUM-1", what.c_str());
-  }
-  if (!cmp.num2_holds) {
-    std::fprintf(stderr, "NUM-2: worst excess %.6g m (inner q %.9g, %zu points)\n", cmp.num2_worst_excess,
-                 cmp.num2_inner_q, cmp.num2_points);
-    // Confirmed by the harness's own membership test, with the same boundary samples.
-    const std::vector<oracle::P2> inner = oracle::to_oracle_points(ref.points);
-    oracle::P2 worst{};
-    const oracle::Real excess = fuzz::containment_excess(fuzz::float_zone(core.zone), inner,
-                                                         static_cast<oracle::Real>(reference::Mp(ref.radius.q_a + ref.radius.q_b)), &worst);
-    if (excess > 0) {
-      std::fprintf(stderr, "exact hull: (%.12Lg, %.12Lg) is %.6Lg m outside\n", worst.x, worst.y, excess);
-      fuzz::report_finding("NUM-2", "the margin-free reference zone is not inside the float32 zone");
-    }
-    std::fprintf(stderr, "NUM-2 not confirmed by the harness (worst %.6Lg m): an oracle disagreement\n", excess);
-  }
-  oracle::SuiteOptions options;
+  const judge::Comparison cmp =
+      judge::compare_zones(core.zone, ref, in.config.has_scanner ? &in.config.scanner : nullptr);
+  if (!cmp.num1_holds) std::fprintf(stderr, "%s\n", judge::comparison_json(cmp).substr(0, 2000).c_str());
+  fuzz::require(cmp.num1());
+  fuzz::require(cmp.num2());
+  judge::SuiteOptions options;
   options.bm_grid = 9;
   options.bm_random = 16;
   options.sweep.lambdas = 9;
@@ -192,7 +136,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   options.sweep.grid = 3;
   options.sweep.random_configs = 4;
   options.scan_sampling = 0;
-  const oracle::SuiteReport suite = oracle::check_zone(in.config, in.box, core.zone, ref, options);
+  const judge::SuiteReport suite = judge::check_zone(in.config, in.box, core.zone, ref, options);
   if (!suite.holds()) {
     std::fprintf(stderr, "%s", suite.summary().c_str());
     confirm_suite(in.config, core.zone, ref, suite);

@@ -17,12 +17,12 @@ foreach(group IN LISTS SAMS_PROPERTY_GROUPS SAMS_REFERENCE_PROPERTY_GROUPS)
     SAMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(properties_${group} PRIVATE sams_core rapidcheck rapidcheck_gtest GTest::gtest GTest::gtest_main)
   if(group STREQUAL "det1")
-    target_sources(properties_det1 PRIVATE ${PROJECT_SOURCE_DIR}/cli/alloc_count.cpp)
+    target_link_libraries(properties_det1 PRIVATE sams_judge)  # the allocation counter of DET-1
   endif()
   # An oracle check costs ~15 ms, a core run ~20 us: the fast tier sizes each group to seconds.
   set(cases 300)
   if(group IN_LIST SAMS_REFERENCE_PROPERTY_GROUPS)
-    target_link_libraries(properties_${group} PRIVATE sams_reference)
+    target_link_libraries(properties_${group} PRIVATE sams_judge)
     set(cases 60)
   endif()
   # BM-3 as SPEC words it fails on known vehicles (A3a, and eq. 12's missing cross term; see

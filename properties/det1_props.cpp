@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // DET-1: the production path allocates nothing (global operator new is counted in this
-// executable, cli/alloc_count.cpp; tests/test_no_allocation also counts malloc) and gives
+// executable, judge/alloc_count.cpp; tests/test_no_allocation also counts malloc) and gives
 // bit-identical results for identical inputs.
 #include <cstring>
 
-#include "cli/alloc_count.hpp"
+#include "judge/alloc_count.hpp"
 #include "properties/support.hpp"
 
 RC_GTEST_PROP(DET1, productionPathAllocatesNothing, ()) {
@@ -15,10 +15,10 @@ RC_GTEST_PROP(DET1, productionPathAllocatesNothing, ()) {
   const sams::VehicleConfig config = c.config();
   const sams::ZoneBuffers buffers = storage->buffers();
   sams::Zone zone;
-  const long before = sams::cli::allocation_count();
+  const long before = sams::judge::allocation_count();
   const sams::Status prepared = sams::prepare_vehicle(config, vehicle.get());
   const sams::Status st = prepared == sams::Status::safe ? sams::compute_zone(*vehicle, c.box, buffers, &zone) : prepared;
-  const long allocations = sams::cli::allocation_count() - before;
+  const long allocations = sams::judge::allocation_count() - before;
   RC_CLASSIFY(st == sams::Status::safe, "safe");
   sams::props::keep_if_failing(allocations == 0, c, "DET1_productionPathAllocatesNothing",
                                std::to_string(allocations) + " allocations in prepare_vehicle + compute_zone");

@@ -12,6 +12,6 @@ RC_GTEST_PROP(SC1, scanCoversTheZoneAndIsTight, ()) {
   RC_CLASSIFY(c.scanner.fov_max - c.scanner.fov_min > 6.28f, "full circle");
   sams::props::OracleRun run(c);
   RC_PRE(run.checked);
-  sams::props::keep_if_failing(run.report.has_scan && run.report.sc1.holds(), c, "SC1_scanCoversTheZoneAndIsTight",
+  sams::props::keep_if_failing(run.report.has_scan && run.report.sc1.passed(), c, "SC1_scanCoversTheZoneAndIsTight",
                                run.report.summary());
 }

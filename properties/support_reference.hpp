@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 // Properties that judge the core by the reference: the float32 zone, the MPFR zone of the same
-// input, and every oracle on them (reference/oracle_suite.hpp).
+// input, and every oracle on them (judge/suite.hpp).
 #pragma once
 
 #include "properties/support.hpp"
-#include "reference/compare.hpp"
-#include "reference/oracle_suite.hpp"
+#include "judge/num1.hpp"
+#include "judge/suite.hpp"
 #include "reference/reference.hpp"
 
 namespace sams::props {
@@ -13,7 +13,7 @@ namespace sams::props {
 struct OracleRun {
   reference::ReferenceZone<float> zone;
   reference::ReferenceZone<reference::Mp> ref;
-  oracle::SuiteReport report;
+  judge::SuiteReport report;
   bool checked = false;
 
   explicit OracleRun(const gen::Case& c) {
@@ -22,7 +22,7 @@ struct OracleRun {
     if (zone.status != Status::safe) return;
     ref = reference::reference_zone_mpfr(config, c.box);
     if (ref.status != Status::safe) return;
-    report = oracle::check_zone(config, c.box, zone, ref);
+    report = judge::check_zone(config, c.box, zone, ref);
     checked = true;
   }
 };

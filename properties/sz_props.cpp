@@ -7,7 +7,7 @@
 
 namespace {
 
-void check(const sams::gen::Case& c, const char* property, bool (*holds)(const sams::oracle::SuiteReport&)) {
+void check(const sams::gen::Case& c, const char* property, bool (*holds)(const sams::judge::SuiteReport&)) {
   sams::props::classify(c);
   sams::props::OracleRun run(c);
   RC_PRE(run.checked);
@@ -18,17 +18,17 @@ void check(const sams::gen::Case& c, const char* property, bool (*holds)(const s
 
 RC_GTEST_PROP(SZ1, oneMotionIsCoveredByTheHullOfItsPoints, ()) {
   check(*sams::gen::valid_case(), "SZ1_oneMotionIsCoveredByTheHullOfItsPoints",
-        [](const sams::oracle::SuiteReport& r) { return r.sz1.holds; });
+        [](const sams::judge::SuiteReport& r) { return r.sz1.holds; });
 }
 
 RC_GTEST_PROP(SZ2, intervalZoneContainsEveryArcOfTheBrakingBox, ()) {
   check(*sams::gen::valid_case(), "SZ2_intervalZoneContainsEveryArcOfTheBrakingBox",
-        [](const sams::oracle::SuiteReport& r) { return r.sz2.holds; });
+        [](const sams::judge::SuiteReport& r) { return r.sz2.holds; });
 }
 
 RC_GTEST_PROP(SZ3, zoneContainsTheSweptAreaOfEveryVelocity, ()) {
   check(*sams::gen::valid_case(), "SZ3_zoneContainsTheSweptAreaOfEveryVelocity",
-        [](const sams::oracle::SuiteReport& r) { return r.sz3.holds; });
+        [](const sams::judge::SuiteReport& r) { return r.sz3.holds; });
 }
 
 // Containment (SZ-1, SZ-2) passes a zone that is too large; this pins step 2*'s points to the

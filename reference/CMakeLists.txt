@@ -10,38 +10,35 @@ find_path(SAMS_MPFR_INCLUDE_DIR mpfr.h REQUIRED)
 # Headers are included as "reference/...", "scenes/..." from the repository root.
 set(SAMS_REPO_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
-add_library(sams_reference
+set(SAMS_REFERENCE_SOURCES
   reference_mpfr.cpp       # the only TU that instantiates the core for MPFR (slow to compile)
   reference_double.cpp     # double, and the float32 core with owned output
-  compare.cpp
+  oracle_points.cpp
   oracle_geometry.cpp
   oracle_braking.cpp
   oracle_swept.cpp
   oracle_tangent.cpp
   oracle_scan.cpp
-  oracle_suite.cpp
   inputs.cpp)
+# The reference over a given core build: the plain one, and the sanitized one of the fuzz replays
+# (its own core: sams_core's symbols would clash with the sanitized core's).
+function(sams_reference_library name core)
+  add_library(${name} STATIC ${SAMS_REFERENCE_SOURCES})
+  target_include_directories(${name} PUBLIC ${SAMS_REPO_ROOT} ${SAMS_MPFR_INCLUDE_DIR})
+  target_link_libraries(${name}
+    PUBLIC ${core} Boost::headers Eigen3::Eigen ${SAMS_MPFR_LIBRARY} ${SAMS_GMP_LIBRARY}
+    PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_options(${name} PRIVATE -Wall -Wextra ${ARGN})
+endfunction()
+sams_reference_library(sams_reference sams_core)
 add_library(sams::reference ALIAS sams_reference)
-target_include_directories(sams_reference PUBLIC ${SAMS_REPO_ROOT} ${SAMS_MPFR_INCLUDE_DIR})
-target_link_libraries(sams_reference
-  PUBLIC sams_core Boost::headers Eigen3::Eigen ${SAMS_MPFR_LIBRARY} ${SAMS_GMP_LIBRARY}
-  PRIVATE nlohmann_json::nlohmann_json)
-target_compile_options(sams_reference PRIVATE -Wall -Wextra)
-
-# Probes: the precision measurement behind kReferenceDigits, and the cost figures.
-add_executable(sams_reference_probe tools/probe.cpp tools/precision_probe.cpp)
-target_link_libraries(sams_reference_probe PRIVATE sams_reference)
-target_compile_options(sams_reference_probe PRIVATE -Wall -Wextra)
+sams_reference_library(sams_reference_sanitized sams_core_sanitized ${SAMS_SANITIZE})
 
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(sams_reference_tests
   tests/agreement_test.cpp
-  tests/num_test.cpp
-  tests/oracle_test.cpp
-  tests/broken_zone_test.cpp
   tests/oracle_self_test.cpp
-  tests/core_findings_test.cpp
   tests/test_support.cpp)
 target_link_libraries(sams_reference_tests PRIVATE sams_reference nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_options(sams_reference_tests PRIVATE -Wall -Wextra)

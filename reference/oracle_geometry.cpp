@@ -15,10 +15,12 @@ Real norm(P2 a) { return std::hypot(a.x, a.y); }
 
 namespace {
 
+/// sin(x)/x; by its Taylor series below |x| = 1e-2, where the next term (x^8/9!) is below
+/// long double's rounding.
 Real sinc(Real x) {
   if (std::fabs(x) < 1e-2L) {
     const Real x2 = x * x;
-    return 1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42));
+    return 1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42 * (1 - x2 / 72)));
   }
   return std::sin(x) / x;
 }
@@ -31,11 +33,13 @@ P2 rotate(Real angle, P2 p) {
 
 }  // namespace
 
-P2 motion(Real s, Real alpha, P2 p) {
+RigidMotion rigid_motion(Real s, Real alpha) {
   const Real half = alpha / 2;
   const Real length = s * sinc(half);
-  return rotate(alpha, p) + P2{length * std::cos(half), length * std::sin(half)};
+  return {std::cos(alpha), std::sin(alpha), length * std::cos(half), length * std::sin(half)};
 }
+
+P2 motion(Real s, Real alpha, P2 p) { return rigid_motion(s, alpha).apply(p); }
 
 P2 motion_about_centre(Real s, Real alpha, P2 p) {
   if (alpha == 0) {

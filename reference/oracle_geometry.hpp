@@ -47,9 +47,18 @@ Real norm(P2 a);
 
 inline constexpr Real kPi = 3.141592653589793238462643383279502884L;
 
-/// T(s, alpha) p of SPEC §1: rotation by alpha, then translation s sinc(alpha/2) (cos, sin)(alpha/2).
+/// T(s, alpha) of SPEC §1 as a rotation matrix [[c, -s], [s, c]] and a translation: rotation by
+/// alpha, then translation s sinc(alpha/2) (cos, sin)(alpha/2). The one definition of T outside
+/// core/: every oracle and judge moves points with it (one transform for many points).
+struct RigidMotion {
+  Real c = 1, s = 0, tx = 0, ty = 0;
+  [[nodiscard]] P2 apply(P2 p) const { return {c * p.x - s * p.y + tx, s * p.x + c * p.y + ty}; }
+};
 /// sinc is evaluated by its Taylor series below |x| = 1e-2 (exact to long double there), by
 /// sin(x)/x above.
+RigidMotion rigid_motion(Real s, Real alpha);
+
+/// T(s, alpha) p = rigid_motion(s, alpha).apply(p).
 P2 motion(Real s, Real alpha, P2 p);
 
 /// The same motion from the instantaneous centre of rotation (0, s/alpha): c + R(alpha) (p - c),

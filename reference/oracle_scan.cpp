@@ -20,9 +20,6 @@ std::vector<P2> to_scanner_frame(std::span<const P2> points, const ScannerConfig
   return out;
 }
 
-namespace {
-
-/// Whether the direction (an angle) lies in the closed sector [a0, a1], modulo 2 pi.
 bool in_sector(Real direction, Real a0, Real a1) {
   const Real turn = 2 * kPi;
   const Real width = a1 - a0;
@@ -30,8 +27,6 @@ bool in_sector(Real direction, Real a0, Real a1) {
   offset -= turn * std::floor(offset / turn);  // [0, 2 pi)
   return offset <= width || width >= turn;
 }
-
-}  // namespace
 
 Real ray_extent(std::span<const P2> hull, Real q, Real phi) {
   const P2 u{std::cos(phi), std::sin(phi)};
@@ -132,66 +127,32 @@ Real disk_drop(Real r, Real q, Real offset) {
 
 }  // namespace
 
-ScanReport check_scan(std::span<const P2> w, Real q, const ScannerConfig& scanner,
-                      std::span<const std::int32_t> scan, int sampling_per_sector) {
-  ScanReport report;
-  const std::vector<P2> hull = exact_hull(to_scanner_frame(w, scanner));
-  report.extents = sector_extents(hull, q, scanner);
-  const std::size_t n = report.extents.size();
-  report.sectors = n;
-  if (scan.size() != n) {
-    report.covered = false;
-    report.worst_shortfall_units = std::numeric_limits<Real>::infinity();
-    return report;
-  }
-  const Real unit = scanner.unit;
-  report.worst_shortfall_units = -std::numeric_limits<Real>::infinity();
-  report.worst_excess_units = -std::numeric_limits<Real>::infinity();
-  for (std::size_t j = 0; j < n; ++j) {
-    const Real extent = report.extents[j];
-    const Real given = static_cast<Real>(scan[j]) * unit;
+Real sampling_gap(std::span<const P2> hull, Real q, const ScannerConfig& scanner, std::span<const Real> extents,
+                  int per_sector) {
+  const std::vector<Real> sampled = sampled_sector_extents(hull, q, scanner, per_sector);
+  const std::vector<Real> angles = sector_angles(scanner);
+  Real worst = -std::numeric_limits<Real>::infinity();
+  for (std::size_t j = 0; j < extents.size() && j < sampled.size(); ++j) {
+    const Real extent = extents[j];
     const Real tol = kRelativeTolerance * std::max(Real(1), extent);
-    const Real shortfall = (extent - given - tol) / unit;
-    if (shortfall > report.worst_shortfall_units) {
-      report.worst_shortfall_units = shortfall;
-      report.worst_short_sector = static_cast<int>(j);
-    }
-    const Real excess = (given - (extent * Real(1.002L) + unit)) / unit;
-    if (excess > report.worst_excess_units) {
-      report.worst_excess_units = excess;
-      report.worst_excess_sector = static_cast<int>(j);
-    }
-  }
-  report.covered = !(report.worst_shortfall_units > 0);
-  report.tight = !(report.worst_excess_units > 0);
-  if (sampling_per_sector > 0) {
-    const std::vector<Real> sampled = sampled_sector_extents(hull, q, scanner, sampling_per_sector);
-    const std::vector<Real> angles = sector_angles(scanner);
-    Real worst = -std::numeric_limits<Real>::infinity();
-    for (std::size_t j = 0; j < n; ++j) {
-      const Real extent = report.extents[j];
-      const Real tol = kRelativeTolerance * std::max(Real(1), extent);
-      worst = std::max(worst, sampled[j] - extent - tol);  // sampled above exact: exact too low
-      // Where the exact value comes from a vertex peak |P| + q (not a sampled end ray), the
-      // nearest sample is at most half a spacing off P's direction.
-      const Real half_spacing = (angles[j + 1] - angles[j]) / (2 * (sampling_per_sector + 1));
-      Real allowed = 0;
-      const Real ends = std::max(ray_extent(hull, q, angles[j]), ray_extent(hull, q, angles[j + 1]));
-      if (extent > ends) {
-        allowed = std::numeric_limits<Real>::infinity();
-        for (const P2& p : hull) {
-          const Real r = norm(p);
-          if (r > 0 && r + q >= extent - tol && in_sector(std::atan2(p.y, p.x), angles[j], angles[j + 1])) {
-            allowed = std::min(allowed, disk_drop(r, q, half_spacing));
-          }
+    worst = std::max(worst, sampled[j] - extent - tol);  // sampled above exact: exact too low
+    // Where the exact value comes from a vertex peak |P| + q (not a sampled end ray), the
+    // nearest sample is at most half a spacing off P's direction.
+    const Real half_spacing = (angles[j + 1] - angles[j]) / (2 * (per_sector + 1));
+    Real allowed = 0;
+    const Real ends = std::max(ray_extent(hull, q, angles[j]), ray_extent(hull, q, angles[j + 1]));
+    if (extent > ends) {
+      allowed = std::numeric_limits<Real>::infinity();
+      for (const P2& p : hull) {
+        const Real r = norm(p);
+        if (r > 0 && r + q >= extent - tol && in_sector(std::atan2(p.y, p.x), angles[j], angles[j + 1])) {
+          allowed = std::min(allowed, disk_drop(r, q, half_spacing));
         }
       }
-      worst = std::max(worst, extent - sampled[j] - allowed - tol);  // exact too high
     }
-    report.worst_sampling_gap = worst;
-    report.sampling_agrees = !(worst > 0);
+    worst = std::max(worst, extent - sampled[j] - allowed - tol);  // exact too high
   }
-  return report;
+  return worst;
 }
 
 }  // namespace sams::oracle

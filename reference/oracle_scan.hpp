@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Scan-coverage oracle (SC-1): the laser-scan form d_j against the zone's exact radial extent.
+// Scan oracle: the exact radial extent of A(hull; q) in every sector, against which judge/sc1.hpp
+// (SC-1) and judge/num1.hpp (NUM-1's d_j) hold the laser-scan form.
 //
-// What it checks: for each sector j = [phi_0 + j Delta, phi_0 + (j+1) Delta] of the scanner frame,
-// the exact largest distance from the scanner of a point of A(hull; q) inside the sector, and
-//   covered:  d_j unit >= extent_j            (A(W; q) within the field of view is inside the scan),
-//   tight:    d_j unit <= 1.002 extent_j + unit (the allowed excess of SPEC §2 step 3*).
+// For each sector j = [phi_0 + j Delta, phi_0 + (j+1) Delta] of the scanner frame, the extent is
+// the exact largest distance from the scanner of a point of A(hull; q) inside the sector.
 // The exact extent: the farthest point of A inside a closed sector is on a sector boundary ray or
 // is a local maximum of |x| on the boundary of A strictly inside the sector; there the outward
 // normal is x/|x|, so x = P + q x/|x| for the support point P, which must then point along x: x is
@@ -23,8 +22,8 @@
 // evaluated independently by angles (atan2), not by the core's sweep over pseudo-angles, its
 // feature walk, its support-bound fallbacks or its 2^-20 raise.
 //
-// Tolerance: covered uses d_j unit >= extent_j - kRelativeTolerance max(1, extent_j), see
-// oracle_geometry.hpp for why that bounds the oracle's own rounding.
+// Rounding: the extents carry the oracle's own error, below kRelativeTolerance max(1, extent)
+// (oracle_geometry.hpp).
 #pragma once
 
 #include <cstddef>
@@ -54,23 +53,13 @@ std::vector<Real> sector_extents(std::span<const P2> hull, Real q, const Scanner
 std::vector<Real> sampled_sector_extents(std::span<const P2> hull, Real q, const ScannerConfig& scanner,
                                          int per_sector);
 
-struct ScanReport {
-  bool covered = true;
-  bool tight = true;
-  bool sampling_agrees = true;  ///< the cross-check (true when it was not run)
-  std::size_t sectors = 0;
-  int worst_short_sector = -1;
-  Real worst_shortfall_units = 0;  ///< max (extent - d unit - tol) / unit; > 0: not covered
-  int worst_excess_sector = -1;
-  Real worst_excess_units = 0;     ///< max (d unit - 1.002 extent - unit) / unit; > 0: too large
-  Real worst_sampling_gap = 0;     ///< max over sectors of the cross-check's violation (m); > 0 fails
-  std::vector<Real> extents;       ///< the exact extent of every sector (m)
+/// The sampling cross-check of `extents` (sector_extents of the same hull): the largest violation
+/// (m; > 0 fails) of "the sampled maximum of `per_sector` interior rays and both ends does not exceed
+/// the exact extent, and falls short of it by at most a vertex disk's drop at half the spacing".
+Real sampling_gap(std::span<const P2> hull, Real q, const ScannerConfig& scanner, std::span<const Real> extents,
+                  int per_sector);
 
-  [[nodiscard]] bool holds() const { return covered && tight && sampling_agrees; }
-};
-
-/// SC-1 for the scan `scan` of A(W; q), W in C0.
-ScanReport check_scan(std::span<const P2> w, Real q, const ScannerConfig& scanner,
-                      std::span<const std::int32_t> scan, int sampling_per_sector = 0);
+/// Whether the direction (an angle) lies in the closed sector [a0, a1], modulo 2 pi.
+bool in_sector(Real direction, Real a0, Real a1);
 
 }  // namespace sams::oracle

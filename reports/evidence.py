@@ -393,7 +393,7 @@ def build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed) -> list
                 entry["bound"] = 0.0
                 entry["note"] = "smallest margin (m) by which the float32 zone contains the margin-free reference zone"
         margin_keys = {"BM-2": ["BM-2"], "SZ-1": ["SZ-1"], "SZ-2": ["SZ-2"], "SZ-3": ["SZ-3"],
-                       "SC-1": ["SC-1 coverage", "SC-1 tightness"]}.get(rid)
+                       "SC-1": ["SC-1"]}.get(rid)
         if margin_keys and survey and "margins" in survey:
             found = [(key, survey["margins"][key]) for key in margin_keys if key in survey["margins"]]
             if found:

@@ -11,7 +11,7 @@
 #include "reference/oracle_braking.hpp"
 #include "reference/oracle_geometry.hpp"
 #include "reference/oracle_scan.hpp"
-#include "reference/oracle_suite.hpp"
+#include "reference/oracle_points.hpp"
 #include "reference/reference.hpp"
 
 namespace sams::oracle {
@@ -162,9 +162,10 @@ TEST(OracleSelfTest, ExactSectorExtentsAgreeWithDenseSampling) {
     if (z.status != Status::safe) {
       continue;
     }
-    const std::vector<P2> w = to_oracle_points(z.points);
-    const ScanReport r = check_scan(w, z.radius.q, in.scanner, z.scan, 256);
-    EXPECT_TRUE(r.sampling_agrees) << r.worst_sampling_gap << " m for " << in.to_json();
+    const std::vector<P2> hull = exact_hull(to_scanner_frame(to_oracle_points(z.points), in.scanner));
+    const std::vector<Real> extents = sector_extents(hull, z.radius.q, in.scanner);
+    const Real gap = sampling_gap(hull, z.radius.q, in.scanner, extents, 256);
+    EXPECT_LE(gap, 0) << gap << " m for " << in.to_json();
     ++checked;
   }
   EXPECT_GE(checked, 15);

@@ -19,13 +19,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reference/compare.hpp"
+#include "judge/num1.hpp"
 #include "reference/inputs.hpp"
-#include "reference/oracle_suite.hpp"
+#include "judge/suite.hpp"
 
 namespace {
 
-using sams::reference::Comparison;
+using sams::judge::Comparison;
 using sams::reference::Input;
 
 struct Worst {
@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
     if (e > w.error || w.input.empty()) w = Worst{e, where, in.to_json()};
   };
   for (const Input& in : inputs) {
-    const Comparison c = sams::reference::compare(in.config(), in.velocity);
+    const Comparison c = sams::judge::compare(in.config(), in.velocity);
     if (!c.compared) {
       refused[sams::status_name(c.status_f32)] += 1;
       if (c.status_f32 != c.status_ref) failures.push_back(in.to_json());
@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
       ++oracle_runs;
       const auto zone = sams::reference::core_zone_f32(in.config(), in.velocity);
       const auto ref = sams::reference::reference_zone_mpfr(in.config(), in.velocity);
-      const sams::oracle::SuiteReport r = sams::oracle::check_zone(in.config(), in.velocity, zone, ref);
+      const sams::judge::SuiteReport r = sams::judge::check_zone(in.config(), in.velocity, zone, ref);
       if (!r.holds()) {
         ++oracle_failures;
         failures.push_back(in.to_json());
@@ -107,8 +107,7 @@ int main(int argc, char** argv) {
       margin("SZ-2", static_cast<double>(r.sz2.worst_excess), in);
       margin("SZ-3", static_cast<double>(r.sz3.worst_excess), in);
       if (r.has_scan) {
-        margin("SC-1 coverage", static_cast<double>(r.sc1.worst_shortfall_units), in);
-        margin("SC-1 tightness", static_cast<double>(r.sc1.worst_excess_units), in);
+        margin("SC-1", r.sc1.worst, in);
       }
     }
     if (c.num2_checked) {

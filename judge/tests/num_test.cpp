@@ -7,12 +7,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reference/compare.hpp"
+#include "judge/num1.hpp"
 #include "reference/inputs.hpp"
 #include "test_support.hpp"
 
 namespace sams::reference {
 namespace {
+
+using namespace sams::judge;
 
 struct Worst {
   double error = -1;

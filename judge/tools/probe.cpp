@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "reference/compare.hpp"
+#include "judge/num1.hpp"
 #include "reference/inputs.hpp"
-#include "reference/oracle_suite.hpp"
+#include "judge/suite.hpp"
 #include "reference/reference.hpp"
 
 namespace sams::reference {
@@ -23,6 +23,8 @@ void precision_probe(int random_inputs);
 }
 
 namespace {
+
+using namespace sams::judge;
 
 using namespace sams;
 using namespace sams::reference;
@@ -58,11 +60,11 @@ int cost(int repeats) {
   std::printf("%-34s %12.1f\n", "compare (NUM-1 + NUM-2)", cmp);
   const ReferenceZone<float> zone = core_zone_f32(config, demo.velocity);
   const ReferenceZone<Mp> ref = reference_zone_mpfr(config, demo.velocity);
-  const double oracles = median_us(few, [&] { (void)oracle::check_zone(config, demo.velocity, zone, ref); });
+  const double oracles = median_us(few, [&] { (void)judge::check_zone(config, demo.velocity, zone, ref); });
   std::printf("%-34s %12.1f\n", "oracle suite (BM-2, SZ-1/2/3, SC-1)", oracles);
-  oracle::SuiteOptions dense;
+  judge::SuiteOptions dense;
   dense.scan_sampling = 16;
-  const double oracles_dense = median_us(few, [&] { (void)oracle::check_zone(config, demo.velocity, zone, ref, dense); });
+  const double oracles_dense = median_us(few, [&] { (void)judge::check_zone(config, demo.velocity, zone, ref, dense); });
   std::printf("%-34s %12.1f\n", "  ... with SC-1 sampling 16/sector", oracles_dense);
   return 0;
 }
@@ -72,7 +74,7 @@ int check(const Input& in) {
   const VehicleConfig config = in.config();
   const ReferenceZone<float> zone = core_zone_f32(config, in.velocity);
   const ReferenceZone<Mp> ref = reference_zone_mpfr(config, in.velocity);
-  const Comparison c = compare_zones(zone, ref);
+  const Comparison c = compare_zones(zone, ref, config.has_scanner ? &config.scanner : nullptr);
   std::printf("status %s / reference %s\nNUM-1 %s: worst %s = %.4g of the bound\n", status_name(zone.status),
               status_name(ref.status), c.num1_holds ? "holds" : "FAILS", c.worst_name.c_str(), c.worst_error);
   for (const ScalarError& e : c.scalars) {
@@ -84,9 +86,9 @@ int check(const Input& in) {
   if (zone.status != Status::safe || ref.status != Status::safe) {
     return c.num1_holds ? 0 : 1;
   }
-  oracle::SuiteOptions options;
+  judge::SuiteOptions options;
   options.scan_sampling = 8;
-  const oracle::SuiteReport r = oracle::check_zone(config, in.velocity, zone, ref, options);
+  const judge::SuiteReport r = judge::check_zone(config, in.velocity, zone, ref, options);
   std::printf("%s", r.summary().c_str());
   return c.num1_holds && c.num2_holds && r.holds() ? 0 : 1;
 }

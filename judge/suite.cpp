@@ -1,29 +1,13 @@
 // SPDX-License-Identifier: MIT
-#include "reference/oracle_suite.hpp"
+#include "judge/suite.hpp"
 
 #include <cstdio>
 
-namespace sams::oracle {
+namespace sams::judge {
+
+using namespace sams::oracle;
 
 using reference::Mp;
-
-std::vector<P2> to_oracle_points(std::span<const Vec2> points) {
-  std::vector<P2> out;
-  out.reserve(points.size());
-  for (const Vec2& p : points) {
-    out.push_back({p.x, p.y});
-  }
-  return out;
-}
-
-std::vector<P2> to_oracle_points(std::span<const Vec2T<Mp>> points) {
-  std::vector<P2> out;
-  out.reserve(points.size());
-  for (const Vec2T<Mp>& p : points) {
-    out.push_back({static_cast<Real>(p.x), static_cast<Real>(p.y)});
-  }
-  return out;
-}
 
 namespace {
 
@@ -89,7 +73,45 @@ void line(std::string* out, const char* id, bool holds, const char* what, double
 }  // namespace
 
 bool SuiteReport::holds() const {
-  return bm2.holds && sz1.holds && sz2.holds && sz2_margin_free.holds && sz3.holds && (!has_scan || sc1.holds());
+  return bm2.holds && sz1.holds && sz2.holds && sz2_margin_free.holds && sz3.holds && (!has_scan || !sc1.failed());
+}
+
+namespace {
+
+Verdict sweep_verdict(const char* id, const SweepReport& r, const char* what) {
+  Verdict v;
+  v.id = id;
+  v.unit = "m";
+  v.bound = 0;
+  v.cases = r.checked;
+  v.worst = static_cast<double>(r.worst_excess);
+  v.outcome = r.holds ? Outcome::pass : Outcome::fail;
+  char text[300];
+  std::snprintf(text, sizeof text, "%s: worst at s=%.9Lg alpha=%.9Lg lambda=%.4Lg, footprint (%.6Lg, %.6Lg) -> (%.9Lg, %.9Lg)",
+                what, r.s, r.alpha, r.lambda, r.footprint_point.x, r.footprint_point.y, r.image.x, r.image.y);
+  v.witness = text;
+  return v;
+}
+
+}  // namespace
+
+std::vector<Verdict> SuiteReport::verdicts() const {
+  std::vector<Verdict> out;
+  Verdict b;
+  b.id = "BM-2";
+  b.unit = "m or rad";
+  b.bound = 0;
+  b.cases = bm2.checked;
+  b.worst = bm2.worst_excess;
+  b.outcome = bm2.holds ? Outcome::pass : Outcome::fail;
+  b.witness = "BM in MPFR over the velocity box against the float32 braking box";
+  out.push_back(b);
+  out.push_back(sweep_verdict("SZ-1", sz1, "step 2 of the reference, q = 0"));
+  out.push_back(sweep_verdict("SZ-2", sz2, "A(W; q) over the braking box"));
+  out.push_back(sweep_verdict("SZ-2", sz2_margin_free, "the margin-free reference zone over its box"));
+  out.push_back(sweep_verdict("SZ-3", sz3, "A(W; q) over the velocity box through BM"));
+  out.push_back(has_scan ? sc1 : not_judged("SC-1", "no scanner"));
+  return out;
 }
 
 std::string SuiteReport::summary() const {
@@ -101,9 +123,7 @@ std::string SuiteReport::summary() const {
        static_cast<double>(sz2_margin_free.worst_excess));
   line(&s, "SZ-3", sz3.holds, "worst excess (m)", static_cast<double>(sz3.worst_excess));
   if (has_scan) {
-    line(&s, "SC-1 covered", sc1.covered, "worst shortfall (units)", static_cast<double>(sc1.worst_shortfall_units));
-    line(&s, "SC-1 tight", sc1.tight, "worst excess (units)", static_cast<double>(sc1.worst_excess_units));
-    line(&s, "SC-1 sampling", sc1.sampling_agrees, "worst gap (m)", static_cast<double>(sc1.worst_sampling_gap));
+    line(&s, "SC-1", !sc1.failed(), "worst violation (units)", sc1.worst);
   }
   return s;
 }
@@ -124,9 +144,12 @@ SuiteReport check_zone(const VehicleConfig& config, const VelocityBox& velocity,
   r.sz3 = check_velocity_sweep(config, velocity, a, options.sweep);
   r.has_scan = config.has_scanner;
   if (r.has_scan) {
-    r.sc1 = check_scan(w, zone.radius.q, config.scanner, zone.scan, options.scan_sampling);
+    Sc1Options o;
+    o.depth = options.depth;
+    o.sampling_per_sector = options.scan_sampling;
+    r.sc1 = judge_sc1(std::span<const P2>(w), static_cast<Real>(zone.radius.q), config.scanner, zone.scan, o);
   }
   return r;
 }
 
-}  // namespace sams::oracle
+}  // namespace sams::judge

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
-// SPEC §3 restated independently of core/ (long double, its own loops), so that a domain check
-// dropped or weakened in core/ shows up as "out of domain, answered safe" (IN-1).
+// The input domain of docs/requirements.md §3, restated independently of core/ (long double, its
+// own loops and hull), so that a domain check dropped or weakened in core/ shows up as "out of
+// domain, answered safe" (IN-1). The one definition of the domain outside core/: the fuzz targets,
+// `sams replay` and the evidence ask it.
 //
 // Rules on computed quantities (u <= 1.5 v_m, |alpha| / L < pi/2, alpha_max - alpha_min <= 2 pi,
 // d_j <= 2^20 units) and rules decided by float arithmetic in core/ (the scanner on the boundary
@@ -12,13 +14,16 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
+#include <string>
 #include <vector>
 
-#include "fuzz/fuzz_input.hpp"
 #include "reference/oracle_geometry.hpp"
+#include "judge/bm.hpp"
+#include "judge/verdict.hpp"
 #include "sams/types.hpp"
 
-namespace sams::fuzz {
+namespace sams::judge {
 
 enum class Domain { inside, outside, borderline };
 
@@ -67,6 +72,12 @@ inline bool finite_config(const VehicleConfig& c) {
   return true;
 }
 
+/// D >= 1 mm and v_1 >= 1 mm/s (second revision): below a millimetre float32's absolute rounding
+/// exceeds the 0.1 % margin; below 1 mm/s a table says nothing a vehicle could use. Compared exactly
+/// (long double) with the decimal limits rounded to float, as the core's constants are.
+inline constexpr long double kMinRadiusL = static_cast<long double>(0.001f);
+inline constexpr long double kMinTableSpeedL = static_cast<long double>(0.001f);
+
 /// The configuration rules that need no geometry: shape size and coordinates, the table
 /// (increasing, limits, convex, s/v), latency, L.
 inline bool table_and_shape_in_domain(const VehicleConfig& c) {
@@ -81,6 +92,7 @@ inline bool table_and_shape_in_domain(const VehicleConfig& c) {
     const LD v = c.braking[j].v;
     const LD s = c.braking[j].s;
     if (!(v > pv) || v > 30 || !(s > 0) || s > 1000 || s > 1000 * v) return false;
+    if (j == 0 && v < kMinTableSpeedL) return false;  // v_1 >= 1 mm/s
     // slopes never decrease: (s - ps) / (v - pv) >= ds / dv, cross-multiplied (dv, v - pv > 0)
     if (j > 0 && (s - ps) * dv < ds * (v - pv)) return false;
     dv = v - pv;
@@ -92,13 +104,13 @@ inline bool table_and_shape_in_domain(const VehicleConfig& c) {
   return c.arc_segments >= 5 && c.arc_segments <= 64;
 }
 
-/// D^2 = max |R_i|^2 in long double (exact: float squares fit long double's 64 bits).
-inline long double radius_squared(const VehicleConfig& c) {
-  long double d2 = 0;
-  for (const Vec2& p : c.shape) {
-    d2 = std::fmax(d2, static_cast<long double>(p.x) * p.x + static_cast<long double>(p.y) * p.y);
-  }
-  return d2;
+/// D >= 1 mm. The core computes D in float (rounded), so within 1e-6 relative of the limit the
+/// rule is borderline.
+inline Domain radius_in_domain(const VehicleConfig& c) {
+  const long double d = std::sqrt(radius_squared(c));
+  if (d < kMinRadiusL * (1 - 1e-6L)) return Domain::outside;
+  if (d < kMinRadiusL * (1 + 1e-6L)) return Domain::borderline;
+  return Domain::inside;
 }
 
 /// The velocity box rules, including u <= 1.5 v_m at every candidate; a u within 1e-5 relative
@@ -123,31 +135,6 @@ inline Domain velocity_in_domain(const VehicleConfig& c, const VelocityBox& b) {
   return verdict;
 }
 
-}  // namespace sams::fuzz
-
-namespace sams::fuzz {
-
-/// BM from SPEC §2 in long double, written from the formulas, not from core/.
-inline void bm_long_double(const VehicleConfig& c, long double v, long double w, long double* s, long double* a) {
-  using LD = long double;
-  const LD d = std::sqrt(radius_squared(c));
-  const LD u = std::sqrt(v * v + d * d * w * w);
-  const auto& t = c.braking;
-  LD tau;
-  if (u <= t[0].v) {
-    tau = static_cast<LD>(t[0].s) / t[0].v;
-  } else if (u > t.back().v) {
-    tau = static_cast<LD>(t.back().s) * u * u / (static_cast<LD>(t.back().v) * t.back().v * t.back().v);
-  } else {
-    std::size_t j = 1;
-    while (u > t[j].v) ++j;
-    const LD v0 = t[j - 1].v, s0 = t[j - 1].s, v1 = t[j].v, s1 = t[j].s;
-    tau = (s0 + (s1 - s0) * (u - v0) / (v1 - v0)) / u;
-  }
-  const LD time = tau + static_cast<LD>(c.latency);
-  *s = time * v;
-  *a = time * w;
-}
 
 /// Orientation of (a, b, p) in long double, with a band |o| <= *band outside which its sign is
 /// certain for the core as well: the core decides in double (error ~2^-52 (|t1| + |t2|)), so the
@@ -161,44 +148,10 @@ inline long double orientation_ld(const Vec2& a, const Vec2& b, const Vec2& p, l
   return t1 - t2;
 }
 
-/// The exact sign of the orientation of three float points: double, then long double (Shewchuk's
-/// bound (3 + 16 eps) eps (|l| + |r|), eps = 2^-53 and 2^-64, covers the rounding of the
-/// differences, products and subtraction; float inputs can neither overflow nor underflow
-/// there), then the determinant expanded into six products of floats, each exact in long
-/// double's 64-bit significand, summed as a nonoverlapping expansion (two-sum, no fma); its sign
-/// is that of its largest component. Independent of the core's predicate.
+/// The exact orientation sign of three float points (oracle::orientation_sign: every float is a
+/// long double, and that predicate is exact for any long double input).
 inline int orientation_sign_exact(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const double dl = (static_cast<double>(a.x) - c.x) * (static_cast<double>(b.y) - c.y);
-  const double dr = (static_cast<double>(a.y) - c.y) * (static_cast<double>(b.x) - c.x);
-  const double ddet = dl - dr;
-  const double dbound = (3.0 + 16.0 * 0x1p-53) * 0x1p-53 * (std::fabs(dl) + std::fabs(dr));
-  if (ddet > dbound) return 1;
-  if (-ddet > dbound) return -1;
-  using LD = long double;
-  const LD l = (static_cast<LD>(a.x) - c.x) * (static_cast<LD>(b.y) - c.y);
-  const LD r = (static_cast<LD>(a.y) - c.y) * (static_cast<LD>(b.x) - c.x);
-  const LD det = l - r;
-  const LD bound = (3.0L + 16.0L * 0x1p-64L) * 0x1p-64L * (std::fabs(l) + std::fabs(r));
-  if (det > bound) return 1;
-  if (-det > bound) return -1;
-  const LD ax = a.x, ay = a.y, bx = b.x, by = b.y, cx = c.x, cy = c.y;
-  const LD terms[6] = {ax * by, -(ax * cy), -(cx * by), -(ay * bx), ay * cx, cy * bx};
-  LD expansion[6];
-  int n = 0;
-  for (const LD t : terms) {
-    LD q = t;
-    for (int i = 0; i < n; ++i) {
-      const LD sum = q + expansion[i];
-      const LD bv = sum - q;
-      expansion[i] = (q - (sum - bv)) + (expansion[i] - bv);
-      q = sum;
-    }
-    expansion[n++] = q;
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    if (expansion[i] != 0) return expansion[i] > 0 ? 1 : -1;
-  }
-  return 0;
+  return oracle::orientation_sign({a.x, a.y}, {b.x, b.y}, {c.x, c.y});
 }
 
 /// Distance from p to the segment [a, b] in long double.
@@ -280,7 +233,7 @@ inline Domain scanner_in_domain(const VehicleConfig& c) {
 /// The configuration as a whole: finite, shape, table, latency, L, scanner.
 inline Domain config_in_domain(const VehicleConfig& c) {
   if (!finite_config(c) || !table_and_shape_in_domain(c)) return Domain::outside;
-  return scanner_in_domain(c);
+  return combine(radius_in_domain(c), scanner_in_domain(c));
 }
 
 /// The rules on the braking box (SPEC §3 and the core's extension, both on alpha): |alpha| / L <
@@ -333,33 +286,23 @@ inline Domain scan_in_domain(const std::vector<long double>& extents, float unit
   return Domain::inside;
 }
 
-/// BM-2: BM(v, w) in long double (bm_long_double) on a (grid+1)^2 grid with both ends and the
-/// zero crossings lies in the float braking box; a finding otherwise. Shared by the braking and
-/// zone targets.
-inline void judge_bm2(const VehicleConfig& config, const VelocityBox& b, const BrakingBox& box, int grid) {
-  using LD = long double;
-  const auto lerp = [grid](LD lo, LD hi, int k) { return lo * (grid - k) / grid + hi * k / grid; };
-  const auto check = [&](LD v, LD w) {
-    LD s, a;
-    bm_long_double(config, v, w, &s, &a);
-    if (s < box.s_min || s > box.s_max || a < box.alpha_min || a > box.alpha_max) {
-      std::fprintf(stderr, "v=%.9Lg w=%.9Lg BM=(%.12Lg, %.12Lg) box s[%.9g, %.9g] alpha[%.9g, %.9g]\n", v, w, s, a,
-                   static_cast<double>(box.s_min), static_cast<double>(box.s_max),
-                   static_cast<double>(box.alpha_min), static_cast<double>(box.alpha_max));
-      report_finding("BM-2", "BM(v, w) of the velocity box lies outside the braking box");
-    }
-  };
-  for (int i = 0; i <= grid; ++i) {
-    for (int j = 0; j <= grid; ++j) check(lerp(b.v_min, b.v_max, i), lerp(b.w_min, b.w_max, j));
-  }
-  if (b.v_min < 0 && b.v_max > 0) {
-    check(0, b.w_min);
-    check(0, b.w_max);
-  }
-  if (b.w_min < 0 && b.w_max > 0) {
-    check(b.v_min, 0);
-    check(b.v_max, 0);
-  }
-}
+struct CoreZone;
 
-}  // namespace sams::fuzz
+/// The rules of the domain that can be decided before the zone exists: configuration, velocity box
+/// (u <= 1.5 v_m) and braking box (|alpha| / L, angle range).
+Domain input_domain(const VehicleConfig& config, const VelocityBox& velocity);
+
+/// The coordinate rule of the scan on a computed zone: max |W_k.x|, |W_k.y| against 2^20 units.
+Domain scan_coordinate_rule(std::span<const Vec2> w, float unit);
+
+/// Whether the scan rules (max |W| <= 2^20 units, d_j <= 2^20 units) are borderline for this
+/// input: from the float zone computed without the scanner and its exact extents.
+bool scan_rule_borderline(const VehicleConfig& config, const VelocityBox& velocity);
+
+/// IN-1 of one run: a configuration or input inside the domain refused, or one outside answered
+/// safe. For scan_overflow the scan rule is judged from the exact extents of the zone computed
+/// without the scanner (same W and q); for a safe zone the scan rule is SC-1's business. A
+/// borderline input passes whatever the core answers (the float core may go either way there).
+Verdict judge_in1(const VehicleConfig& config, const VelocityBox& velocity, const CoreZone& core, Domain domain);
+
+}  // namespace sams::judge

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
-// DET-1's allocation counter (cli/alloc_count.cpp): an executable that links it has a global
+// DET-1's allocation counter (judge/alloc_count.cpp): an executable that links it has a global
 // operator new that counts its calls per thread. Linked by `sams` (replay) and properties_det1.
 #pragma once
 
-namespace sams::cli {
+namespace sams::judge {
 
 /// Global operator new calls in this thread so far.
 long allocation_count() noexcept;
 
-}  // namespace sams::cli
+}  // namespace sams::judge

@@ -3,13 +3,15 @@
 // "Findings"). A test here that fails is a finding still open; nothing is loosened to pass it.
 #include <gtest/gtest.h>
 
-#include "reference/compare.hpp"
+#include "judge/num1.hpp"
 #include "reference/inputs.hpp"
 #include "reference/oracle_braking.hpp"
 #include "reference/reference.hpp"
 
 namespace sams::reference {
 namespace {
+
+using namespace sams::judge;
 
 // F1 (BM-2, core 434e378, fixed in 6c4a163): step 1* bracketed u in double but with the float
 // upper bound of D (2.4e-7 relative above the exact D) for the lower end too, so tau(u_lo) was not

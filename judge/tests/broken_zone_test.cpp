@@ -7,13 +7,18 @@
 #include <cmath>
 #include <vector>
 
-#include "reference/compare.hpp"
+#include "judge/num1.hpp"
 #include "reference/inputs.hpp"
-#include "reference/oracle_suite.hpp"
+#include "judge/sc1.hpp"
+#include "judge/suite.hpp"
+#include "reference/oracle_points.hpp"
+#include "reference/oracle_scan.hpp"
 #include "reference/reference.hpp"
 
 namespace sams::reference {
 namespace {
+
+using namespace sams::judge;
 
 using oracle::P2;
 using oracle::Real;
@@ -51,13 +56,14 @@ TEST(BrokenZones, HalvedBufferIsCaughtBySweptArcs) {
   in.scanner.y = 0.0f;
   in.velocity = {1.96f, 2.04f, -0.8f, 0.8f};
   Zones z = zones_of(in);
-  ASSERT_TRUE(oracle::check_zone(in.config(), in.velocity, z.zone, z.ref).holds());
+  ASSERT_TRUE(judge::check_zone(in.config(), in.velocity, z.zone, z.ref).holds());
   z.zone.radius.q /= 2;
-  const oracle::SuiteReport r = oracle::check_zone(in.config(), in.velocity, z.zone, z.ref);
+  const judge::SuiteReport r = judge::check_zone(in.config(), in.velocity, z.zone, z.ref);
   EXPECT_FALSE(r.sz2.holds) << r.summary();
   EXPECT_FALSE(r.sz3.holds) << r.summary();
-  EXPECT_FALSE(r.sc1.tight) << r.summary();  // the scan of the full q is now too large for the zone
-  const Comparison c = compare_zones(z.zone, z.ref);
+  EXPECT_TRUE(r.sc1.failed()) << r.summary();  // the scan of the full q is now too large for the zone
+  EXPECT_NE(r.sc1.witness.find("not tight"), std::string::npos) << r.sc1.summary();
+  const Comparison c = compare_zones(z.zone, z.ref, &in.scanner);
   EXPECT_FALSE(c.num1_holds);
   EXPECT_EQ(c.worst_name, "q");
   EXPECT_FALSE(c.num2_holds);
@@ -66,9 +72,9 @@ TEST(BrokenZones, HalvedBufferIsCaughtBySweptArcs) {
 TEST(BrokenZones, ShrunkBrakingBoxIsCaughtByBrakingCoverage) {
   const Input in = demo("demo/curve");
   Zones z = zones_of(in);
-  ASSERT_TRUE(oracle::check_zone(in.config(), in.velocity, z.zone, z.ref).holds());
+  ASSERT_TRUE(judge::check_zone(in.config(), in.velocity, z.zone, z.ref).holds());
   z.zone.box.s_max *= 0.9f;
-  const oracle::SuiteReport r = oracle::check_zone(in.config(), in.velocity, z.zone, z.ref);
+  const judge::SuiteReport r = judge::check_zone(in.config(), in.velocity, z.zone, z.ref);
   EXPECT_FALSE(r.bm2.holds) << r.summary();
   EXPECT_STREQ(r.bm2.worst_bound, "s_max");
 }
@@ -76,13 +82,13 @@ TEST(BrokenZones, ShrunkBrakingBoxIsCaughtByBrakingCoverage) {
 TEST(BrokenZones, DroppedQuarterOfPointsIsCaughtBySweptArcs) {
   const Input in = demo("demo/curve");
   Zones z = zones_of(in);
-  ASSERT_TRUE(oracle::check_zone(in.config(), in.velocity, z.zone, z.ref).holds());
+  ASSERT_TRUE(judge::check_zone(in.config(), in.velocity, z.zone, z.ref).holds());
   // The last quarter of W: most of the (s_max, alpha_max) corner motion, the far end of the zone.
   z.zone.points.resize(z.zone.points.size() - z.zone.points.size() / 4);
-  const oracle::SuiteReport r = oracle::check_zone(in.config(), in.velocity, z.zone, z.ref);
+  const judge::SuiteReport r = judge::check_zone(in.config(), in.velocity, z.zone, z.ref);
   EXPECT_FALSE(r.sz2.holds) << r.summary();
   EXPECT_FALSE(r.sz3.holds) << r.summary();
-  EXPECT_FALSE(compare_zones(z.zone, z.ref).num2_holds);
+  EXPECT_FALSE(compare_zones(z.zone, z.ref, &in.scanner).num2_holds);
 }
 
 TEST(BrokenZones, ArcEndPointsInsteadOfTangentPointsAreCaughtBySweptArcs) {
@@ -92,7 +98,7 @@ TEST(BrokenZones, ArcEndPointsInsteadOfTangentPointsAreCaughtBySweptArcs) {
   in.arc_segments = 5;
   in.velocity = {-0.02f, 0.02f, 2.9f, 3.1f};
   Zones z = zones_of(in);
-  ASSERT_TRUE(oracle::check_zone(in.config(), in.velocity, z.zone, z.ref).holds());
+  ASSERT_TRUE(judge::check_zone(in.config(), in.velocity, z.zone, z.ref).holds());
   // The broken step 2: T(j s/L, j alpha/L) R_i for j = 0 .. L (points on the arcs) instead of
   // T(j s/L, j alpha/L) V0 for j < L and the end point.
   const int l = in.arc_segments;
@@ -121,7 +127,7 @@ TEST(BrokenZones, ArcEndPointsInsteadOfTangentPointsAreCaughtBySweptArcs) {
   EXPECT_GT(sz1.worst_excess, 1e-3L);
   // SZ-2 on the whole broken zone, with its buffer.
   z.zone.points = broken;
-  const oracle::SuiteReport r = oracle::check_zone(in.config(), in.velocity, z.zone, z.ref);
+  const judge::SuiteReport r = judge::check_zone(in.config(), in.velocity, z.zone, z.ref);
   EXPECT_FALSE(r.sz2.holds) << r.summary();
 }
 
@@ -130,7 +136,7 @@ TEST(BrokenZones, SectorMaximumAtTheCentreRayOnlyIsCaughtByScanCoverage) {
   Input in = demo("demo/curve");
   in.scanner.sectors = 8;
   Zones z = zones_of(in);
-  ASSERT_TRUE(oracle::check_zone(in.config(), in.velocity, z.zone, z.ref).holds());
+  ASSERT_TRUE(judge::check_zone(in.config(), in.velocity, z.zone, z.ref).holds());
   const std::vector<P2> w = oracle::to_oracle_points(z.zone.points);
   const std::vector<P2> hull = oracle::exact_hull(oracle::to_scanner_frame(w, in.scanner));
   const std::vector<Real> angles = oracle::sector_angles(in.scanner);
@@ -139,9 +145,10 @@ TEST(BrokenZones, SectorMaximumAtTheCentreRayOnlyIsCaughtByScanCoverage) {
     const Real extent = oracle::ray_extent(hull, z.zone.radius.q, centre);
     z.zone.scan[j] = static_cast<std::int32_t>(std::ceil(extent / Real(in.scanner.unit)));
   }
-  const oracle::ScanReport r = oracle::check_scan(w, z.zone.radius.q, in.scanner, z.zone.scan);
-  EXPECT_FALSE(r.covered);
-  EXPECT_GT(r.worst_shortfall_units, 1);
+  const Verdict r = judge_sc1(std::span<const P2>(w), z.zone.radius.q, in.scanner, z.zone.scan);
+  EXPECT_TRUE(r.failed());
+  EXPECT_NE(r.witness.find("not covered"), std::string::npos) << r.summary();
+  EXPECT_GT(r.worst, 1);
 }
 
 }  // namespace

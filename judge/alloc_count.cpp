@@ -5,13 +5,13 @@
 #include <cstdlib>
 #include <new>
 
-#include "alloc_count.hpp"
+#include "judge/alloc_count.hpp"
 
 namespace {
 thread_local long g_allocations = 0;
 }  // namespace
 
-long sams::cli::allocation_count() noexcept { return g_allocations; }
+long sams::judge::allocation_count() noexcept { return g_allocations; }
 
 void* operator new(std::size_t n) {
   ++g_allocations;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Every oracle on one computed zone: BM-2, SZ-1, SZ-2, SZ-3, SC-1 (what each checks and why it
-// shares no code with core is in its own header).
+// Every judge of one computed zone: BM-2 (reference/oracle_braking.hpp), SZ-1, SZ-2, SZ-3
+// (reference/oracle_swept.hpp), SC-1 (judge/sc1.hpp). What each oracle checks and why it shares no
+// code with core is in its own header.
 #pragma once
 
 #include <span>
@@ -8,17 +9,24 @@
 #include <vector>
 
 #include "reference/oracle_braking.hpp"
-#include "reference/oracle_scan.hpp"
+#include "judge/sc1.hpp"
+#include "judge/verdict.hpp"
+#include "reference/oracle_points.hpp"
 #include "reference/oracle_swept.hpp"
 #include "reference/reference.hpp"
 
-namespace sams::oracle {
+namespace sams::judge {
+
+using oracle::BrakingCoverageReport;
+using oracle::SweepOptions;
+using oracle::SweepReport;
 
 struct SuiteOptions {
   SweepOptions sweep{};
   int bm_grid = 21;
   int bm_random = 200;
   int scan_sampling = 0;  ///< SC-1 cross-check rays per sector (0: off)
+  Depth depth = Depth::exhaustive;  ///< SC-1: every sector (exhaustive) or a budgeted subset
 };
 
 struct SuiteReport {
@@ -29,9 +37,11 @@ struct SuiteReport {
   SweepReport sz2_margin_free; ///< the reference zone without q_num, A(W_ref; q_A + q_B), over its box
   SweepReport sz3;             ///< the zone under test over the velocity box, through the oracle's BM
   bool has_scan = false;
-  ScanReport sc1;              ///< zone.scan against the exact extents of A(W; q)
+  Verdict sc1;                 ///< zone.scan against the exact extents of A(W; q) (judge_sc1)
 
   [[nodiscard]] bool holds() const;
+  /// BM-2, SZ-1, SZ-2 (twice: the zone and the margin-free reference zone), SZ-3, SC-1.
+  [[nodiscard]] std::vector<Verdict> verdicts() const;
   /// One line per requirement with its verdict and worst value.
   [[nodiscard]] std::string summary() const;
 };
@@ -44,8 +54,6 @@ SuiteReport check_zone(const VehicleConfig& config, const VelocityBox& velocity,
                        const reference::ReferenceZone<reference::Mp>& ref,
                        const SuiteOptions& options = {});
 
-/// Points of a float or MPFR zone as oracle points.
-std::vector<P2> to_oracle_points(std::span<const Vec2> points);
-std::vector<P2> to_oracle_points(std::span<const Vec2T<reference::Mp>> points);
+using oracle::to_oracle_points;
 
-}  // namespace sams::oracle
+}  // namespace sams::judge

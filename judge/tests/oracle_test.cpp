@@ -6,14 +6,16 @@
 #include <cstdio>
 
 #include "reference/inputs.hpp"
-#include "reference/oracle_suite.hpp"
+#include "judge/suite.hpp"
 #include "reference/reference.hpp"
 #include "test_support.hpp"
 
 namespace sams::reference {
 namespace {
 
-void check_input(const Input& in, const oracle::SuiteOptions& options, test::Tally* tally) {
+using namespace sams::judge;
+
+void check_input(const Input& in, const judge::SuiteOptions& options, test::Tally* tally) {
   const VehicleConfig config = in.config();
   const ReferenceZone<float> zone = core_zone_f32(config, in.velocity);
   tally->add(zone.status);
@@ -22,12 +24,12 @@ void check_input(const Input& in, const oracle::SuiteOptions& options, test::Tal
   }
   const ReferenceZone<Mp> ref = reference_zone_mpfr(config, in.velocity);
   ASSERT_EQ(ref.status, Status::safe) << in.to_json();
-  const oracle::SuiteReport r = oracle::check_zone(config, in.velocity, zone, ref, options);
+  const judge::SuiteReport r = judge::check_zone(config, in.velocity, zone, ref, options);
   EXPECT_TRUE(r.holds()) << r.summary() << "for " << in.to_json();
 }
 
 TEST(Oracles, AcceptTheCoreOnTheDemoBoxes) {
-  oracle::SuiteOptions options;
+  judge::SuiteOptions options;
   options.scan_sampling = 16;
   options.sweep.grid = 9;
   options.sweep.lambdas = 33;
@@ -44,7 +46,7 @@ class RandomOracles : public ::testing::TestWithParam<int> {};
 TEST_P(RandomOracles, AcceptTheCore) {
   // Lighter sampling than the demo's: T(lambda s, lambda alpha) is affine for fixed lambda, so the
   // footprint's vertices decide (one edge point each is kept as a check of that argument).
-  oracle::SuiteOptions options;
+  judge::SuiteOptions options;
   options.scan_sampling = 2;
   options.sweep.per_edge = 1;
   options.sweep.lambdas = 9;

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+// BM of docs/requirements.md §2 in long double, written from the formulas, not from core/; and BM-2
+// on a grid of the velocity box with it (the fuzz targets' fast form; the suite judges BM-2 with the
+// MPFR oracle of reference/oracle_braking.hpp and its analytic extremes).
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <string>
+
+#include "judge/verdict.hpp"
+#include "sams/types.hpp"
+
+namespace sams::judge {
+
+/// D^2 = max |R_i|^2 in long double (exact: float squares fit long double's 64 bits).
+inline long double radius_squared(const VehicleConfig& c) {
+  long double d2 = 0;
+  for (const Vec2& p : c.shape) {
+    d2 = std::fmax(d2, static_cast<long double>(p.x) * p.x + static_cast<long double>(p.y) * p.y);
+  }
+  return d2;
+}
+
+/// BM from SPEC §2 in long double, written from the formulas, not from core/.
+inline void bm_long_double(const VehicleConfig& c, long double v, long double w, long double* s, long double* a) {
+  using LD = long double;
+  const LD d = std::sqrt(radius_squared(c));
+  const LD u = std::sqrt(v * v + d * d * w * w);
+  const auto& t = c.braking;
+  LD tau;
+  if (u <= t[0].v) {
+    tau = static_cast<LD>(t[0].s) / t[0].v;
+  } else if (u > t.back().v) {
+    tau = static_cast<LD>(t.back().s) * u * u / (static_cast<LD>(t.back().v) * t.back().v * t.back().v);
+  } else {
+    std::size_t j = 1;
+    while (u > t[j].v) ++j;
+    const LD v0 = t[j - 1].v, s0 = t[j - 1].s, v1 = t[j].v, s1 = t[j].s;
+    tau = (s0 + (s1 - s0) * (u - v0) / (v1 - v0)) / u;
+  }
+  const LD time = tau + static_cast<LD>(c.latency);
+  *s = time * v;
+  *a = time * w;
+}
+
+
+/// BM-2: BM(v, w) in long double (bm_long_double) on a (grid+1)^2 grid with both ends and the
+/// zero crossings lies in the float braking box.
+Verdict judge_bm2_grid(const VehicleConfig& config, const VelocityBox& b, const BrakingBox& box, int grid);
+
+}  // namespace sams::judge

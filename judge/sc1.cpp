@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+#include "judge/sc1.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "reference/oracle_scan.hpp"
+
+namespace sams::judge {
+
+Verdict judge_sc1(ScanGeometry& g, std::span<const std::int32_t> scan, const ScannerConfig& scanner,
+                  const Sc1Options& options) {
+  Verdict v;
+  v.id = "SC-1";
+  v.unit = "units";
+  v.bound = 0;
+  const std::size_t n = g.sectors();
+  if (scan.size() != n) {
+    v.outcome = Outcome::fail;
+    v.worst = std::numeric_limits<double>::infinity();
+    v.witness = "the scan has " + std::to_string(scan.size()) + " sectors, the scanner " + std::to_string(n);
+    return v;
+  }
+  const Real unit = scanner.unit;
+  std::size_t stride = 1, first = 0;
+  if (options.depth == Depth::fast) {
+    stride = scan_stride(n, g.hull.size(), options.budget);
+    first = options.offset % stride;
+  }
+  Real worst = -std::numeric_limits<Real>::infinity();
+  std::size_t worst_j = 0;
+  bool worst_short = false;
+  for (std::size_t j = first; j < n; j += stride) {
+    const Real extent = sector_extent(g, j);
+    const Real given = static_cast<Real>(scan[j]) * unit;
+    const Real tol = oracle::kRelativeTolerance * std::max(Real(1), extent);
+    const Real shortfall = (extent - given - tol) / unit;
+    const Real excess = (given - (extent * (1 + kSc1ExcessRelative) + kSc1ExcessUnits * unit)) / unit;
+    if (!(shortfall <= worst) || !(excess <= worst)) {  // NaN is the worst there is
+      worst = std::isnan(shortfall) || shortfall > excess ? shortfall : excess;
+      worst_j = j;
+      worst_short = std::isnan(shortfall) || shortfall > excess;
+    }
+    ++v.cases;
+  }
+  v.worst = static_cast<double>(worst);
+  const bool holds = !(worst > 0) && !std::isnan(worst);
+  v.outcome = holds ? Outcome::pass : Outcome::fail;
+  if (v.cases > 0) {
+    char text[256];
+    std::snprintf(text, sizeof text, "sector %zu: d = %d units of %.9g m, exact extent %.12Lg m (%s %.4Lg units)",
+                  worst_j, scan[worst_j], static_cast<double>(scanner.unit), sector_extent(g, worst_j),
+                  worst_short ? "short of it by" : "above 0.2 % + 1 unit by", worst);
+    v.witness = text;
+    if (!holds) {
+      v.witness += worst_short ? ": A(W; q) is not covered in that sector" : ": d_j is not tight";
+    }
+  }
+  if (holds && options.depth == Depth::exhaustive && options.sampling_per_sector > 0) {
+    // The extents themselves against rays through each sector (the oracle's own self-check).
+    std::vector<Real> extents(n);
+    for (std::size_t j = 0; j < n; ++j) extents[j] = sector_extent(g, j);
+    const Real gap = oracle::sampling_gap(g.hull, g.q, scanner, extents, options.sampling_per_sector);
+    if (gap > 0) {
+      v.outcome = Outcome::fail;
+      char text[160];
+      std::snprintf(text, sizeof text, "the exact extents disagree with %d sampled rays per sector by %.6Lg m",
+                    options.sampling_per_sector, gap);
+      v.witness = text;
+    }
+  }
+  return v;
+}
+
+Verdict judge_sc1(std::span<const Vec2> w, Real q, const ScannerConfig& scanner, std::span<const std::int32_t> scan,
+                  const Sc1Options& options) {
+  ScanGeometry g = scan_geometry(w, q, scanner);
+  return judge_sc1(g, scan, scanner, options);
+}
+
+Verdict judge_sc1(std::span<const P2> w, Real q, const ScannerConfig& scanner, std::span<const std::int32_t> scan,
+                  const Sc1Options& options) {
+  ScanGeometry g = scan_geometry(w, q, scanner);
+  return judge_sc1(g, scan, scanner, options);
+}
+
+}  // namespace sams::judge
