@@ -9,6 +9,11 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME evidence_page_renders
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_test.py ${PROJECT_BINARY_DIR})
 set_tests_properties(evidence_page_renders PROPERTIES LABELS "evidence" TIMEOUT 900)
+# The findings table of corpus/README.md parses (every row has the header's cell count) and the
+# renderer keeps a `|` in code spans and `\|` escapes inside its cell (label "evidence").
+add_test(NAME evidence_markdown_table
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_markdown_table.py)
+set_tests_properties(evidence_markdown_table PROPERTIES LABELS "evidence" TIMEOUT 60)
 
 # Mutation testing of core/ (issue 7): ctest mutation_catalogue, label "nightly" only (the fast
 # tier, scripts/test.sh, runs ctest -LE nightly).

@@ -28,6 +28,8 @@ import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+from markdown_table import markdown_table, section as markdown_section
+
 ROOT = Path(__file__).resolve().parent.parent
 REQUIREMENTS = [
     ("BM-1", "Step 1 computes the formulas of §2 (float32 within the numerical bound of the reference)."),
@@ -595,10 +597,10 @@ def write_page(out: Path, ev: dict) -> None:
         p.append("</table>")
     if ev["ctest"]["failed"]:
         p.append("<p class='fail'>Failing tests: " + ", ".join(html.escape(n) for n in ev["ctest"]["failed"]) + "</p>")
-    readme = ROOT / "corpus" / "README.md"
-    p.append("<p>Every finding ever made is kept in <code>corpus/regressions/</code> and replayed by ctest "
-             "(table from <code>corpus/README.md</code>):</p>")
-    p.append(markdown_table(readme.read_text() if readme.exists() else "", "findings-table"))
+    p.append("<p>Every finding ever made, one row each (table from <code>corpus/README.md</code>; each row's "
+             "note is copied into <code>notes/</code>): the fixed ones replay under ctest from "
+             "<code>corpus/regressions/</code> or a named test, the open ones are kept in <code>corpus/open/</code>.</p>")
+    p.append(findings_table(out))
     p.append("<table id='cases'><tr><th>case file</th><th>from</th><th>replay</th></tr>" +
              "".join(f"<tr><td><a href='{html.escape(c['file'])}'>{html.escape(c['file'])}</a></td>"
                      f"<td>{html.escape(c['source'])}</td><td><code>{html.escape(c['replay'])}</code></td></tr>"
@@ -695,17 +697,24 @@ def write_page(out: Path, ev: dict) -> None:
     (out / "index.html").write_text("\n".join(p))
 
 
-def markdown_table(md: str, tid: str) -> str:
-    rows = [l for l in md.splitlines() if l.startswith("|")]
-    if len(rows) < 2:
+def findings_table(out: Path) -> str:
+    """corpus/README.md's findings table as HTML. A link to a note (corpus/notes/<id>.md) points at its
+    copy in the bundle's notes/; a malformed row raises MarkdownTableError with its line number."""
+    readme = ROOT / "corpus" / "README.md"
+    if not readme.exists():
         return ""
-    def cells(l):
-        return [c.strip() for c in l.strip().strip("|").split("|")]
-    head = cells(rows[0])
-    body = [cells(r) for r in rows[2:]]
-    fmt = lambda s: re.sub(r"`([^`]+)`", r"<code>\1</code>", re.sub(r"\*\*([^*]+)\*\*", r"<b>\1</b>", html.escape(s)))
-    return (f"<table id='{tid}'><tr>" + "".join(f"<th>{fmt(h)}</th>" for h in head) + "</tr>" +
-            "".join("<tr>" + "".join(f"<td>{fmt(c)}</td>" for c in r) + "</tr>" for r in body) + "</table>")
+    body, first_line = markdown_section(readme.read_text(), "Findings")
+    notes = out / "notes"
+
+    def href(target: str) -> str:
+        path = (readme.parent / target).resolve()
+        if "://" in target or not path.is_file() or path.parent != (ROOT / "corpus" / "notes").resolve():
+            return target
+        notes.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(path, notes / path.name)
+        return f"notes/{path.name}"
+
+    return markdown_table(body, "findings-table", first_line, href)
 
 
 DOMAIN = [

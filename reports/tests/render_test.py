@@ -51,6 +51,8 @@ def main() -> int:
     missing = [i for i in IDS if f'id="{i}"' not in dom.stdout]
     missing += [f"req-{r}" for r in REQS if f'id="req-{r}"' not in dom.stdout]
     assert not missing, f"rendered page lacks ids: {missing}"
+    notes = sorted((out / "notes").glob("*.md"))
+    assert notes, "the bundle has no notes/ for the findings table's links"
     shot = out / "screenshot.png"
     s = chromium("--window-size=1280,2400", f"--screenshot={shot}", page.as_uri())
     assert shot.exists(), f"no screenshot: {s.stderr[-1500:]}"
