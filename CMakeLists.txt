@@ -21,6 +21,7 @@ endif()
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(scenes)  # the demo vehicle, generated from scenes/demo.json
 add_subdirectory(cli)
 add_subdirectory(tests)
 add_subdirectory(bench)

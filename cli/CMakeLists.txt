@@ -4,14 +4,14 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(sams_config STATIC config_json.cpp)
 target_link_libraries(sams_config PUBLIC sams_core nlohmann_json::nlohmann_json)
-target_include_directories(sams_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sams_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})  # reference/owned_config.hpp
 target_compile_options(sams_config PRIVATE -Wall -Wextra)
 
 add_executable(sams main.cpp cli_common.cpp cmd_zone.cpp cmd_bench.cpp cmd_evidence.cpp svg.cpp)
 # sams evidence runs reports/evidence.py of this checkout against this build.
 target_compile_definitions(sams PRIVATE SAMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SAMS_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(sams PRIVATE sams_config)
-target_include_directories(sams PRIVATE ${PROJECT_SOURCE_DIR})  # scenes/demo_vehicle.hpp
+target_link_libraries(sams PRIVATE sams_demo_vehicle)  # scenes/demo_vehicle.hpp
 target_compile_options(sams PRIVATE -Wall -Wextra)
 # compare and replay: judged by reference/ (MPFR reference, oracles); alloc_count.cpp counts
 # operator new for replay's DET-1 check.

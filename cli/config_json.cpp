@@ -477,17 +477,6 @@ Failure core_failure(const Diagnostic& diagnostic) {
   return Failure{status_name(diagnostic.status), sentence};
 }
 
-VehicleConfig VehicleFile::view() const {
-  VehicleConfig c;
-  c.shape = shape;
-  c.braking = braking;
-  c.latency = latency;
-  c.arc_segments = arc_segments;
-  c.has_scanner = has_scanner;
-  c.scanner = scanner;
-  return c;
-}
-
 std::optional<Failure> load_vehicle_file(const std::string& path, VehicleFile* out) {
   const auto unreadable = [&path](const char* why) {
     return Failure{status::kFileUnreadable,

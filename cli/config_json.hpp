@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "reference/owned_config.hpp"
 #include "sams/status.hpp"
 #include "sams/types.hpp"
 
@@ -41,15 +42,8 @@ struct Failure {
 [[nodiscard]] Failure core_failure(const Diagnostic& diagnostic);
 
 /// A parsed vehicle file. view() points into this object: keep it alive while the view is used.
-struct VehicleFile {
-  std::vector<Vec2> shape;
-  std::vector<BrakingMeasurement> braking;
-  float latency = 0.0f;
-  std::int32_t arc_segments = kDefaultArcSegments;
-  bool has_scanner = false;
-  ScannerConfig scanner{};
-
-  [[nodiscard]] VehicleConfig view() const;
+struct VehicleFile : reference::OwnedConfig {
+  [[nodiscard]] VehicleConfig view() const { return config(); }
 };
 
 /// Largest vehicle file read (a full-size configuration is a few kB).

@@ -211,12 +211,7 @@ void decode_record(const std::string& bytes, ReplayCase* out) {
   fuzz::ZoneInput in;
   fuzz::decode_zone(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), &in);
   out->format = "fuzz_zone_record";
-  out->shape = in.shape;
-  out->braking = in.braking;
-  out->latency = in.config.latency;
-  out->arc_segments = in.config.arc_segments;
-  out->has_scanner = in.config.has_scanner;
-  out->scanner = in.config.scanner;
+  static_cast<reference::OwnedConfig&>(*out) = reference::OwnedConfig::from(in.config);
   out->box = in.box;
   constexpr std::size_t record = fuzz::Layout::kRecordSize;
   if (bytes.size() > record) {
@@ -229,17 +224,6 @@ void decode_record(const std::string& bytes, ReplayCase* out) {
 }
 
 }  // namespace
-
-VehicleConfig ReplayCase::config() const {
-  VehicleConfig c;
-  c.shape = shape;
-  c.braking = braking;
-  c.latency = latency;
-  c.arc_segments = arc_segments;
-  c.has_scanner = has_scanner;
-  c.scanner = scanner;
-  return c;
-}
 
 std::optional<Failure> load_replay_case(const std::string& path, ReplayCase* out) {
   const std::string origin = json(path).dump(-1, ' ', false, json::error_handler_t::replace);

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "config_json.hpp"
+#include "reference/owned_config.hpp"
 #include "sams/types.hpp"
 
 namespace sams::cli {
@@ -30,21 +31,13 @@ inline constexpr const char* kCaseFileEmpty = "case_file_empty";
 inline constexpr const char* kCaseFormatUnknown = "case_format_unknown";
 }  // namespace status
 
-struct ReplayCase {
+/// The vehicle (config() is a view into it) and the velocity box of one saved case.
+struct ReplayCase : reference::OwnedConfig {
   std::string format;    ///< "property", "reference_input" or "fuzz_zone_record"
   std::string name;      ///< the property name, the Input name, or "" (a zone record)
   std::string note;      ///< e.g. trailing bytes of a zone record that decode_zone ignores
   std::size_t bytes = 0;
-  std::vector<Vec2> shape;
-  std::vector<BrakingMeasurement> braking;
-  float latency = 0.0f;
-  std::int32_t arc_segments = kDefaultArcSegments;
-  bool has_scanner = false;
-  ScannerConfig scanner{};
   VelocityBox box{};
-
-  /// A view into this object: keep it alive while the view is used.
-  [[nodiscard]] VehicleConfig config() const;
 };
 
 /// Largest case file read.

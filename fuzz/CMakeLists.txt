@@ -31,7 +31,7 @@ target_compile_options(sams_fuzz_reference PRIVATE ${SAMS_SANITIZE})
 
 # The CLI's vehicle-file reader, sanitized (the code under test of `config_json`).
 add_library(sams_fuzz_config STATIC ${PROJECT_SOURCE_DIR}/cli/config_json.cpp)
-target_include_directories(sams_fuzz_config PUBLIC ${PROJECT_SOURCE_DIR}/cli)
+target_include_directories(sams_fuzz_config PUBLIC ${PROJECT_SOURCE_DIR}/cli ${PROJECT_SOURCE_DIR})  # reference/owned_config.hpp
 target_link_libraries(sams_fuzz_config PUBLIC sams_core_sanitized nlohmann_json::nlohmann_json)
 target_compile_options(sams_fuzz_config PRIVATE ${SAMS_SANITIZE})
 
@@ -60,4 +60,4 @@ endforeach()
 # Writes the seed corpora from the scene definitions (run by hand: build/bin/make_seeds DIR).
 add_executable(make_seeds make_seeds.cpp)
 target_include_directories(make_seeds PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(make_seeds PRIVATE sams_core)
+target_link_libraries(make_seeds PRIVATE sams_core sams_demo_vehicle)

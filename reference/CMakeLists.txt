@@ -25,7 +25,7 @@ add_library(sams::reference ALIAS sams_reference)
 target_include_directories(sams_reference PUBLIC ${SAMS_REPO_ROOT} ${SAMS_MPFR_INCLUDE_DIR})
 target_link_libraries(sams_reference
   PUBLIC sams_core Boost::headers Eigen3::Eigen ${SAMS_MPFR_LIBRARY} ${SAMS_GMP_LIBRARY}
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json sams_demo_vehicle)  # demo_inputs(): scenes/demo_vehicle.hpp
 target_compile_options(sams_reference PRIVATE -Wall -Wextra)
 
 # Probes: the precision measurement behind kReferenceDigits, and the cost figures.

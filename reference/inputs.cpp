@@ -14,17 +14,6 @@
 
 namespace sams::reference {
 
-VehicleConfig Input::config() const {
-  VehicleConfig c;
-  c.shape = shape;
-  c.braking = braking;
-  c.latency = latency;
-  c.arc_segments = arc_segments;
-  c.has_scanner = has_scanner;
-  c.scanner = scanner;
-  return c;
-}
-
 namespace {
 
 std::string num(float x) {
@@ -89,14 +78,8 @@ Input Input::from_json(const std::string& text) {
 }
 
 std::vector<Input> demo_inputs() {
-  const scenes::DemoVehicle demo;
   Input base;
-  base.shape = demo.shape;
-  base.braking = demo.braking;
-  base.latency = demo.latency;
-  base.arc_segments = demo.arc_segments;
-  base.has_scanner = true;
-  base.scanner = demo.scanner;
+  static_cast<OwnedConfig&>(base) = scenes::DemoVehicle();
   const struct {
     const char* name;
     VelocityBox box;

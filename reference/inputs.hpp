@@ -7,22 +7,17 @@
 #include <string>
 #include <vector>
 
+#include "reference/owned_config.hpp"
 #include "sams/types.hpp"
 
 namespace sams::reference {
 
-struct Input {
+/// The vehicle (config() is a view into it: keep the Input alive while the view is used), a name
+/// and the velocity box.
+struct Input : OwnedConfig {
   std::string name;
-  std::vector<Vec2> shape;
-  std::vector<BrakingMeasurement> braking;
-  float latency = 0;
-  std::int32_t arc_segments = kDefaultArcSegments;
-  bool has_scanner = false;
-  ScannerConfig scanner{};
   VelocityBox velocity{};
 
-  /// A view of this input (spans into the vectors: keep the Input alive while it is used).
-  [[nodiscard]] VehicleConfig config() const;
   /// {"name":..., "config": <SPEC §5 vehicle file>, "v": [v_min, v_max], "w": [w_min, w_max]},
   /// floats with 9 significant digits (they round-trip): save "config" as a file and run
   /// `sams compare --config FILE --v v_min:v_max --w w_min:w_max` to replay.

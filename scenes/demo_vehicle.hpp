@@ -7,27 +7,24 @@
 #include <cstdint>
 #include <vector>
 
+#include "reference/owned_config.hpp"
 #include "sams/types.hpp"
+#include "scenes/demo_json.hpp"  // generated in the build tree
 
 namespace sams::scenes {
 
-/// The demo vehicle of scenes/demo.json.
-struct DemoVehicle {
-  std::vector<Vec2> shape{{0.45f, 0.3f}, {-0.25f, 0.3f}, {-0.25f, -0.3f}, {0.45f, -0.3f}};
-  std::vector<BrakingMeasurement> braking{{1.25f, 0.30f}, {2.5f, 1.05f}};
-  float latency = 0.1f;
-  std::int32_t arc_segments = 8;
-  ScannerConfig scanner{0.4f, 0.0f, 0.0f, -2.35619449f, 2.35619449f, 540, 0.001f};
-
-  VehicleConfig config() const {
-    VehicleConfig c;
-    c.shape = shape;
-    c.braking = braking;
-    c.latency = latency;
-    c.arc_segments = arc_segments;
-    c.has_scanner = true;
-    c.scanner = scanner;
-    return c;
+/// The demo vehicle of scenes/demo.json (through the header generated from it, scenes/CMakeLists.txt).
+struct DemoVehicle : reference::OwnedConfig {
+  DemoVehicle() {
+    namespace j = demo_json;
+    const auto f = [](double x) { return static_cast<float>(x); };  // as the CLI reads the file
+    for (const auto& p : j::kShape) shape.push_back({f(p[0]), f(p[1])});
+    for (const auto& m : j::kBraking) braking.push_back({f(m[0]), f(m[1])});
+    latency = f(j::kLatency);
+    arc_segments = j::kArcSegments;
+    has_scanner = j::kHasScanner;
+    const double* s = j::kScanner;
+    scanner = ScannerConfig{f(s[0]), f(s[1]), f(s[2]), f(s[3]), f(s[4]), j::kScannerSectors, f(s[5])};
   }
 };
 

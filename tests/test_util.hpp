@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "reference/owned_config.hpp"
 #include "sams/pipeline.hpp"
 #include "sams/vehicle.hpp"
 
@@ -26,25 +27,7 @@ inline constexpr double kEps = std::numeric_limits<float>::epsilon();
 inline constexpr double kPi = 3.14159265358979323846;
 
 /// A vehicle configuration that owns its arrays (VehicleConfig only holds spans).
-struct VehicleSpec {
-  std::vector<Vec2> shape;
-  std::vector<BrakingMeasurement> braking;
-  float latency = 0.0f;
-  std::int32_t arc_segments = 8;
-  bool has_scanner = false;
-  ScannerConfig scanner{};
-
-  [[nodiscard]] VehicleConfig config() const {
-    VehicleConfig c;
-    c.shape = shape;
-    c.braking = braking;
-    c.latency = latency;
-    c.arc_segments = arc_segments;
-    c.has_scanner = has_scanner;
-    c.scanner = scanner;
-    return c;
-  }
-};
+using VehicleSpec = reference::OwnedConfig;
 
 inline std::string describe_string(const Diagnostic& d) {
   char buffer[512];

@@ -13,30 +13,15 @@
 #include "properties/gen/footprints.hpp"
 #include "properties/gen/scanners.hpp"
 #include "properties/gen/velocity_boxes.hpp"
+#include "reference/owned_config.hpp"
 #include "sams/types.hpp"
 
 namespace sams::gen {
 
-struct Case {
-  std::vector<Vec2> shape;
-  std::vector<BrakingMeasurement> braking;
-  float latency = 0.1f;
-  std::int32_t arc_segments = 8;
-  bool has_scanner = false;
-  ScannerConfig scanner{};
+/// The vehicle (config() is a view into it), the velocity box and the kind of box drawn.
+struct Case : reference::OwnedConfig {
   VelocityBox box{};
   BoxKind kind = BoxKind::encoder;
-
-  VehicleConfig config() const {
-    VehicleConfig c;
-    c.shape = shape;
-    c.braking = braking;
-    c.latency = latency;
-    c.arc_segments = arc_segments;
-    c.has_scanner = has_scanner;
-    c.scanner = scanner;
-    return c;
-  }
 
   float radius() const {
     double d2 = 0;
