@@ -29,6 +29,7 @@ set(SAMS_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-om
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(scenes)  # the demo vehicle, generated from scenes/demo.json
 add_subdirectory(cli)
 add_subdirectory(tests)
 add_subdirectory(bench)

@@ -26,4 +26,4 @@ endforeach()
 # Writes the seed corpora from the scene definitions (run by hand: build/bin/make_seeds DIR).
 add_executable(make_seeds make_seeds.cpp)
 target_include_directories(make_seeds PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(make_seeds PRIVATE sams_judge)
+target_link_libraries(make_seeds PRIVATE sams_judge sams_demo_vehicle)

@@ -27,7 +27,7 @@ function(sams_reference_library name core)
   target_include_directories(${name} PUBLIC ${SAMS_REPO_ROOT} ${SAMS_MPFR_INCLUDE_DIR})
   target_link_libraries(${name}
     PUBLIC ${core} Boost::headers Eigen3::Eigen ${SAMS_MPFR_LIBRARY} ${SAMS_GMP_LIBRARY}
-    PRIVATE nlohmann_json::nlohmann_json)
+    PRIVATE nlohmann_json::nlohmann_json sams_demo_vehicle)  # demo_inputs(): scenes/demo_vehicle.hpp
   target_compile_options(${name} PRIVATE -Wall -Wextra ${ARGN})
 endfunction()
 sams_reference_library(sams_reference sams_core)
