@@ -19,6 +19,8 @@ if(SAMS_COVERAGE)
 endif()
 
 enable_testing()
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(Traceability)  # REQ:<ID> test labels (sams_trace_gtest, sams_req_labels)
 
 add_subdirectory(core)
 add_subdirectory(cli)
@@ -29,3 +31,4 @@ add_subdirectory(judge)
 add_subdirectory(fuzz)
 add_subdirectory(properties)
 add_subdirectory(reports)
+sams_trace_check()

@@ -27,6 +27,7 @@ if(Python3_Interpreter_FOUND)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/error_cases.txt)
   file(STRINGS tests/error_cases.txt case_lines)
   set(cli_tests "")
+  set(cli_checks "")
   foreach(case_line IN LISTS case_lines)
     if(case_line MATCHES "^[ \t]*(#|$)")
       continue()
@@ -39,11 +40,24 @@ if(Python3_Interpreter_FOUND)
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/testdata)
     list(APPEND cli_tests cli.error.${case_name})
   endforeach()
+  # Requirement labels (cmake/Traceability.cmake): a malformed input gets its status (IN-1); the
+  # positive checks give evidence for what they compare; --help, the drawing and the benchmark's
+  # output format for none of SPEC §4.
+  set_tests_properties(${cli_tests} PROPERTIES LABELS "cli;REQ:IN-1" TIMEOUT 60)
+  set(req_demo_zone SZ-2 SC-1)            # q = q_A + q_B + q_num, hull vertices among W, 540 sectors
+  set(req_roundtrip NUM-1)                # every printed float reads back as the same float32
+  set(req_no_scanner SC-1)                # no scan without a scanner
+  set(req_compare_demo NUM-1 NUM-2)
+  set(req_replay_property SZ-2)           # a kept SZ-2 case, re-checked
+  set(req_replay_property_out_of_domain IN-1)
+  set(req_replay_reference_input NUM-1 NUM-2)
+  set(req_replay_fuzz_record NUM-1 SZ-2)  # a zone_diff record through every replay check
+  set(req_replay_break_hook SZ-2 NUM-1)   # the checks fail on a zone with q halved
   foreach(check help demo_zone roundtrip no_scanner svg bench bench_zero)
     add_test(NAME cli.${check}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_cli.py $<TARGET_FILE:sams> ${check}
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    list(APPEND cli_tests cli.${check})
+    list(APPEND cli_checks ${check})
   endforeach()
   # compare and replay: tests/check_replay.py.
   foreach(check compare_demo compare_help replay_help replay_property replay_property_out_of_domain
@@ -51,21 +65,30 @@ if(Python3_Interpreter_FOUND)
     add_test(NAME cli.${check}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_replay.py $<TARGET_FILE:sams> ${check}
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    list(APPEND cli_tests cli.${check})
+    list(APPEND cli_checks ${check})
   endforeach()
-  set_tests_properties(${cli_tests} PROPERTIES LABELS cli TIMEOUT 60)
+  foreach(check IN LISTS cli_checks)
+    set(req REQ:none)
+    if(DEFINED req_${check})
+      list(TRANSFORM req_${check} PREPEND "REQ:" OUTPUT_VARIABLE req)
+    endif()
+    set_tests_properties(cli.${check} PROPERTIES LABELS "cli;${req}" TIMEOUT 60)
+  endforeach()
   # The round trip (a case passes, and fails with q halved) also belongs to the replay label.
-  set_tests_properties(cli.replay_break_hook PROPERTIES LABELS "cli;replay" TIMEOUT 120)
+  set_property(TEST cli.replay_break_hook APPEND PROPERTY LABELS replay)
+  set_tests_properties(cli.replay_break_hook PROPERTIES TIMEOUT 120)
 endif()
 
 # Label "replay": every kept property counterexample (corpus/regressions/properties/*.json, written
 # by properties/support.hpp keep_if_failing) must pass every check on the fixed core. The glob is
 # re-evaluated at build time (CONFIGURE_DEPENDS), so a new file becomes a test on the next build.
 file(GLOB kept_property_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/corpus/regressions/properties/*.json)
+file(GLOB property_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/properties/*_props.cpp)
 foreach(case_file IN LISTS kept_property_cases)
   get_filename_component(case_name ${case_file} NAME_WLE)
   file(RELATIVE_PATH case_path ${PROJECT_SOURCE_DIR} ${case_file})
   add_test(NAME replay.properties.${case_name} COMMAND $<TARGET_FILE:sams> replay ${case_path}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(replay.properties.${case_name} PROPERTIES LABELS replay TIMEOUT 300)
+  sams_req_case_labels(req ${case_name} ${property_sources})  # the marks of the property that found it
+  set_tests_properties(replay.properties.${case_name} PROPERTIES LABELS "replay;${req}" TIMEOUT 300)
 endforeach()

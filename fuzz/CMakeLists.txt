@@ -53,7 +53,8 @@ foreach(line IN LISTS SAMS_FUZZ_TARGET_LINES)
   add_test(NAME fuzz_replay_${target}
            COMMAND replay_${target} ${PROJECT_SOURCE_DIR}/corpus/${target}
                    ${PROJECT_SOURCE_DIR}/corpus/regressions/${target})
-  set_tests_properties(fuzz_replay_${target} PROPERTIES LABELS "fuzz;replay" TIMEOUT 120
+  sams_req_labels(req fuzz_${target}.cpp)  # its REQ-FILE mark: what the target's findings break
+  set_tests_properties(fuzz_replay_${target} PROPERTIES LABELS "fuzz;replay;${req}" TIMEOUT 120
                        ENVIRONMENT "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;ASAN_OPTIONS=detect_leaks=1")
 endforeach()
 

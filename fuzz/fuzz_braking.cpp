@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// REQ-FILE: OVF-1 IN-1 BM-2
 // Target `braking`: step 1* alone. Findings: a crash or trapped FP exception (OVF-1), an input
 // outside SPEC §3 answered safe or a valid one refused (IN-1), and a braking box that misses
 // BM(v, w) evaluated in long double at the candidates, on a grid and at the zero crossings (BM-2).

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// REQ-FILE: IN-1 OVF-1
 // Target `config_json`: bytes -> the CLI's vehicle-file reader (cli/config_json.hpp,
 // parse_vehicle_json) -> the core's validation (sams::prepare_vehicle, FP traps on).
 // Never a crash, always a status: a crash, an escaping exception, UB or a trapped FP exception is

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// REQ-FILE: SZ-2 OVF-1
 // Target `hull`: the convex hull alone. Input: u16 count (at most 64: the footprint's limit; the
 // zone's hulls of up to 16,704 points come through zone_diff and sampling), then count
 // (f32 x, f32 y) raw bit pairs; non-finite points are dropped (the pipeline never passes them).

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// REQ-FILE: SC-1 IN-1 OVF-1
 // Target `sampling`: step 3* through the whole cycle (compute_zone with a scanner) and SC-1 on
 // every sector against the exact sector extents of A(W; q) (zone_harness.hpp: the reference's
 // independent scan oracle, own exact hull, exact ray exits, vertex peaks).

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// REQ-FILE: OVF-1 IN-1 NUM-1 NUM-2 BM-2 SZ-2 SZ-3 SC-1
 // Target `zone_diff`: the zone record (fuzz_input.hpp) -> the float32 core (prepare_vehicle +
 // compute_zone, FP traps on) -> the double reference (reference_zone_double) and the oracles.
 // Findings (each aborts with "FINDING <requirement>: ..."):

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// REQ-FILE: OVF-1 IN-1 NUM-1 NUM-2 BM-2 SZ-1 SZ-2 SZ-3 SC-1
 // Target `zone_diff_mpfr` (nightly): the zone record -> the float32 core (FP traps on) -> the MPFR
 // reference (reference_zone_mpfr, 30 digits) -> reference::compare_zones (NUM-1 with the bounds of
 // compare.hpp, NUM-2: A(W_ref; q_A,ref + q_B,ref) inside A(W_f32; q_f32)) -> oracle::check_zone

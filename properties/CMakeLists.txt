@@ -34,10 +34,11 @@ foreach(group IN LISTS SAMS_PROPERTY_GROUPS SAMS_REFERENCE_PROPERTY_GROUPS)
     set(filter "--gtest_filter=-BM3.simulatedStopNeverExceedsTheBrakingModel")
   endif()
   add_test(NAME properties_${group} COMMAND properties_${group} ${filter})
-  set_tests_properties(properties_${group} PROPERTIES LABELS "properties"
+  sams_req_labels(req ${group}_props.cpp)  # the union of its properties' REQ marks
+  set_tests_properties(properties_${group} PROPERTIES LABELS "properties;${req}"
                        ENVIRONMENT "RC_PARAMS=seed=${SAMS_PROPERTY_SEED} max_success=${cases}")
   # A fresh seed each night, printed first so that the log records it.
   add_test(NAME nightly_properties_${group}
            COMMAND sh -c "seed=$(date +%s); echo \"RapidCheck seed $seed\"; RC_PARAMS=\"seed=$seed max_success=100000\" exec \"$0\"" $<TARGET_FILE:properties_${group}>)
-  set_tests_properties(nightly_properties_${group} PROPERTIES LABELS "nightly" TIMEOUT 14400)
+  set_tests_properties(nightly_properties_${group} PROPERTIES LABELS "nightly;${req}" TIMEOUT 14400)
 endforeach()

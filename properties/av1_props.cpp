@@ -34,6 +34,7 @@ const std::vector<sams::BrakingMeasurement>& table_of(int m) {
 
 }  // namespace
 
+// REQ: AV-1
 RC_GTEST_PROP(AV1, zoneOverBrakingAreaStaysWithinThePaperFigures, ()) {
   const int m = *rc::gen::elementOf(std::vector<int>{1, 2, 9});
   const float v = *sams::gen::uniform(0.05f, 2.5f);

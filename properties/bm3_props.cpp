@@ -199,6 +199,7 @@ void classify(const Drawn& d) {
 
 }  // namespace
 
+// REQ: BM-3
 RC_GTEST_PROP(BM3, simulatedStopNeverExceedsTheBrakingModel, ()) {
   const Drawn d = draw_allowed();
   classify(d);
@@ -210,6 +211,7 @@ RC_GTEST_PROP(BM3, simulatedStopNeverExceedsTheBrakingModel, ()) {
                   "the simulated stop exceeds BM: " + describe(d.c, r));
 }
 
+// REQ: BM-3
 RC_GTEST_PROP(BM3, stopWithinTheModelWhenCurvedBrakingIsNoSlowerThanStraightBrakingFromU, ()) {
   const Drawn d = draw_allowed();
   classify(d);
@@ -234,6 +236,7 @@ RC_GTEST_PROP(BM3, stopWithinTheModelWhenCurvedBrakingIsNoSlowerThanStraightBrak
   }
 }
 
+// REQ: BM-3
 RC_GTEST_PROP(BM3, viscousBrakingViolatesTheModel, ()) {
   SimCase c;
   c.vehicle = *allowed_vehicle();

@@ -25,6 +25,7 @@ bool within_bm1_bound(float f32, const Mp& ref) {
 
 }  // namespace
 
+// REQ: BM-1
 RC_GTEST_PROP(BM1, floatBrakingModelMatchesTheReference, ()) {
   const sams::gen::Case c = *sams::gen::valid_case();
   sams::props::classify(c);
@@ -47,6 +48,7 @@ RC_GTEST_PROP(BM1, floatBrakingModelMatchesTheReference, ()) {
                                "BM(" + std::to_string(v) + ", " + std::to_string(w) + ") off the reference");
 }
 
+// REQ: BM-2
 RC_GTEST_PROP(BM2, brakingBoxContainsEveryBmOfTheVelocityBox, ()) {
   const sams::gen::Case c = *sams::gen::valid_case();
   sams::props::classify(c);
@@ -134,6 +136,7 @@ Mp relative_distance_to_float32(const Mp& x) {
 
 }  // namespace
 
+// REQ: BM-2
 TEST(BM2, brakingBoxContainsBmNextToAFloat32Boundary) {
   const sams::Vec2 diamond[] = {{1.0f, 0.0f}, {0.0f, 1.0f}, {-1.0f, 0.0f}, {0.0f, -1.0f}};
   int index = 0;

@@ -7,6 +7,7 @@
 #include "cli/alloc_count.hpp"
 #include "properties/support.hpp"
 
+// REQ: DET-1
 RC_GTEST_PROP(DET1, productionPathAllocatesNothing, ()) {
   const sams::gen::Case c = *sams::gen::valid_case();
   sams::props::classify(c);
@@ -24,6 +25,7 @@ RC_GTEST_PROP(DET1, productionPathAllocatesNothing, ()) {
                                std::to_string(allocations) + " allocations in prepare_vehicle + compute_zone");
 }
 
+// REQ: DET-1
 RC_GTEST_PROP(DET1, identicalInputsGiveBitIdenticalResults, ()) {
   const sams::gen::Case c = *sams::gen::valid_case();
   sams::props::CoreRun first(c);

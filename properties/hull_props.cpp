@@ -68,6 +68,7 @@ std::string check_hull(const std::vector<sams::Vec2>& points) {
 
 }  // namespace
 
+// REQ: SZ-2
 RC_GTEST_PROP(HULL, zonePointsHullIsConvexCounterClockwiseAndComplete, ()) {
   const sams::gen::Case c = *sams::gen::valid_case();
   sams::props::classify(c);
@@ -78,6 +79,7 @@ RC_GTEST_PROP(HULL, zonePointsHullIsConvexCounterClockwiseAndComplete, ()) {
   sams::props::keep_if_failing(wrong.empty(), c, "HULL_zonePointsHullIsConvexCounterClockwiseAndComplete", wrong);
 }
 
+// REQ: SZ-2
 RC_GTEST_PROP(HULL, rawPointSetHullIsConvexCounterClockwiseAndComplete, ()) {
   const int n = *sams::gen::in_range(1, 200);
   const float size = *sams::gen::log_uniform(1e-3f, 1e4f);

@@ -105,6 +105,7 @@ rc::Gen<Broken> broken_case() {
 
 }  // namespace
 
+// REQ: IN-1
 RC_GTEST_PROP(IN1, outOfDomainInputGetsItsSpecificStatus, ()) {
   const Broken b = *broken_case();
   RC_TAG(b.field);
@@ -121,6 +122,7 @@ RC_GTEST_PROP(IN1, outOfDomainInputGetsItsSpecificStatus, ()) {
                                std::string(b.field) + " broken answered " + sams::status_name(run.status));
 }
 
+// REQ: IN-1
 RC_GTEST_PROP(IN1, buffersAreUntouchedPastTheirCapacity, ()) {
   const Case c = *sams::gen::valid_case();
   sams::props::classify(c);

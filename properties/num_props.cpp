@@ -3,6 +3,7 @@
 // the float32 zone contains the reference zone without its numerical margin.
 #include "properties/support_reference.hpp"
 
+// REQ: NUM-1
 RC_GTEST_PROP(NUM1, everyOutputIsWithinItsBoundOfTheReference, ()) {
   const sams::gen::Case c = *sams::gen::valid_case();
   sams::props::classify(c);
@@ -12,6 +13,7 @@ RC_GTEST_PROP(NUM1, everyOutputIsWithinItsBoundOfTheReference, ()) {
                                "worst " + cmp.worst_name + " = " + std::to_string(cmp.worst_error) + " of its bound");
 }
 
+// REQ: NUM-2
 RC_GTEST_PROP(NUM2, floatZoneContainsTheMarginFreeReferenceZone, ()) {
   const sams::gen::Case c = *sams::gen::valid_case();
   sams::props::classify(c);

@@ -22,6 +22,7 @@ bool outputs_finite(const sams::props::CoreRun& run) {
 
 }  // namespace
 
+// REQ: OVF-1
 RC_GTEST_PROP(OVF1, noFloatingPointExceptionInTheDomain, ()) {
   const sams::gen::Case c = *sams::gen::valid_case();
   sams::props::classify(c);
@@ -35,6 +36,7 @@ RC_GTEST_PROP(OVF1, noFloatingPointExceptionInTheDomain, ()) {
   }
 }
 
+// REQ: OVF-1
 RC_GTEST_PROP(OVF1, noFloatingPointExceptionOnAdversarialValues, ()) {
   sams::gen::Case c = *sams::gen::valid_case();
   // Up to three fields replaced by special values (NaN, inf, subnormals, FLT_MAX, limits +- ulp).

@@ -3,6 +3,7 @@
 // exact extent by more than 0.2 % + 1 unit, against the oracle's own exact sector extents.
 #include "properties/support_reference.hpp"
 
+// REQ: SC-1
 RC_GTEST_PROP(SC1, scanCoversTheZoneAndIsTight, ()) {
   sams::gen::Case c = *sams::gen::valid_case();
   c.has_scanner = true;

@@ -16,16 +16,19 @@ void check(const sams::gen::Case& c, const char* property, bool (*holds)(const s
 
 }  // namespace
 
+// REQ: SZ-1
 RC_GTEST_PROP(SZ1, oneMotionIsCoveredByTheHullOfItsPoints, ()) {
   check(*sams::gen::valid_case(), "SZ1_oneMotionIsCoveredByTheHullOfItsPoints",
         [](const sams::oracle::SuiteReport& r) { return r.sz1.holds; });
 }
 
+// REQ: SZ-2
 RC_GTEST_PROP(SZ2, intervalZoneContainsEveryArcOfTheBrakingBox, ()) {
   check(*sams::gen::valid_case(), "SZ2_intervalZoneContainsEveryArcOfTheBrakingBox",
         [](const sams::oracle::SuiteReport& r) { return r.sz2.holds; });
 }
 
+// REQ: SZ-3
 RC_GTEST_PROP(SZ3, zoneContainsTheSweptAreaOfEveryVelocity, ()) {
   check(*sams::gen::valid_case(), "SZ3_zoneContainsTheSweptAreaOfEveryVelocity",
         [](const sams::oracle::SuiteReport& r) { return r.sz3.holds; });
@@ -33,6 +36,7 @@ RC_GTEST_PROP(SZ3, zoneContainsTheSweptAreaOfEveryVelocity, ()) {
 
 // Containment (SZ-1, SZ-2) passes a zone that is too large; this pins step 2*'s points to the
 // paper's tangent construction (reference/oracle_tangent.hpp), independently of the reference.
+// REQ: SZ-1
 RC_GTEST_PROP(SZ1, tangentPointsLieOnTheExactTangentPolygon, ()) {
   const sams::gen::Case c = *sams::gen::valid_case();
   sams::props::classify(c);

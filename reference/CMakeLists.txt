@@ -48,6 +48,8 @@ target_compile_options(sams_reference_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(sams_reference_tests
   PROPERTIES LABELS reference
   DISCOVERY_TIMEOUT 60)
+get_target_property(reference_test_sources sams_reference_tests SOURCES)
+sams_trace_gtest(sams_reference_tests LABELS reference SOURCES ${reference_test_sources})
 
 # The paper's §6.2 braking simulator (BM-3 ground truth, `sams simulate`) and the availability
 # study (AV-1). Its own library, linked into sams_reference's interface so that every reference
@@ -71,16 +73,22 @@ target_compile_definitions(sams_simulator_tests PRIVATE SAMS_REPO_ROOT_DIR="${PR
 gtest_discover_tests(sams_simulator_tests
   PROPERTIES LABELS reference
   DISCOVERY_TIMEOUT 60)
+sams_trace_gtest(sams_simulator_tests LABELS reference SOURCES tests/simulator_test.cpp)
 # Boost.Geometry 1.74's envelope and rescale code trips gcc 12's -Wmaybe-uninitialized (in Boost).
 set_source_files_properties(availability.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
 # `sams simulate` (SPEC §5), label "cli": reference/tests/check_simulate.py.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND AND TARGET sams)
+  # The §6.2 simulator is BM-3's ground truth; --help checks the interface only.
   foreach(check simulate_demo simulate_table simulate_errors simulate_help)
     add_test(NAME cli.${check}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_simulate.py $<TARGET_FILE:sams> ${check}
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(cli.${check} PROPERTIES LABELS cli TIMEOUT 60)
+    set(req REQ:BM-3)
+    if(check STREQUAL "simulate_help")
+      set(req REQ:none)
+    endif()
+    set_tests_properties(cli.${check} PROPERTIES LABELS "cli;${req}" TIMEOUT 60)
   endforeach()
 endif()

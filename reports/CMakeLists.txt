@@ -8,7 +8,8 @@ target_link_libraries(sams_num_survey PRIVATE sams_reference nlohmann_json::nloh
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME evidence_page_renders
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_test.py ${PROJECT_BINARY_DIR})
-set_tests_properties(evidence_page_renders PROPERTIES LABELS "evidence" TIMEOUT 900)
+# The page that shows every requirement's verdict is no evidence for one of them.
+set_tests_properties(evidence_page_renders PROPERTIES LABELS "evidence;REQ:none" TIMEOUT 900)
 
 # Mutation testing of core/ (issue 7): ctest mutation_catalogue, label "nightly" only (the fast
 # tier, scripts/test.sh, runs ctest -LE nightly).

@@ -21,6 +21,7 @@ foreach(name IN LISTS SAMS_UNIT_TESTS)
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
     PROPERTIES LABELS unit)
+  sams_trace_gtest(${name} LABELS unit SOURCES ${name}.cpp)  # REQ:<ID> labels from the marks
 endforeach()
 
 # One target that builds every unit test: cmake --build <build> --target sams_unit_tests

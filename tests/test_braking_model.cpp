@@ -64,6 +64,7 @@ class BrakingModel : public ::testing::Test {
 
 // ----- tau(u): the three branches ---------------------------------------------------------------
 
+// REQ: BM-1
 TEST_F(BrakingModel, TauBelowFirstMeasurementIsS1OverV1) {
   // u <= v_1 = 1: tau = s_1 / v_1 = 0.5, independent of u (and u = 0 must not divide by u).
   for (float u : {0.0f, 0.25f, 0.5f, 1.0f}) {
@@ -71,6 +72,7 @@ TEST_F(BrakingModel, TauBelowFirstMeasurementIsS1OverV1) {
   }
 }
 
+// REQ: BM-1
 TEST_F(BrakingModel, TauInterpolatesTheTable) {
   // u = 1.5 in (1, 2]: s_hat = 0.5 + 1.0 * 0.5 / 1 = 1.0, tau = 1 / 1.5 = 2/3.
   expect_rel(characteristic_time(*vehicle_, 1.5f), 2.0 / 3.0, kTauRel, "u=1.5");
@@ -82,6 +84,7 @@ TEST_F(BrakingModel, TauInterpolatesTheTable) {
   expect_rel(characteristic_time(*vehicle_, 4.0f), 1.25, kTauRel, "u=4");
 }
 
+// REQ: BM-1
 TEST_F(BrakingModel, TauExtrapolatesCubicallyAboveLastMeasurement) {
   // u > v_m = 4: tau = s_m u^2 / v_m^3 = 5 u^2 / 64.
   expect_rel(characteristic_time(*vehicle_, 5.0f), 5.0 * 25.0 / 64.0, kTauRel, "u=5");   // 1.953125
@@ -92,6 +95,7 @@ TEST_F(BrakingModel, TauExtrapolatesCubicallyAboveLastMeasurement) {
   expect_rel(characteristic_time(*vehicle_, above), 5.0 * ua * ua / 64.0, kTauRel, "u=4+");
 }
 
+// REQ: BM-1
 TEST(BrakingModelSingle, OneMeasurementTable) {
   // Table {(2, 1)}: tau = 1/2 for u <= 2, u^2 * 1 / 8 above; limit 1.5 * 2 = 3.
   VehicleSpec spec = table_vehicle();
@@ -113,6 +117,7 @@ TEST(BrakingModelSingle, OneMeasurementTable) {
 
 // ----- BM(v, w) ----------------------------------------------------------------------------------
 
+// REQ: BM-1
 TEST_F(BrakingModel, StraightBrakingSeveralMeasurements) {
   struct Case {
     float v;
@@ -134,6 +139,7 @@ TEST_F(BrakingModel, StraightBrakingSeveralMeasurements) {
   }
 }
 
+// REQ: BM-1
 TEST_F(BrakingModel, CurvedBrakingUsesEquivalentSpeed) {
   // v = 1.5, w = 1.6: u = sqrt(2.25 + 1.5625 * 2.56) = sqrt(6.25) = 2.5;
   // tau = (1.5 + 1.75 * 0.5) / 2.5 = 0.95; time = 1.2; BM = (1.8, 1.92).
@@ -148,6 +154,7 @@ TEST_F(BrakingModel, CurvedBrakingUsesEquivalentSpeed) {
   EXPECT_NEAR(out.alpha, 1.92, 1e-5);
 }
 
+// REQ: BM-1
 TEST_F(BrakingModel, TurningOnTheSpot) {
   // v = 0: s = 0 exactly; u = D |w|.
   BrakingConfig out;
@@ -167,6 +174,7 @@ TEST_F(BrakingModel, TurningOnTheSpot) {
   expect_rel(out.alpha, w * (5.0 * u * u / 64.0 + kLatency), kBmRel, "w=-4.79");
 }
 
+// REQ: IN-1
 TEST_F(BrakingModel, BeyondTableIsRejectedNotExtrapolated) {
   // v = 6.5 > 1.5 v_m = 6: speed_beyond_braking_table, never a configuration.
   BrakingConfig out{-1.0f, -1.0f};
@@ -213,6 +221,7 @@ void expect_upper(float actual, double exact, const char* what) {
   EXPECT_LE(actual, exact + kBoxRel * std::abs(exact) + 1e-30) << what << digits(actual, exact);
 }
 
+// REQ: BM-2
 TEST_F(BrakingModel, BoxNeedsTheZeroTurnRateCandidate) {
   // v in [1, 1], w in [-0.8, 0.8]: candidates w in {-0.8, 0, 0.8}.
   // BM(1, 0): u = 1, tau = 0.5, s = 0.75 -> s_min (the smallest |w| gives the smallest u).
@@ -231,6 +240,7 @@ TEST_F(BrakingModel, BoxNeedsTheZeroTurnRateCandidate) {
   expect_box_contains_grid(box, vb);
 }
 
+// REQ: BM-2
 TEST_F(BrakingModel, BoxNeedsTheZeroSpeedCandidateAndReverse) {
   // v in [-1, 2], w = 0.4 (D w = 0.5): candidates v in {-1, 0, 2}.
   // BM(-1, .4): u = sqrt(1.25), tau = (u - 0.5) / u; s = -(tau + .25) < 0 -> s_min (reverse).
@@ -252,6 +262,7 @@ TEST_F(BrakingModel, BoxNeedsTheZeroSpeedCandidateAndReverse) {
   expect_box_contains_grid(box, vb);
 }
 
+// REQ: BM-2
 TEST_F(BrakingModel, BoxWithZeroInBothIntervals) {
   // v in [-1, 2], w in [-1, 1]: nine candidates. |s| and |alpha| grow with |v| and |w|
   // (tau is nondecreasing in u), so s_min = BM(-1, +-1).s, s_max = BM(2, +-1).s,
@@ -266,6 +277,7 @@ TEST_F(BrakingModel, BoxWithZeroInBothIntervals) {
   expect_box_contains_grid(box, vb);
 }
 
+// REQ: BM-2
 TEST_F(BrakingModel, BoxWithoutZeroCandidates) {
   // v in [1.5, 3], w in [0.2, 0.6]: no 0 inside; s and alpha grow with v and w here, so the
   // extremes are the corners: s_min = BM(1.5, .2).s, s_max = BM(3, .6).s,
@@ -282,6 +294,7 @@ TEST_F(BrakingModel, BoxWithoutZeroCandidates) {
   expect_box_contains_grid(box, vb);
 }
 
+// REQ: BM-2
 TEST_F(BrakingModel, BoxTurningOnTheSpot) {
   // v = [0, 0], w in [0.4, 0.8]: s = 0 * time = 0 for every candidate -> box s = [0, 0]
   // (zero needs no widening); u = 1.25 w in [0.5, 1] <= v_1 -> tau = 0.5, time = 0.75,
@@ -297,6 +310,7 @@ TEST_F(BrakingModel, BoxTurningOnTheSpot) {
   expect_box_contains_grid(box, vb);
 }
 
+// REQ: BM-2
 TEST_F(BrakingModel, BoxLowerBoundUsesTheExactFootprintRadius) {
   // Turning on the spot in the interpolation branch, every number exact: v = [0, 0], w = [2, 2],
   // D = |(0.75, 1)| = 1.25 exactly, u = D w = 2.5, tau = (1.5 + 1.75 * 0.5) / 2.5 = 0.95,
@@ -315,6 +329,7 @@ TEST_F(BrakingModel, BoxLowerBoundUsesTheExactFootprintRadius) {
   expect_lower(box.alpha_min, b.alpha, "alpha_min");
 }
 
+// REQ: BM-2
 TEST_F(BrakingModel, BoxReverse) {
   // v in [-2, -1], w = 0: s_min = BM(-2, 0).s = -2 (tau(2) + .25) = -2,
   // s_max = BM(-1, 0).s = -(0.5 + .25) = -0.75; alpha = 0.
@@ -329,6 +344,7 @@ TEST_F(BrakingModel, BoxReverse) {
   expect_box_contains_grid(box, vb);
 }
 
+// REQ: BM-2 BM-1
 TEST_F(BrakingModel, BoxOfAPointIsTheBmOfThatPoint) {
   // A degenerate box [v, v] x [w, w] encloses BM(v, w) tightly.
   const VelocityBox vb{1.5f, 1.5f, 1.6f, 1.6f};
@@ -341,6 +357,7 @@ TEST_F(BrakingModel, BoxOfAPointIsTheBmOfThatPoint) {
   expect_upper(box.alpha_max, b.alpha, "alpha_max");
 }
 
+// REQ: BM-2
 TEST_F(BrakingModel, BoxAcrossTheExtrapolationBranch) {
   // v in [3.5, 5.5], w = 0: u crosses v_m = 4. s_min = BM(3.5, 0).s with tau = (1.5 + 1.75*1.5)/3.5,
   // s_max = BM(5.5, 0).s with tau = 5 * 5.5^2 / 64.

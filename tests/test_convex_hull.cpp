@@ -58,6 +58,7 @@ void expect_vertices(const std::vector<Vec2>& got, const std::vector<Vec2>& expe
   }
 }
 
+// REQ: SZ-2
 TEST(ConvexHull, SquareWithInteriorCollinearAndDuplicatePoints) {
   // Square [0, 2]^2 plus interior points, edge midpoints (collinear with hull edges), and repeats
   // of corners. Hull: the four corners, counter-clockwise from the lexicographically smallest
@@ -69,6 +70,7 @@ TEST(ConvexHull, SquareWithInteriorCollinearAndDuplicatePoints) {
   expect_vertices(r.hull, {{0, 0}, {2, 0}, {2, 2}, {0, 2}});
 }
 
+// REQ: SZ-2
 TEST(ConvexHull, AllIdenticalPointsGiveOneVertex) {
   const std::vector<Vec2> points(7, Vec2{3.0f, -1.0f});
   const HullRun r = run_hull(points);
@@ -76,12 +78,14 @@ TEST(ConvexHull, AllIdenticalPointsGiveOneVertex) {
   expect_vertices(r.hull, {{3.0f, -1.0f}});
 }
 
+// REQ: SZ-2
 TEST(ConvexHull, SinglePoint) {
   const HullRun r = run_hull({{0.25f, 0.5f}});
   ASSERT_EQ(r.status, Status::safe);
   expect_vertices(r.hull, {{0.25f, 0.5f}});
 }
 
+// REQ: SZ-2
 TEST(ConvexHull, TwoDistinctPointsGiveTwoVertices) {
   // {(1,1), (-1,2)} with a repeat: a segment; lexicographically smallest first.
   const HullRun r = run_hull({{1, 1}, {-1, 2}, {1, 1}});
@@ -89,6 +93,7 @@ TEST(ConvexHull, TwoDistinctPointsGiveTwoVertices) {
   expect_vertices(r.hull, {{-1, 2}, {1, 1}});
 }
 
+// REQ: SZ-2
 TEST(ConvexHull, CollinearPointsGiveTheirEndPoints) {
   // Points on the line y = x (exact in float): the hull is the segment (0,0)-(3,3).
   const HullRun r = run_hull({{2, 2}, {0, 0}, {3, 3}, {1, 1}, {0.5f, 0.5f}});
@@ -100,6 +105,7 @@ TEST(ConvexHull, CollinearPointsGiveTheirEndPoints) {
   expect_vertices(v.hull, {{1, -2}, {1, 5}});
 }
 
+// REQ: SZ-2
 TEST(ConvexHull, PointOnADiagonalEdgeIsDropped) {
   // Triangle (0,0), (4,0), (4,4); (2,2) lies exactly on the edge (4,4)-(0,0); (3,1) inside.
   const HullRun r = run_hull({{2, 2}, {4, 4}, {3, 1}, {0, 0}, {4, 0}});
@@ -107,6 +113,7 @@ TEST(ConvexHull, PointOnADiagonalEdgeIsDropped) {
   expect_vertices(r.hull, {{0, 0}, {4, 0}, {4, 4}});
 }
 
+// REQ: SZ-2
 TEST(ConvexHull, CounterClockwiseAndContainsEveryPoint) {
   // 100 points on a circle of radius 1 (all hull vertices: the sagitta between neighbours,
   // 1 - cos(pi/100) = 5e-4, is far above float rounding) plus 50 interior points.
@@ -164,6 +171,7 @@ DoubleDet double_det(const Vec2& a, const Vec2& b, const Vec2& c) {
   return {left - right, left, right};
 }
 
+// REQ: SZ-2
 TEST(ConvexHull, TriplesThatDoubleOrientsWronglyAreOrientedExactly) {
   // orientation_sign's orient2d filter trusts the double determinant when |det| exceeds
   // (3 + 16 eps) eps (|left| + |right|), eps = 2^-53, and otherwise sums exact products. For float
@@ -203,6 +211,7 @@ TEST(ConvexHull, TriplesThatDoubleOrientsWronglyAreOrientedExactly) {
   EXPECT_GT(largest_ratio, 1.5);
 }
 
+// REQ: SZ-2
 TEST(ConvexHull, NearlyCollinearTripleWhoseOnlyExactPartIsTheSmallestProduct) {
   // (e, 1), (0.5, e), (1, -1) bends left by exactly e^2 (the exact determinant is
   // (0.5 - e)(-2) - (e - 1)(1 - e) = e^2), while double's left - right is (e^2 - 1) - (-1) = 0 for
@@ -231,6 +240,7 @@ TEST(ConvexHull, NearlyCollinearTripleWhoseOnlyExactPartIsTheSmallestProduct) {
   }
 }
 
+// REQ: IN-1
 TEST(ConvexHull, ScannerCheckUsesTheExactSignJustOutsideAFootprintEdge) {
   // validate_vehicle decides "scanner inside conv(shape) or on its boundary" (SPEC §3, IN-1)
   // with the hull's orientation predicate: a scanner strictly right of a counter-clockwise edge
@@ -260,6 +270,7 @@ TEST(ConvexHull, ScannerCheckUsesTheExactSignJustOutsideAFootprintEdge) {
   }
 }
 
+// REQ: IN-1
 TEST(ConvexHull, EmptyInputIsShapeEmpty) {
   std::vector<Vec2> scratch(4, kSentinel);
   std::vector<Vec2> hull(8, kSentinel);
@@ -270,6 +281,7 @@ TEST(ConvexHull, EmptyInputIsShapeEmpty) {
   for (const Vec2& p : hull) EXPECT_TRUE(is_sentinel(p));
 }
 
+// REQ: IN-1
 TEST(ConvexHull, CapacityExceededWritesNothing) {
   // Documented sizes: scratch >= n, hull >= hull_capacity(n) = 2n. One element short of either
   // -> capacity_exceeded, hull_count 0 and every element of both vectors (inside and past the
@@ -292,6 +304,7 @@ TEST(ConvexHull, CapacityExceededWritesNothing) {
   }
 }
 
+// REQ: IN-1 OVF-1
 TEST(ConvexHull, ExactCapacityNeverWritesPastTheEnd) {
   // The worst case for the chain's temporary use of the hull buffer: all points on a circle
   // (every point is pushed once per chain). run_hull checks the guard sentinels.
@@ -333,6 +346,7 @@ std::vector<std::array<std::int64_t, 2>> exact_hull(std::vector<std::array<std::
   return h;
 }
 
+// REQ: SZ-2 NUM-1
 TEST(ConvexHull, MatchesAnExactReferenceOnRandomIntegerPoints) {
   // Point sets of many shapes: small grids (duplicates and collinear points everywhere), large
   // coordinates, points on a few lines, and monotone runs in both directions (a zone's arcs, which
@@ -414,6 +428,7 @@ class GuardedPoints {
   Vec2* data_ = nullptr;
 };
 
+// REQ: OVF-1
 TEST(ConvexHull, ReadsNothingOutsideItsBuffers) {
   // Input, scratch (n) and hull (hull_capacity(n)) each exactly as large as documented and
   // each against an inaccessible page, once behind its end and once before its start: an access
@@ -498,6 +513,7 @@ std::vector<Vec2> expected_prefilter(const std::vector<Vec2>& p) {
   return kept;
 }
 
+// REQ: SZ-2
 TEST(HullPrefilter, KeepsExactlyThePointsNotStrictlyInsideTheOctagon) {
   // Clouds in a disk, a square, a diamond and a triangle (integer points up to 2^20, so many
   // lie exactly on an octagon edge), then a diagonal edge through the origin, once the octagon's
@@ -556,6 +572,7 @@ TEST(HullPrefilter, KeepsExactlyThePointsNotStrictlyInsideTheOctagon) {
   EXPECT_GT(on_edge, 200);
 }
 
+// REQ: SZ-2
 TEST(HullPrefilter, NeedleWithATiedDiagonalKeepsThePointsBesideItsTopEdge) {
   // The fast box inside the octagon reaches right to the nearest of the right-facing corners
   // (max x, max x+y, max x-y), not to another corner. A needle 2^20 m tall and 2^-3 m wide:
@@ -607,6 +624,7 @@ double prefilter_band(double largest, double ex, double ey) {
   return 16 * 0x1p-52 * largest * (std::abs(ex) + std::abs(ey));
 }
 
+// REQ: SZ-2
 TEST(HullPrefilter, PointsOnAnEdgeKeepTheirPlaceWhereTheDoubleTestRoundsInward) {
   // The edge L -> R = -L passes through the origin; p = t L with t = m 2^-k (k from 40 to 90) lies
   // exactly on it, so it is not strictly inside the octagon and must be kept. Its differences
@@ -651,6 +669,7 @@ TEST(HullPrefilter, PointsOnAnEdgeKeepTheirPlaceWhereTheDoubleTestRoundsInward) 
   EXPECT_GT(rounded_inward, 200) << "points whose Wide determinant rounded to the inside";
 }
 
+// REQ: SZ-2
 TEST(HullPrefilter, PointsOnEveryEdgeOfAnOffCentreOctagonAreKept) {
   // An octagon of integer corners (multiples of 4) around a random centre away from the origin,
   // and the points a quarter, a half and three quarters along each edge: exactly on it, with an
@@ -730,6 +749,7 @@ TEST(HullPrefilter, PointsOnEveryEdgeOfAnOffCentreOctagonAreKept) {
   EXPECT_EQ(beside_inside, 150 * 3);
 }
 
+// REQ: IN-1
 TEST(HullPrefilter, RefusesEmptyInputAndShortBuffers) {
   const std::vector<Vec2> points{{0, 0}, {1, 0}, {0, 1}};
   std::vector<Vec2> out(3, kSentinel);

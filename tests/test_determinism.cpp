@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// REQ-FILE: DET-1
 // DET-1: identical inputs give bit-identical outputs, and the outputs of fixed scenes do not
 // drift (golden FNV-1a hashes).
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// REQ-FILE: IN-1
 // IN-1: every input outside SPEC §3 gets its specific status (never "safe"), the Diagnostic names
 // the field / index / member, describe() says so in a sentence, and no buffer is written past its
 // capacity. One test per sams::Status; each domain limit is probed one float ulp inside (must be
@@ -1038,6 +1039,7 @@ TEST(InvalidInput, CapacityExceededInTheSteps) {
 
 // ----- inputs at the edges of the domain: a status, never a floating-point exception (OVF-1) -----------
 
+// REQ: OVF-1
 TEST(InvalidInput, EdgeInputsRaiseNoFloatingPointException) {
   // Overflow, invalid operation and division by zero flags are cleared before and read after each
   // prepare_vehicle and compute_zone (libm's sin/cos raise none of them for finite arguments).

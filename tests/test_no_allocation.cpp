@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// REQ-FILE: DET-1
 // DET-1: compute_zone allocates no memory. This executable replaces every global operator new and
 // delete and the C allocation functions (malloc, calloc, realloc, free, aligned_alloc,
 // posix_memalign, memalign, valloc, pvalloc) by counting wrappers around glibc's own allocator

@@ -62,6 +62,7 @@ VehicleSpec points_vehicle(std::vector<Vec2> shape, std::int32_t L) {
 
 // ----- T(s, alpha) --------------------------------------------------------------------------------
 
+// REQ: SZ-1
 TEST(ApplyMotion, Straight) {
   // alpha = 0: sinc(0) = 1, t = (s, 0), no rotation: (0.5, 0.25) -> (2.5, 0.25).
   expect_point(apply_motion(2.0f, 0.0f, Vec2{0.5f, 0.25f}), {2.5, 0.25}, "forward");
@@ -69,6 +70,7 @@ TEST(ApplyMotion, Straight) {
   expect_point(apply_motion(-1.0f, 0.0f, Vec2{0.5f, 0.25f}), {-0.5, 0.25}, "reverse");
 }
 
+// REQ: SZ-1
 TEST(ApplyMotion, PureRotation) {
   // s = 0: t = 0, T is the rotation by alpha about the origin.
   const double a = 1.0;
@@ -77,6 +79,7 @@ TEST(ApplyMotion, PureRotation) {
   expect_point(apply_motion(0.0f, -2.5f, Vec2{0.0f, 2.0f}), rot(-2.5, {0.0, 2.0}), "negative");
 }
 
+// REQ: SZ-1
 TEST(ApplyMotion, QuarterCircle) {
   // Radius r = 2 to the left: s = r pi / 2 = pi, alpha = pi / 2.
   // t = s sinc(pi/4) (cos pi/4, sin pi/4) = pi (sin(pi/4) / (pi/4)) (sqrt2/2)(1, 1)
@@ -98,6 +101,7 @@ TEST(ApplyMotion, QuarterCircle) {
 
 // ----- step 2 -------------------------------------------------------------------------------------
 
+// REQ: SZ-1
 TEST(SafetyZone, PureRotationTangentPoints) {
   // R = (1, 0), s = 0, alpha = 1.2, L = 8: b = 0.15. The first tangent point is where the
   // vertical tangent x = 1 at (1, 0) meets the tangent at (cos b, sin b): (1, tan(b/2)); the
@@ -116,6 +120,7 @@ TEST(SafetyZone, PureRotationTangentPoints) {
   expect_point(out[8], {std::cos(alpha), std::sin(alpha)}, "end");
 }
 
+// REQ: SZ-1
 TEST(SafetyZone, PointOrderIsPerFootprintPoint) {
   // SPEC §2 step 2: for each R_i the L tangent points, then the end point.
   // Two points, pure rotation by -0.9 with L = 5.
@@ -134,6 +139,7 @@ TEST(SafetyZone, PointOrderIsPerFootprintPoint) {
   }
 }
 
+// REQ: SZ-1
 TEST(SafetyZone, StraightMotion) {
   // alpha = 0, s = 2, L = 8: V0 = R + (s / 2L, 0); points R + ((j + 1/2) s/L, 0), end R + (2, 0).
   const std::vector<Vec2> shape{{0.5f, 0.25f}, {-0.25f, -0.25f}};
@@ -152,6 +158,7 @@ TEST(SafetyZone, StraightMotion) {
   }
 }
 
+// REQ: SZ-1
 TEST(SafetyZone, ArcsForwardAndReverse) {
   // General arcs against the turning-centre construction of step2_hand.
   const std::vector<Vec2> shape{{0.5f, 0.25f}, {-0.3f, -0.2f}, {0.1f, 0.4f}};
@@ -174,6 +181,7 @@ TEST(SafetyZone, ArcsForwardAndReverse) {
   }
 }
 
+// REQ: SZ-1
 TEST(SafetyZone, CoversTheWholeMotion) {
   // SZ-1: every T(lambda s, lambda alpha) R_i lies in conv(R u points). The arc touches the hull
   // at the sub-arc ends, so the excess is ~0; the slack is the float rounding of the points.
@@ -216,6 +224,7 @@ IntervalResult run_interval(const Vehicle& vehicle, const BrakingBox& box) {
   return r;
 }
 
+// REQ: SZ-2
 TEST(SafetyZoneInterval, PointsAreRThenFourCornerMotions) {
   // shape with D = 1.25, L = 5: K = n + 4 n (L + 1) = 4 + 16 * 6 = 100.
   const VehicleSpec spec = points_vehicle(table_vehicle().shape, 5);
@@ -277,6 +286,7 @@ void expect_radius(const BufferRadius& got, const BrakingBox& box, double d_exac
   EXPECT_NEAR(got.q, q_a + q_b + q_num, kPartRel * (q_a + q_b + q_num)) << "q";
 }
 
+// REQ: SZ-2
 TEST(SafetyZoneInterval, BufferRadiusOnAKnownBox) {
   // box s in [0.5, 1.5], alpha in [0.2, 0.6]: h = 0.2, q_A = 0.04/6 * 1.5 = 0.01,
   // q_B = (1 - cos 0.2) 1.25 = 0.02492, q_num = 0.001 * largest coordinate of W.
@@ -291,6 +301,7 @@ TEST(SafetyZoneInterval, BufferRadiusOnAKnownBox) {
   EXPECT_NEAR(r.radius.q_b, (1.0 - std::cos(0.2)) * 1.25, 1e-7);
 }
 
+// REQ: SZ-2
 TEST(SafetyZoneInterval, BufferRadiusPartsAreUpperBoundsWithoutSlack) {
   // SZ-2 needs q_A >= h^2/6 max(|s_min|, |s_max|) and q_B >= (1 - cos h) D themselves (q_num is
   // numerical margin for W, not for q): each part must bound its exact value on the float box,
@@ -315,6 +326,7 @@ TEST(SafetyZoneInterval, BufferRadiusPartsAreUpperBoundsWithoutSlack) {
   }
 }
 
+// REQ: SZ-2
 TEST(SafetyZoneInterval, BufferRadiusUsesTheLargerAbsoluteArcLength) {
   // s in [-2, 1]: max(|s_min|, |s_max|) = 2, not s_max = 1; alpha in [-0.4, 0.8]: h = 0.6.
   // q_A = 0.36 / 6 * 2 = 0.12.
@@ -331,6 +343,7 @@ TEST(SafetyZoneInterval, BufferRadiusUsesTheLargerAbsoluteArcLength) {
   EXPECT_NEAR(r2.radius.q_a, 0.01, 1e-8);
 }
 
+// REQ: SZ-2 NUM-2
 TEST(SafetyZoneInterval, StandstillBufferIsTheNumericalMarginOnly) {
   // box = 0: every corner motion is the identity, W = R repeated, h = 0 so q_A = q_B = 0, and
   // q = q_num = 0.001 * max coordinate = 0.001 * 1 (the footprint's |y| = 1).
@@ -350,6 +363,7 @@ TEST(SafetyZoneInterval, StandstillBufferIsTheNumericalMarginOnly) {
   }
 }
 
+// REQ: NUM-2
 TEST(SafetyZoneInterval, NumericalMarginIsTheSpecFormulaForASmallZone) {
   // SPEC §2 step 2*: q_num = 0.001 * max_k max(|W_k.x|, |W_k.y|), with no other term. A footprint
   // of size 1e-4 m at standstill: W = R, largest coordinate 1e-4 (float), q_num = 1e-7 m, and
@@ -363,6 +377,7 @@ TEST(SafetyZoneInterval, NumericalMarginIsTheSpecFormulaForASmallZone) {
   EXPECT_NEAR(r.radius.q, q_num, 2 * kEps * q_num);
 }
 
+// REQ: SZ-2
 TEST(SafetyZoneInterval, FootprintRadiusIsAnUpperBound) {
   // q_B = (1 - cos h) D needs an upper bound of D = max_i |R_i| (SPEC §1; SZ-2). For R = (1, 2^-30)
   // D = sqrt(1 + 2^-60) > 1, but 1 + 2^-60 rounds to 1 in double: the prepared D must still be
@@ -373,6 +388,7 @@ TEST(SafetyZoneInterval, FootprintRadiusIsAnUpperBound) {
   EXPECT_GE(static_cast<long double>(vehicle->max_radius), std::sqrt(1.0L + 0x1p-60L));
 }
 
+// REQ: NUM-2
 TEST(SafetyZoneInterval, NumericalMarginCountsTheFootprintItself) {
   // SPEC §2 step 2*: q_num = 0.001 max_k max(|W_k.x|, |W_k.y|) over all of W, and W starts with
   // R. Here the largest coordinate is R_0 itself: R_0 = (-2, 0.25) is the rearmost point and the
@@ -385,6 +401,7 @@ TEST(SafetyZoneInterval, NumericalMarginCountsTheFootprintItself) {
   EXPECT_NEAR(r.radius.q, 0.002, kEps * 0.002);
 }
 
+// REQ: SZ-2
 TEST(SafetyZoneInterval, CoversEveryMotionOfTheBox) {
   // SZ-2: for (s, alpha) on a grid of the box and lambda in [0, 1], T(lambda s, lambda alpha) R_i
   // lies in A(W; q). Vertices suffice: T is affine and A(W; q) convex. Checked with q without

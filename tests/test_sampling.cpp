@@ -121,6 +121,7 @@ struct SquareCase {
   std::int32_t sectors;
 };
 
+// REQ: SC-1
 TEST(Sampling, SquareFromItsCentre) {
   // Square of half side a = 0.5: q = q_num = 0.001 * 0.5 = 0.0005.
   const float a = 0.5f;
@@ -146,6 +147,7 @@ TEST(Sampling, SquareFromItsCentre) {
   }
 }
 
+// REQ: SC-1
 TEST(Sampling, SquareScanMeetsTheDocumentedTightness) {
   // sampling.hpp: "the excess over the exact extent is below 2^-20 relative + 1 unit" (tighter
   // than SPEC's 0.2 %). Checked with 2^-19 to leave room for the reference's own rounding.
@@ -161,6 +163,7 @@ TEST(Sampling, SquareScanMeetsTheDocumentedTightness) {
   }
 }
 
+// REQ: SC-1
 TEST(Sampling, SquareOneSectorValues) {
   // Whole circle, one sector: the farthest point is a corner diagonal, a sqrt2 + q
   // = 0.70710678 + 0.0005 = 0.70760678 m = 707.6 units of 0.001f -> the smallest admissible d
@@ -176,6 +179,7 @@ TEST(Sampling, SquareOneSectorValues) {
   EXPECT_LE(f.scan[0], 512);
 }
 
+// REQ: SC-1
 TEST(Sampling, ReferenceHelperAgreesWithClosedForm) {
   // Sanity of the generic reference used below (pieces: vertex disks, edge rectangles).
   const std::vector<P2> square{{0.5, 0.5}, {-0.5, 0.5}, {-0.5, -0.5}, {0.5, -0.5}};
@@ -186,6 +190,7 @@ TEST(Sampling, ReferenceHelperAgreesWithClosedForm) {
   }
 }
 
+// REQ: SC-1
 TEST(Sampling, ScannerOnACornerOfTheSquare) {
   // SPEC §3: a scanner on a corner of the footprint is common. From the corner (a, a) the zone
   // extends only q outward (directions (0, pi/2) in the scanner frame) and up to 2 a sqrt2 + q
@@ -206,6 +211,7 @@ TEST(Sampling, ScannerOnACornerOfTheSquare) {
   }
 }
 
+// REQ: SC-1
 TEST(Sampling, ScannerOnAnEdgeOfTheSquare) {
   const float a = 0.5f;
   const std::vector<P2> square{{a, a}, {-a, a}, {-a, -a}, {a, -a}};
@@ -218,6 +224,7 @@ TEST(Sampling, ScannerOnAnEdgeOfTheSquare) {
               "edge");
 }
 
+// REQ: SC-1
 TEST(Sampling, StadiumOfTwoPoints) {
   // Footprint of two points (-0.5, 0), (0.5, 0): hull of two vertices, q = 0.0005; scanner at the
   // midpoint (on conv(R)). Across the segment the zone is only q = 0.5 units thick: d = 1 there.
@@ -234,6 +241,7 @@ TEST(Sampling, StadiumOfTwoPoints) {
   }
 }
 
+// REQ: SC-1
 TEST(Sampling, OnePointFootprintIsADisk) {
   // One footprint point (0.5, 0), scanner on it: the zone is the disk of radius
   // q = 0.001 * 0.5 = 0.0005 m = 0.5 unit about the scanner -> every d_j = ceil(0.5) = 1
@@ -247,6 +255,7 @@ TEST(Sampling, OnePointFootprintIsADisk) {
   for (std::int32_t j = 0; j < sc.sectors; ++j) EXPECT_EQ(r.scan[j], 1) << "sector " << j;
 }
 
+// REQ: SC-1
 TEST(Sampling, PointZoneAtTheScannerIsAtMostOneUnit) {
   // One footprint point at the origin, standstill: by SPEC q_num = 0.001 * 0 = 0 and the zone is
   // the scanner's own position, extent 0 in every sector: SC-1 allows d in [0, 0 * 1.002 + 1].
@@ -291,6 +300,7 @@ DirectRun run_sampling(const std::vector<Vec2>& hull, float q, const ScannerConf
   return r;
 }
 
+// REQ: SC-1
 TEST(Sampling, SquareWithALargeBuffer) {
   // q = 0.25 on the square a = 0.5: the flat/corner switch at tan psi = a / (a + q) = 2/3 falls
   // inside sectors, where an implementation that only looks at vertices and rays would be wrong.
@@ -304,6 +314,7 @@ TEST(Sampling, SquareWithALargeBuffer) {
   }
 }
 
+// REQ: SC-1
 TEST(Sampling, TriangleOffCentre) {
   // A thin triangle with the scanner near one vertex (vertex directions not in their own normal
   // cones); generic reference.
@@ -322,6 +333,7 @@ TEST(Sampling, TriangleOffCentre) {
 
 // ----- real zones -------------------------------------------------------------------------------------
 
+// REQ: SC-1
 TEST(Sampling, DemoZonesAgainstTheirHull) {
   // SC-1 on the demo vehicle: compute_zone's hull and q define A(hull; q); its scan must cover the
   // exact extent of that set in every sector and exceed it by at most 0.2 % + 1 unit.
@@ -358,6 +370,7 @@ void expect_sampling(const std::vector<Vec2>& hull, const ScannerConfig& sc, flo
               [&](double lo, double hi) { return sector_max_extent(poly, q, {sc.x, sc.y}, sc.theta, lo, hi); }, what);
 }
 
+// REQ: SC-1
 TEST(Sampling, ShortEdgeBesideANearlyStraightVertexIsCovered) {
   // A 8e-12 m hull edge at y = 0.937 next to an edge that turns by ~5e-8 rad: the edge's normal,
   // taken from the difference of the rotated vertices, was wrong by ~1e-5 rad, more than that
@@ -370,6 +383,7 @@ TEST(Sampling, ShortEdgeBesideANearlyStraightVertexIsCovered) {
   expect_sampling(hull, sc, 0x1.a3ff48p-3f, "short edge, q = 0.205 m");
 }
 
+// REQ: SC-1
 TEST(Sampling, ShortEdgeOnTheFootprintThroughComputeZone) {
   // The same kind of footprint through the pipeline (standstill, q = q_num), scanner on a
   // vertex: 244 of 396 sectors were above the tolerance (d = 174 where the zone reaches 8.19).
@@ -385,6 +399,7 @@ TEST(Sampling, ShortEdgeOnTheFootprintThroughComputeZone) {
               "short footprint edge");
 }
 
+// REQ: SC-1
 TEST(Sampling, ShortEdgesBesideNearlyStraightVerticesRandomised) {
   // The family the two cases above come from: a quadrilateral whose top edge y = Y carries a
   // second vertex 2^-20..2^-40 Y away along it, the neighbours a 1e-1..1e-7 Y step below the line
@@ -475,6 +490,7 @@ TEST(Sampling, ShortEdgesBesideNearlyStraightVerticesRandomised) {
   EXPECT_GT(cases, 2500);  // most cases are in the domain and scanned
 }
 
+// REQ: SC-1
 TEST(Sampling, ZeroBufferBoundsEverySectorByTheFarthestVertex) {
   // A direct call with q = 0 (the pipeline's q is at least q_num): A(hull; 0) is the hull, and
   // every sector is bounded by the farthest vertex; nothing is written past the scan's span.
@@ -506,6 +522,7 @@ std::vector<std::int32_t> direct_scan(const std::vector<Vec2>& hull, float q, co
   return r.scan;
 }
 
+// REQ: SC-1
 TEST(Sampling, BufferBelowItsFloorTakesTheFarthestVertexEverywhere) {
   // Below q = 2^-12 (farthest + q) the sweep's rounding bound (farthest / q 2^-52 < 2^-40) no
   // longer holds, so a direct call gets |P|max + q in every sector; compute_zone's q (>= 0.1 %
@@ -528,6 +545,7 @@ TEST(Sampling, BufferBelowItsFloorTakesTheFarthestVertexEverywhere) {
   EXPECT_GT(ray_extent(poly, 0x1p-42, {0.0, 0.0}, {std::cos(0x1p-40), std::sin(0x1p-40)}), 0.4);
 }
 
+// REQ: SC-1
 TEST(Sampling, BufferAboveItsFloorIsSweptTightly) {
   // Just above the floor (q = farthest / 2000 > 2^-12 (farthest + q)) the sweep runs: every
   // sector within 0.2 % + 1 unit of its exact extent, far below the farthest vertex's bound.
@@ -543,6 +561,7 @@ TEST(Sampling, BufferAboveItsFloorIsSweptTightly) {
   EXPECT_LT(out[0], 110000) << "the sector above the edge S -> (1, 0) reaches ~1 m, not sqrt(2) m";
 }
 
+// REQ: SC-1
 TEST(Sampling, BufferFloorIsExactlyOneIn4096OfTheZone) {
   // The floor of the contract, q >= (farthest + q) / 4096, i.e. q >= farthest / 4095, on both
   // sides of it: the farthest vertex 4095 q away on the x axis (exact in double, theta = 0)
@@ -566,6 +585,7 @@ TEST(Sampling, BufferFloorIsExactlyOneIn4096OfTheZone) {
   }
 }
 
+// REQ: SC-1
 TEST(Sampling, RepeatedHullVertexChangesNoSector) {
   // A direct caller's hull that lists a vertex twice: the zero-length edge between the copies
   // gets a zero normal (its extent falls back to the support bound) instead of 0 / 0, and the
@@ -586,6 +606,7 @@ TEST(Sampling, RepeatedHullVertexChangesNoSector) {
               "square");
 }
 
+// REQ: SC-1
 TEST(Sampling, RepeatedVertexWhoseDirectionLiesOutsideItsArc) {
   // SC-1 on two hulls that list a vertex C twice, found by the harness searching for inputs where
   // support_bound decides a sector: C's direction from the scanner lies outside C's arc. With a
@@ -627,6 +648,7 @@ TEST(Sampling, RepeatedVertexWhoseDirectionLiesOutsideItsArc) {
   }
 }
 
+// REQ: SC-1
 TEST(Sampling, ClusterClosingTheHullLeavesTheLastArcTight) {
   // SC-1 tightness, a harness finding (the commit that fixed it, 772ac21): the hull's last vertex
   // P_3 and its first P_0 are 1e-27 m apart, one point once moved into the scanner frame, so the
@@ -646,6 +668,7 @@ TEST(Sampling, ClusterClosingTheHullLeavesTheLastArcTight) {
   expect_sampling(hull, sc, 0x1.c43cb2p-3f, "cluster closing the hull, q = 0.22 m");
 }
 
+// REQ: SC-1
 TEST(Sampling, RepeatedVertexOutsideItsOwnArcIsCovered) {
   // SC-1 coverage (safety), a finding of the harness written for the support-bound survivors:
   // a direct caller's hull listing (5, -0.01) twice, scanner at (1, 1). The zero-length edge
@@ -683,6 +706,7 @@ TEST(Sampling, RepeatedVertexOutsideItsOwnArcIsCovered) {
   }
 }
 
+// REQ: SC-1
 TEST(Sampling, RayThroughTheJunctionOfAnOffsetEdgeAndAnArc) {
   // SC-1 where rounding decides the walk's feature: the offset edge A -> P, with edge vector
   // (-b, a) k for a Pythagorean triple a^2 + b^2 = c^2 (so its length c k is exact and its
@@ -723,6 +747,7 @@ TEST(Sampling, RayThroughTheJunctionOfAnOffsetEdgeAndAnArc) {
   EXPECT_EQ(scenes, 120);
 }
 
+// REQ: SC-1 IN-1
 TEST(Sampling, StoredCountIsTheSmallestCoveringOneUpToExactlyTheLimit) {
   // A one-point hull at the scanner: every sector's extent is q. With the unit (1 + 2^-20) 2^-k
   // the count d_j = ceil(q (1 + 2^-20) / unit) = ceil(q 2^k) is exact, so it can land exactly
@@ -762,6 +787,7 @@ TEST(Sampling, StoredCountIsTheSmallestCoveringOneUpToExactlyTheLimit) {
   EXPECT_EQ(d.limit, kMaxScanUnits);
 }
 
+// REQ: IN-1
 TEST(Sampling, BufferRadiusAndHullOfADirectCallAreChecked) {
   // IN-1 for step 3* on its own: q must be finite and >= 0, every hull coordinate finite; the
   // diagnostic names q or the hull vertex and its coordinate, and no sector is written. A NaN q
@@ -821,6 +847,7 @@ TEST(Sampling, BufferRadiusAndHullOfADirectCallAreChecked) {
   EXPECT_STREQ(status_name(Status::buffer_radius_negative), "buffer_radius_negative");
 }
 
+// REQ: IN-1
 TEST(Sampling, EmptyHullIsRefusedNamingTheHull) {
   // A direct call with no hull vertex: shape_empty, the diagnostic names the whole hull (index
   // -1, not vertex 0) and the scan stays untouched.
@@ -840,6 +867,7 @@ TEST(Sampling, EmptyHullIsRefusedNamingTheHull) {
   for (const std::int32_t v : out) EXPECT_EQ(v, -77);
 }
 
+// REQ: SC-1
 TEST(Sampling, SupportBoundIsTheLargestProjectionPlusQ) {
   // support_bound(v, u, q) = max_i P_i . u + q, the sweep's fallback wherever a feature cannot be
   // trusted: against its definition, with the maximum at the first vertex, at the last, and
@@ -943,6 +971,7 @@ void for_each_fallback_ray(F&& f) {
   }
 }
 
+// REQ: SC-1
 TEST(SamplingFallback, DiskExtentIsTheFarIntersectionOrTheSupportBound) {
   int hits = 0, misses = 0;
   for_each_fallback_ray([&](const FallbackRay& r) {
@@ -972,6 +1001,7 @@ TEST(SamplingFallback, DiskExtentIsTheFarIntersectionOrTheSupportBound) {
   EXPECT_EQ(detail::disk_extent<double>(CVertices(v), v[1], 1.0, 0.0, 1.0), 2.0);
 }
 
+// REQ: SC-1
 TEST(SamplingFallback, CheckedDiskExtentKeepsOnlyAnExitInsideTheNormalCone) {
   int kept = 0, replaced = 0, by_a_line = 0;
   for_each_fallback_ray([&](const FallbackRay& r) {
@@ -1009,6 +1039,7 @@ TEST(SamplingFallback, CheckedDiskExtentKeepsOnlyAnExitInsideTheNormalCone) {
   EXPECT_GT(by_a_line, 500);
 }
 
+// REQ: SC-1
 TEST(SamplingFallback, EdgeExtentCapsAHitBeyondTheEdgeByTheSupportBound) {
   int on_edge = 0, capped = 0, away = 0;
   for_each_fallback_ray([&](const FallbackRay& r) {
@@ -1042,6 +1073,7 @@ TEST(SamplingFallback, EdgeExtentCapsAHitBeyondTheEdgeByTheSupportBound) {
 
 // ----- the sweep's angles and its rounding to units -------------------------------------------------
 
+// REQ: SC-1
 TEST(SamplingAngles, PseudoAngleRisesFromZeroAtPlusXToBelowFour) {
   // 0 at +x, 1 at +y, 2 at -x, 3 at -y, in [0, 4) and strictly rising with the angle: the sweep
   // orders rays and features by it. +x is 0 at every length (not 4, the same direction a turn on).
@@ -1063,6 +1095,7 @@ TEST(SamplingAngles, PseudoAngleRisesFromZeroAtPlusXToBelowFour) {
   }
 }
 
+// REQ: SC-1
 TEST(SamplingAngles, RayPseudoAnglesUnwrapLikeTheirAngles) {
   // Ray j's pseudo-angle, unwrapped, follows 2 phi_j / pi (the diamond angle departs from it by
   // less than 0.05 within a turn): whole turns of phi count 4, and phi < 0 gives a value < 0.
@@ -1090,6 +1123,7 @@ TEST(SamplingAngles, RayPseudoAnglesUnwrapLikeTheirAngles) {
   }
 }
 
+// REQ: SC-1 IN-1
 TEST(SamplingStore, StoreSectorIsTheSmallestCoveringCountUpToTheLimit) {
   // d = ceil(extent * scale), 0 for an extent <= 0, refused (scan_overflow, naming the sector)
   // above kMaxScanUnits; exactly kMaxScanUnits is still a scan value.

@@ -81,6 +81,7 @@ void expect_agreement(const Input& original, Agreement* a) {
   }
 }
 
+// REQ: NUM-1
 TEST(ReferenceAgreement, DoubleMatchesMpfrOnTheDemoBoxes) {
   Agreement a;
   for (const Input& in : demo_inputs()) {
@@ -91,6 +92,7 @@ TEST(ReferenceAgreement, DoubleMatchesMpfrOnTheDemoBoxes) {
               a.where.c_str(), a.scan_off_by_one);
 }
 
+// REQ: NUM-1
 TEST(ReferenceAgreement, DoubleMatchesMpfrOnRandomInputs) {
   Agreement a;
   int sectors = 0;
@@ -105,6 +107,7 @@ TEST(ReferenceAgreement, DoubleMatchesMpfrOnRandomInputs) {
               a.worst, a.where.c_str(), a.scan_off_by_one, sectors);
 }
 
+// REQ: IN-1 NUM-1
 TEST(ReferenceAgreement, EveryInstantiationAcceptsTheFloatPiFieldOfView) {
   // The domain limits are float constants (kPi, kHalfPi in limits.hpp) for every scalar type, so
   // float, double and MPFR accept the same inputs: fov = +-3.14159274f (the float nearest pi).

@@ -40,6 +40,7 @@ Zones zones_of(const Input& in) {
   return z;
 }
 
+// REQ: SZ-2
 TEST(BrokenZones, HalvedBufferIsCaughtBySweptArcs) {
   // Where the buffer is needed: a point robot (D = 0, so q = q_A + q_num) driving 2 m/s with a
   // turn-rate interval around 0. The end points T(s, alpha) 0 of the configurations between the
@@ -63,6 +64,7 @@ TEST(BrokenZones, HalvedBufferIsCaughtBySweptArcs) {
   EXPECT_FALSE(c.num2_holds);
 }
 
+// REQ: BM-2
 TEST(BrokenZones, ShrunkBrakingBoxIsCaughtByBrakingCoverage) {
   const Input in = demo("demo/curve");
   Zones z = zones_of(in);
@@ -73,6 +75,7 @@ TEST(BrokenZones, ShrunkBrakingBoxIsCaughtByBrakingCoverage) {
   EXPECT_STREQ(r.bm2.worst_bound, "s_max");
 }
 
+// REQ: SZ-2
 TEST(BrokenZones, DroppedQuarterOfPointsIsCaughtBySweptArcs) {
   const Input in = demo("demo/curve");
   Zones z = zones_of(in);
@@ -85,6 +88,7 @@ TEST(BrokenZones, DroppedQuarterOfPointsIsCaughtBySweptArcs) {
   EXPECT_FALSE(compare_zones(z.zone, z.ref).num2_holds);
 }
 
+// REQ: SZ-2
 TEST(BrokenZones, ArcEndPointsInsteadOfTangentPointsAreCaughtBySweptArcs) {
   // A fast spin with few segments: the sub-arcs bulge beyond their chords by
   // D (1 - cos(alpha / 2L)) ~ 4 mm, more than q (~1 mm).
@@ -125,6 +129,7 @@ TEST(BrokenZones, ArcEndPointsInsteadOfTangentPointsAreCaughtBySweptArcs) {
   EXPECT_FALSE(r.sz2.holds) << r.summary();
 }
 
+// REQ: SC-1
 TEST(BrokenZones, SectorMaximumAtTheCentreRayOnlyIsCaughtByScanCoverage) {
   // Few, wide sectors: the zone's extent varies a lot across each.
   Input in = demo("demo/curve");

@@ -16,6 +16,7 @@ namespace {
 // a lower bound: alpha_max = -0.498686045 < exact BM(v_min, w_max).alpha = -0.498686002.
 constexpr const char* kF1 = R"({"name": "F1 BM-2 lower enclosure with the upper D", "config": {"shape": [[1.16321921, 1.65418589], [-1.50261378, -0.58986187], [-1.08721852, -0.946376681], [-0.328322977, 1.9344039], [-1.85241413, 0.203764603], [1.94219458, 0.329556286], [-1.04652882, -0.971125603], [-0.927081764, 1.74041891], [-0.0150539735, -1.26028991], [-1.57412231, 1.20333862], [1.91442382, 0.627650023], [-1.1591264, 1.60324633], [-1.10564685, -0.934706688], [-1.58691156, 1.18562257], [-1.50153446, -0.591133535]], "braking": [[0.777460515, 0.0853695646], [2.26727223, 0.572901487], [3.15141106, 1.03624105]], "latency": 0.154557884, "arc_segments": 8, "scanner": {"pose": [-0.328322977, 1.9344039, 0], "fov": [0.154593632, 2.18249106], "sectors": 540, "unit": 0.146026701}}, "v": [0.187764004, 0.195427835], "w": [-1.19610131, -1.18183208]})";
 
+// REQ: BM-2
 TEST(CoreFindings, F1_BrakingBoxEnclosesBmWithTheExactD) {
   const Input in = Input::from_json(kF1);
   const ReferenceZone<float> zone = core_zone_f32(in.config(), in.velocity);
@@ -43,10 +44,13 @@ void expect_refused(const char* json, Status status) {
   EXPECT_EQ(zone.status, status) << in.name << ": " << status_name(zone.status);
 }
 
+// REQ: IN-1 NUM-1
 TEST(CoreFindings, F2a_ScanFinerThanFloatResolutionIsRefused) { expect_refused(kF2a, Status::scan_overflow); }
+// REQ: IN-1 NUM-1
 TEST(CoreFindings, F2b_ScanFinerThanFloatResolutionIsRefused) { expect_refused(kF2b, Status::scan_overflow); }
 
 // The same vehicles at a unit coarse enough for 2^20 units: NUM-1 and NUM-2 hold.
+// REQ: NUM-1
 TEST(CoreFindings, F2_SameVehiclesAtACoarserUnitHoldNum1) {
   for (const char* json : {kF2a, kF2b}) {
     Input in = Input::from_json(json);
@@ -66,6 +70,7 @@ TEST(CoreFindings, F2_SameVehiclesAtACoarserUnitHoldNum1) {
 constexpr const char* kF3 = R"({"name": "F3 NUM-1 q of a wide turn box", "config": {"shape": [[0.45, 0.3], [-0.25, 0.3], [-0.25, -0.3], [0.45, -0.3]], "braking": [[1.25, 0.30], [2.5, 1.05], [10, 20]], "latency": 4, "arc_segments": 64, "scanner": {"pose": [0.4, 0.0, 0.0], "fov": [-2.35619449, 2.35619449], "sectors": 540, "unit": 0.001}}, "v": [-5, 5], "w": [-16, 16]})";
 
 // Fixed by a domain rule: a heading range beyond one turn (kMaxAngleRange) is refused.
+// REQ: IN-1 NUM-1
 TEST(CoreFindings, F3_HeadingRangeBeyondOneTurnIsRefused) {
   expect_refused(kF3, Status::braking_angle_range_too_wide);
 }

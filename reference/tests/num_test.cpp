@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// REQ-FILE: NUM-1
 // NUM-1 and NUM-2 on the demo vehicle's boxes and on 1,000 random inputs of the domain.
 #include <gtest/gtest.h>
 
@@ -52,6 +53,7 @@ void print(const char* what, const test::Tally& tally, const Worst& w) {
               w.num2_input.c_str());
 }
 
+// REQ: NUM-2
 TEST(Num, DemoBoxes) {
   test::Tally tally;
   Worst worst;
@@ -91,6 +93,7 @@ TEST(Num, ComparisonJsonCarriesEveryOutput) {
 
 class RandomNum : public ::testing::TestWithParam<int> {};
 
+// REQ: NUM-2
 TEST_P(RandomNum, Num1AndNum2Hold) {
   test::Tally tally;
   Worst worst;

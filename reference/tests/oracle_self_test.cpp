@@ -32,6 +32,7 @@ std::vector<P2> random_points(std::mt19937_64& rng, int n) {
   return p;
 }
 
+// REQ: SZ-1 SZ-2
 TEST(OracleSelfTest, ExactHullIsTheConvexHull) {
   // A convex counter-clockwise polygon whose vertices are input points and which contains every
   // input point is the convex hull.
@@ -55,6 +56,7 @@ TEST(OracleSelfTest, ExactHullIsTheConvexHull) {
   EXPECT_EQ(exact_hull(std::vector<P2>{{0, 0}, {1, 1}, {2, 2}, {0.5L, 0.5L}}).size(), 2U);
 }
 
+// REQ: SZ-1 SZ-2
 TEST(OracleSelfTest, ExactHullOfANearlyCollinearFootprintsMotion) {
   // A nightly property finding (corpus/regressions/properties/SZ1_..._collinear_footprint.json):
   // three nearly collinear footprint points moved by (s_max, alpha_min); the old gift wrapping
@@ -86,6 +88,7 @@ TEST(OracleSelfTest, ExactHullOfANearlyCollinearFootprintsMotion) {
   }
 }
 
+// REQ: SZ-2
 TEST(OracleSelfTest, DistanceToAHull) {
   const std::vector<P2> square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   const ConvexZone z(square, 0.5L);
@@ -98,6 +101,7 @@ TEST(OracleSelfTest, DistanceToAHull) {
   EXPECT_FALSE(z.contains({1.36L, 1.36L}));
 }
 
+// REQ: SZ-1
 TEST(OracleSelfTest, TheTwoFormsOfTheMotionAgree) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -116,6 +120,7 @@ TEST(OracleSelfTest, TheTwoFormsOfTheMotionAgree) {
   EXPECT_LT(norm(motion(kPi / 2, kPi / 2, {0, 0}) - P2{1, 1}), 1e-18L);
 }
 
+// REQ: SC-1
 TEST(OracleSelfTest, RayExtentIsWhereTheDistanceReachesQ) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -135,6 +140,7 @@ TEST(OracleSelfTest, RayExtentIsWhereTheDistanceReachesQ) {
   }
 }
 
+// REQ: NUM-2
 TEST(OracleSelfTest, BufferedBoundaryLiesOnTheBoundary) {
   std::mt19937_64 rng(5);
   for (int trial = 0; trial < 50; ++trial) {
@@ -146,6 +152,7 @@ TEST(OracleSelfTest, BufferedBoundaryLiesOnTheBoundary) {
   }
 }
 
+// REQ: SC-1
 TEST(OracleSelfTest, ExactSectorExtentsAgreeWithDenseSampling) {
   // The exact per-sector extent against many rays per sector, on the demo zones and random ones.
   std::vector<reference::Input> inputs = reference::demo_inputs();
@@ -170,6 +177,7 @@ TEST(OracleSelfTest, ExactSectorExtentsAgreeWithDenseSampling) {
   EXPECT_GE(checked, 15);
 }
 
+// REQ: BM-1 BM-2
 TEST(OracleSelfTest, BrakingModelByHand) {
   // The demo table (1.25, 0.30), (2.5, 1.05), latency 0.1, D = |(0.45, 0.3)|.
   const reference::Input in = reference::demo_inputs()[0];
@@ -189,6 +197,7 @@ TEST(OracleSelfTest, BrakingModelByHand) {
   EXPECT_TRUE(near(spin.alpha, ((s1 + (s2 - s1) * (3 * d - v1) / (v2 - v1)) / (3 * d) + 0.1f) * 3));
 }
 
+// REQ: BM-2
 TEST(OracleSelfTest, BrakingCoverageSeesTheExactExtremes) {
   // The box from the oracle's own extremes passes; moved inward by 1e-9 at any side, it fails.
   const reference::Input in = reference::demo_inputs()[2];

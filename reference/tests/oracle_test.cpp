@@ -26,6 +26,7 @@ void check_input(const Input& in, const oracle::SuiteOptions& options, test::Tal
   EXPECT_TRUE(r.holds()) << r.summary() << "for " << in.to_json();
 }
 
+// REQ: BM-2 SZ-1 SZ-2 SZ-3 SC-1
 TEST(Oracles, AcceptTheCoreOnTheDemoBoxes) {
   oracle::SuiteOptions options;
   options.scan_sampling = 16;
@@ -41,6 +42,7 @@ TEST(Oracles, AcceptTheCoreOnTheDemoBoxes) {
 
 class RandomOracles : public ::testing::TestWithParam<int> {};
 
+// REQ: BM-2 SZ-1 SZ-2 SZ-3 SC-1
 TEST_P(RandomOracles, AcceptTheCore) {
   // Lighter sampling than the demo's: T(lambda s, lambda alpha) is affine for fixed lambda, so the
   // footprint's vertices decide (one edge point each is kept as a check of that argument).

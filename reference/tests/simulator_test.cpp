@@ -88,6 +88,7 @@ std::vector<Vec2> round_shape() {
 
 // ---------------------------------------------------------------------------------------------
 
+// REQ: BM-3
 TEST(SimulatorFootprint, RectangleMomentsAreExact) {
   const Footprint fp = footprint_of(demo_shape());
   EXPECT_NEAR(fp.area, 0.42, 1e-8);
@@ -101,6 +102,7 @@ TEST(SimulatorFootprint, RectangleMomentsAreExact) {
   EXPECT_NEAR(fp.max_radius, std::hypot(0.45, 0.3), 1e-7);
 }
 
+// REQ: BM-3
 TEST(SimulatorFootprint, InteriorAndRepeatedPointsDoNotChangeTheMass) {
   std::vector<Vec2> cloud = demo_shape();
   cloud.insert(cloud.begin() + 1, {{0.1f, 0.0f}, {0.45f, 0.3f}, {0.2f, 0.3f}, {-0.25f, 0.0f}});
@@ -111,6 +113,7 @@ TEST(SimulatorFootprint, InteriorAndRepeatedPointsDoNotChangeTheMass) {
   EXPECT_NEAR(a.mean_yy, b.mean_yy, 1e-15);
 }
 
+// REQ: BM-3
 TEST(SimulatorAnalytic, CoulombStraightBrakingIsMvSquaredOverTwiceTheForce) {
   const SimVehicle v = vehicle_with(BrakeKind::coulomb, kAxle3to1, 240);
   for (const double speed : {0.01, 0.5, 1.25, 2.5, 3.7, -1.5}) {
@@ -122,6 +125,7 @@ TEST(SimulatorAnalytic, CoulombStraightBrakingIsMvSquaredOverTwiceTheForce) {
   }
 }
 
+// REQ: BM-3
 TEST(SimulatorAnalytic, CoulombCurvedBrakingAndSpinMatchTheClosedForm) {
   // alpha = J_c w^2 / (2 sum c_i r_i), s = alpha v / w, J_c = m mean |p - c|^2, c = (0, v / w).
   const SimVehicle veh = vehicle_with(BrakeKind::coulomb, kAxle3to1, 240);
@@ -139,6 +143,7 @@ TEST(SimulatorAnalytic, CoulombCurvedBrakingAndSpinMatchTheClosedForm) {
   }
 }
 
+// REQ: BM-3
 TEST(SimulatorAnalytic, ProportionalBrakingMatchesTheClosedForm) {
   // Straight: s = m v / K. Curved: alpha = J_c w / sum k_i r_i^2 (exponential decay; infinite time).
   const SimVehicle veh = vehicle_with(BrakeKind::proportional, kFrontBack, 96);
@@ -154,6 +159,7 @@ TEST(SimulatorAnalytic, ProportionalBrakingMatchesTheClosedForm) {
   }
 }
 
+// REQ: BM-3
 TEST(SimulatorAnalytic, PowerBrakingMatchesTheClosedFormWithItsCreepCap) {
   // Above the creep speed w_c the power is constant, below the force: from v >= w_c,
   // s = m (v^3 - w_c^3) / (3 P) + m w_c^2 / (2 P / w_c) = m v^3 / (3 P) + m w_c^3 / (6 P).
@@ -177,6 +183,7 @@ TEST(SimulatorAnalytic, PowerBrakingMatchesTheClosedFormWithItsCreepCap) {
   EXPECT_NEAR(spin.alpha, expected, 1e-11);
 }
 
+// REQ: BM-3
 TEST(SimulatorAnalytic, HugeTurningRadiiTendToStraightBrakingWithoutOverflow) {
   const SimVehicle veh = vehicle_with(BrakeKind::coulomb, kAxle60to40, 240);
   const double straight = simulate_stop(veh, 2.0, 0).s;
@@ -189,6 +196,7 @@ TEST(SimulatorAnalytic, HugeTurningRadiiTendToStraightBrakingWithoutOverflow) {
   }
 }
 
+// REQ: BM-3
 TEST(SimulatorAnalytic, TurnDirectionsAreMirrorImagesForASymmetricVehicle) {
   for (const BrakeKind k : {BrakeKind::coulomb, BrakeKind::proportional, BrakeKind::power}) {
     const SimVehicle veh = vehicle_with(k, kAxle, total_for(k));
@@ -225,6 +233,7 @@ std::vector<HalvingCase> halving_cases() {
           {"viscous+coulomb", viscous}};
 }
 
+// REQ: BM-3
 TEST(SimulatorStepHalving, HalvingTheStepMovesTheStopByLessThanOneMicrometre) {
   // BM-3 asks for an ODE step such that halving it changes the stop position by < 1e-6 m. The
   // adaptive integration halves until the change is < 1e-10 m; here the result is re-run with that
@@ -263,6 +272,7 @@ TEST(SimulatorStepHalving, HalvingTheStepMovesTheStopByLessThanOneMicrometre) {
               worst_adaptive, worst_rerun);
 }
 
+// REQ: BM-3
 TEST(SimulatorStepHalving, CoarseStepsAreMeasurablyWorseOnlyForNonPolynomialForceLaws) {
   // 16 RK4 steps: exact for Coulomb (the integrand is a cubic in y) and proportional (linear);
   // power and viscous laws need the halving loop.
@@ -275,6 +285,7 @@ TEST(SimulatorStepHalving, CoarseStepsAreMeasurablyWorseOnlyForNonPolynomialForc
   EXPECT_GT(simulate_stop(cases[4].vehicle, 2.5, 0.4, coarse).halving_change, 1e-6);
 }
 
+// REQ: BM-3
 TEST(SimulatorTimeDomain, Rk4InTimeWithAnEventLocatedStopAgrees) {
   // The speed-domain integration is a change of variables; RK4 in time with a bisected final step
   // must agree with it, and itself converge under step halving.
@@ -296,6 +307,7 @@ TEST(SimulatorTimeDomain, Rk4InTimeWithAnEventLocatedStopAgrees) {
   }
 }
 
+// REQ: BM-3
 TEST(SimulatorLimits, ViscousBrakingAloneNeverStops) {
   const SimVehicle veh = vehicle_with(BrakeKind::viscous, kAxle, 38.4);
   EXPECT_EQ(simulate_stop(veh, 1, 0).status, SimStatus::never_stops);
@@ -303,6 +315,7 @@ TEST(SimulatorLimits, ViscousBrakingAloneNeverStops) {
   EXPECT_EQ(measure_table(veh, default_table_speeds(veh)).status, SimStatus::never_stops);
 }
 
+// REQ: BM-3
 TEST(SimulatorLimits, ABrakeAtTheCentreOfRotationDoesNotBrake) {
   // One Coulomb brake at (0, 0.25): turning about it (v / w = 0.25) it has no lever.
   SimVehicle veh = vehicle_with(BrakeKind::coulomb, {{0, 0.25, 1}}, 120);
@@ -312,6 +325,7 @@ TEST(SimulatorLimits, ABrakeAtTheCentreOfRotationDoesNotBrake) {
   EXPECT_EQ(simulate_stop(veh, 0, 0).s, 0.0);
 }
 
+// REQ: BM-3
 TEST(SimulatorTable, TheMeasuredTableIsTheStraightStopRoundedUpToFloat) {
   const SimVehicle veh = vehicle_with(BrakeKind::coulomb, kAxle, 240);
   const std::vector<double> speeds = default_table_speeds(veh);
@@ -327,6 +341,7 @@ TEST(SimulatorTable, TheMeasuredTableIsTheStraightStopRoundedUpToFloat) {
   EXPECT_EQ(equally_spaced_speeds(veh, 9).back(), 2.5);
 }
 
+// REQ: BM-3
 TEST(SimulatorTable, ALinearTableIsRepairedByAFewUlpsAndAcceptedByTheCore) {
   // Proportional braking: s = m v / K is linear, so float rounding alone can make the slopes
   // decrease by an ulp; the repair raises entries by at most 32 ulps and the core accepts them.
@@ -339,6 +354,7 @@ TEST(SimulatorTable, ALinearTableIsRepairedByAFewUlpsAndAcceptedByTheCore) {
   EXPECT_EQ(core_braking_model(veh, t.core, 1.0f, 0.0f).status, Status::safe);
 }
 
+// REQ: BM-3 IN-1
 TEST(SimulatorTable, AViscousTableIsLeftAsMeasuredAndTheCoreRejectsIt) {
   SimVehicle veh = vehicle_with(BrakeKind::viscous, kAxle, 80);
   veh.brakes.push_back({0, 0, BrakeKind::coulomb, 20});
@@ -362,6 +378,7 @@ std::string read_file(const std::string& path) {
   return s;
 }
 
+// REQ: BM-3
 TEST(SimulatorFile, TheDemoVehicleFileHasTheSpecExampleValues) {
   SimVehicle v;
   const auto e = load_vehicle_file(std::string(SAMS_REPO_ROOT_DIR) + "/scenes/sim_demo.json", &v);
@@ -380,6 +397,7 @@ TEST(SimulatorFile, TheDemoVehicleFileHasTheSpecExampleValues) {
   EXPECT_FALSE(read_file(std::string(SAMS_REPO_ROOT_DIR) + "/reference/data/paper_like_vehicle.json").empty());
 }
 
+// REQ: BM-3
 TEST(SimulatorFile, MalformedFilesAreRejectedWithTheirStatus) {
   const std::string brakes = R"("brakes": [{"at": [0, 0.25], "kind": "coulomb", "c": 120}])";
   const std::string shape = R"("shape": [[0.45, 0.3], [-0.25, 0.3], [-0.25, -0.3], [0.45, -0.3]])";
@@ -487,23 +505,27 @@ void expect_holds(const char* what, const SimVehicle& veh) {
   }
 }
 
+// REQ: BM-3
 TEST(BM3, CoulombBrakesOnTheAxleNeverExceedTheModel) {
   expect_holds("coulomb axle (0, +-0.25)", vehicle_with(BrakeKind::coulomb, kAxle, 240));
   expect_holds("coulomb wide axle (0, +-0.3)", vehicle_with(BrakeKind::coulomb, kWideAxle, 240));
 }
 
+// REQ: BM-3
 TEST(BM3, CoulombFrontBackAndCornerBrakesNeverExceedTheModel) {
   expect_holds("coulomb front/back (0.3, 0), (-0.2, 0)", vehicle_with(BrakeKind::coulomb, kFrontBack, 240));
   expect_holds("coulomb four corners", vehicle_with(BrakeKind::coulomb, kCorners, 240));
   expect_holds("coulomb front axle (0.35, +-0.25)", vehicle_with(BrakeKind::coulomb, kFrontAxle, 240));
 }
 
+// REQ: BM-3
 TEST(BM3, PowerBrakesNeverExceedTheModelWhenTheMassIsCentredOnTheXAxis) {
   expect_holds("power axle", vehicle_with(BrakeKind::power, kAxle, 600));
   expect_holds("power front/back", vehicle_with(BrakeKind::power, kFrontBack, 600));
   expect_holds("power four corners", vehicle_with(BrakeKind::power, kCorners, 600));
 }
 
+// REQ: BM-3
 TEST(BM3, ProportionalBrakesOutsideTheRadiusOfGyrationNeverExceedTheModel) {
   // Holds when sum k_i |b_i|^2 / K >= mean |p|^2 (0.0808 m^2 here) and the brakes' k-weighted
   // centroid has the footprint centroid's y (see BM3Finding.A3a_ProportionalBrakes...).
@@ -526,6 +548,7 @@ void expect_violation(const char* what, const SimVehicle& veh, int m, double wor
   EXPECT_TRUE(g.signs_agree) << what;
 }
 
+// REQ: BM-3
 TEST(BM3Finding, A3a_ProportionalBrakesInsideTheRadiusOfGyrationSpinTooFar) {
   // Proportional braking has a constant characteristic time m / K: BM = (m / K) (v, w) for
   // u <= v_m, whatever u. The simulated spin turns by J_0 w / sum k_i |b_i|^2, i.e. by
@@ -548,6 +571,7 @@ TEST(BM3Finding, A3a_ProportionalBrakesInsideTheRadiusOfGyrationSpinTooFar) {
                    0.0f, -3.375f);
 }
 
+// REQ: BM-3
 TEST(BM3Finding, A3a_PivotingAboutTheStrongerBrakeOfAnAsymmetricLayout) {
   // Coulomb 3:1 on the axle: turning about the strong brake (v / w = 0.25) leaves only the weak
   // brake with a lever; the stop is 1.85 BM on the grid (1.92 at a table speed). 60/40: 1.16 BM.
@@ -562,6 +586,7 @@ TEST(BM3Finding, A3a_PivotingAboutTheStrongerBrakeOfAnAsymmetricLayout) {
                    -0.46875f, -2.125f);
 }
 
+// REQ: BM-3
 TEST(BM3Finding, A3a_AsymmetricBrakesAlsoFailFarFromThePivot) {
   // Away from the pivot an asymmetric layout still brakes less in turns towards its strong side.
   // At a table speed (one measurement, u = v_max) the Coulomb stop is, in closed form,
@@ -585,6 +610,7 @@ TEST(BM3Finding, A3a_AsymmetricBrakesAlsoFailFarFromThePivot) {
   }
 }
 
+// REQ: BM-3
 TEST(BM3Finding, A3a_BrakesInsideARoundRobot) {
   // A disc of radius 0.3 m (D^2 = 2 mean |p|^2: eq. (10) has the least slack) with brakes at
   // (0, +-0.2): turning about a brake. Coulomb, and power (its pivot brake is force-limited).
@@ -596,6 +622,7 @@ TEST(BM3Finding, A3a_BrakesInsideARoundRobot) {
                    -0.625f, -3.125f);
 }
 
+// REQ: BM-3
 TEST(BM3Finding, A3a_CoulombPivotTurnsOfALongVehicle) {
   // The paper-like vehicle (reference/data/paper_like_vehicle.json: 1.4 x 0.8 m, reference point
   // 0.35 m from the back, D = 1.12 m, 200 kg, 2 x 101.5 N at (0, +-0.3)): pivot turns about a wheel.
@@ -604,6 +631,7 @@ TEST(BM3Finding, A3a_CoulombPivotTurnsOfALongVehicle) {
   expect_violation("paper-like vehicle, coulomb axle (0, +-0.3)", veh, 2, 1.213910, -0.625f, -2.125f);
 }
 
+// REQ: BM-3
 TEST(BM3Finding, A3a_TheZoneOfAPivotTurnIsSmallerThanTheSimulatedSweep) {
   // The consequence end to end: for the paper-like vehicle with 9 measurements, braking from
   // (0.4, 1.4) (v / w = 0.286 m, next to the wheel at 0.3 m) the float32 zone A(W; q) of the point
@@ -623,6 +651,7 @@ TEST(BM3Finding, A3a_TheZoneOfAPivotTurnIsSmallerThanTheSimulatedSweep) {
   EXPECT_NEAR(zone.area / sweep.estimate, 0.99358, 1e-4);
 }
 
+// REQ: BM-3
 TEST(BM3Finding, Eq12_AMassCentroidOffTheXAxisBreaksTheEnergyBound) {
   // Power brakes dissipate sum P whatever the motion (A3a holds exactly above the creep speed), so
   // this isolates eq. (12)-(13): E = m/2 (v^2 - 2 v w y_g + w^2 mean |p|^2) has a cross term when the
@@ -650,6 +679,7 @@ TEST(BM3Finding, Eq12_AMassCentroidOffTheXAxisBreaksTheEnergyBound) {
 // ---------------------------------------------------------------------------------------------
 // Negative control: viscous braking violates BM.
 
+// REQ: BM-3
 TEST(BM3Viscous, ViscousBrakingViolatesTheModel) {
   // Viscous brakes (0, +-0.25), 38.4 N s^2/m^2 in all (3 m/s^2 at v_max), plus 2 x 2 N of Coulomb
   // friction so that the vehicle stops at all (viscous alone: never_stops). s(v) is concave above
@@ -688,6 +718,7 @@ TEST(BM3Viscous, ViscousBrakingViolatesTheModel) {
 // ---------------------------------------------------------------------------------------------
 // True braking area and AV-1.
 
+// REQ: AV-1
 TEST(SweptArea, ATranslationSweepsTheHullOfStartAndEnd) {
   const SweptArea a = swept_area(demo_shape(), 1.3, 0.0);
   EXPECT_NEAR(a.lower, 0.6 * (0.7 + 1.3), 1e-7);
@@ -696,6 +727,7 @@ TEST(SweptArea, ATranslationSweepsTheHullOfStartAndEnd) {
   EXPECT_NEAR(back.estimate, 0.6 * (0.7 + 0.4), 1e-7);
 }
 
+// REQ: AV-1
 TEST(SweptArea, ASquareTurnedAQuarterAboutItsCentreSweepsItsCircumcircle) {
   const std::vector<Vec2> square = {{0.3f, 0.3f}, {-0.3f, 0.3f}, {-0.3f, -0.3f}, {0.3f, -0.3f}};
   const SweptArea a = swept_area(square, 0.0, kPi / 2);
@@ -706,6 +738,7 @@ TEST(SweptArea, ASquareTurnedAQuarterAboutItsCentreSweepsItsCircumcircle) {
   EXPECT_LT(a.relative_bracket(), 3e-3);
 }
 
+// REQ: AV-1
 TEST(SweptArea, TheBracketContainsAPointMembershipCount) {
   // The demo AGV braking from (2.5, 1.5): the exact membership test on a 1000 x 1000 grid of cells
   // (centre samples) against the Boost.Geometry bracket and the Richardson estimate.
@@ -742,6 +775,7 @@ TEST(SweptArea, TheBracketContainsAPointMembershipCount) {
   EXPECT_FALSE(in_swept_set(veh.shape, r.s, r.alpha, 1.5, -0.5));
 }
 
+// REQ: AV-1
 TEST(SweptArea, ZoneAreaIsTheBufferedHull) {
   const SimVehicle veh = vehicle_with(BrakeKind::coulomb, kAxle, 240);
   const MeasuredTable t = measure_table(veh, default_table_speeds(veh));
@@ -756,6 +790,7 @@ TEST(SweptArea, ZoneAreaIsTheBufferedHull) {
   EXPECT_GT(moving.area, swept_area(veh.shape, r.s, r.alpha).upper);  // the zone covers the sweep (BM-3 holds here)
 }
 
+// REQ: AV-1
 TEST(SweptArea, TheEncoderBoxContainsTheWheelErrors) {
   const sams::VelocityBox b = encoder_box(2.0, 0.0, 0.02, 0.5);
   EXPECT_LE(b.v_min, 1.96f);
@@ -768,6 +803,7 @@ TEST(SweptArea, TheEncoderBoxContainsTheWheelErrors) {
   EXPECT_GE(c.w_max, (1.5 * 1.02 - 0.5 * 0.98) / 0.5);
 }
 
+// REQ: AV-1
 TEST(AV1, TheDemoAgvStaysWithinThePaperFigures) {
   // The demo AGV (scenes/sim_demo.json) on a 11 x 7 grid (v 0..2.5 step 0.25, w 0..1.5 step 0.25);
   // sams_availability computes the full 26 x 16 grid. Every factor is >= 1 (the zone covers the

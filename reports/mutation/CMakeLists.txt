@@ -22,4 +22,5 @@ add_test(NAME mutation_catalogue
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutate.py run
                  --jobs ${SAMS_MUTATION_JOBS} --workdir ${SAMS_MUTATION_WORKDIR}
                  --time-budget ${SAMS_MUTATION_BUDGET} --report --fail-under ${SAMS_MUTATION_FAIL_UNDER})
-set_tests_properties(mutation_catalogue PROPERTIES LABELS "nightly" TIMEOUT 259200 RUN_SERIAL TRUE)
+# REQ:none: it measures the tests (can they fail?), not a requirement of the core.
+set_tests_properties(mutation_catalogue PROPERTIES LABELS "nightly;REQ:none" TIMEOUT 259200 RUN_SERIAL TRUE)
