@@ -29,21 +29,10 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-REQUIREMENTS = [
-    ("BM-1", "Step 1 computes the formulas of §2 (float32 within the numerical bound of the reference)."),
-    ("BM-2", "Step 1*: every BM(v, w) of the velocity box lies in the braking box (high precision)."),
-    ("BM-3", "Physics: the simulated stop never exceeds BM (Coulomb, proportional, power brakes); viscous must violate."),
-    ("SZ-1", "Step 2: every arc T(λs, λα) p of one motion lies in conv(R ∪ W)."),
-    ("SZ-2", "Step 2*: every arc of every (s, α) of the braking box lies in A(W; q)."),
-    ("SZ-3", "End to end: the area swept while driving Δt and braking lies in A(W; q)."),
-    ("SC-1", "Step 3*: A(W; q) ∩ field of view ⊆ scan field; d_j exceeds the extent by ≤ 0.2 % + 1 unit."),
-    ("NUM-1", "Every float32 output within its bound of the MPFR reference."),
-    ("NUM-2", "The float32 zone contains the reference zone without its numerical margin."),
-    ("OVF-1", "No overflow, invalid operation, division by zero, UB or out-of-bounds access in the domain."),
-    ("IN-1", "Every input outside §3 gets its specific status, never safe; buffers untouched past capacity."),
-    ("DET-1", "No allocation, no recursion, no exceptions on the production path; bit-identical results."),
-    ("AV-1", "Availability: zone area over true braking area, not above the paper's figures."),
-]
+sys.path.insert(0, str(ROOT / "cmake"))
+import req_marks  # noqa: E402 - the requirement list and the test -> requirement marks (REQ:<ID> labels)
+
+REQUIREMENTS = req_marks.requirements(ROOT)
 ASSUMPTIONS = [
     ("A1", "Static obstacles: the current position of obstacles suffices."),
     ("A2", "Circular braking: the vehicle keeps its curvature v/ω while braking (an approximation)."),
@@ -74,38 +63,47 @@ def run(cmd, *, cwd=ROOT, env=None, timeout=None, check=False) -> subprocess.Com
 # ----- the steps ------------------------------------------------------------------------------
 
 def step_ctest(build: Path, out: Path) -> dict:
-    """Unit, CLI, reference and replay tests; the property label runs separately at its tier."""
+    """Unit, CLI, reference and replay tests; the property label runs separately at its tier.
+    Each test's result comes from the JUnit XML, its labels (REQ:<ID> among them) from ctest."""
     log("ctest: unit, cli, reference, fuzz replay, corpus replay")
     junit = out / "junit.xml"
     r = run(["ctest", "--test-dir", str(build), "-j", str(os.cpu_count() or 2), "-LE", "nightly|properties",
              "--output-junit", str(junit)], timeout=3600)
     (out / "ctest.log").write_text(r.stdout)
-    labels: dict[str, dict] = {}
-    cases = []
+    results = junit_results(junit)
+    ct = ctest_inventory(build)
+    ct.update({"results": results, "failed": [n for n, v in results.items() if v == "fail"], "exit": r.returncode})
+    for t in ct["tests"]:
+        for lb in t["labels"]:
+            d = ct["labels"].setdefault(lb, {"tests": 0, "failed": 0})
+            d["tests"] += int(t["name"] in results)
+            d["failed"] += int(results.get(t["name"]) == "fail")
+    log(f"ctest: {len(results)} tests, {len(ct['failed'])} failed")
+    return ct
+
+
+def ctest_inventory(build: Path) -> dict:
+    """Every test of the build with its labels (ctest --show-only=json-v1), no results yet."""
+    try:
+        tests = req_marks.ctest_tests(build)
+    except (OSError, RuntimeError, json.JSONDecodeError, subprocess.SubprocessError) as e:
+        log(f"ctest inventory: {e}")
+        tests = []
+    return {"tests": tests, "labels": {}, "results": {}, "failed": [], "exit": 0}
+
+
+def junit_results(junit: Path) -> dict[str, str]:
+    """test name -> pass / fail / not-run, from ctest's JUnit XML."""
+    results = {}
     if junit.exists():
         for tc in ET.parse(junit).getroot().iter("testcase"):
-            name = tc.get("name", "")
-            failed = tc.find("failure") is not None or tc.get("status") == "fail"
-            label = label_of(name)
-            d = labels.setdefault(label, {"tests": 0, "failed": 0})
-            d["tests"] += 1
-            d["failed"] += int(failed)
-            if failed:
-                cases.append(name)
-    log(f"ctest: {sum(d['tests'] for d in labels.values())} tests, "
-        f"{sum(d['failed'] for d in labels.values())} failed")
-    return {"labels": labels, "failed": cases, "exit": r.returncode}
-
-
-def label_of(name: str) -> str:
-    if name.startswith("cli."):
-        return "cli"
-    if name.startswith(("fuzz_replay", "replay")):
-        return "replay"
-    if name.split(".")[0] in {"ReferenceAgreement", "Num", "Oracles", "BrokenZones", "OracleSelf", "CoreFindings",
-                              "Chunks", "RandomNum", "RandomOracles", "Simulator", "Availability"} or "/" in name:
-        return "reference"
-    return "unit"
+            if tc.find("failure") is not None or tc.get("status") == "fail":
+                results[tc.get("name", "")] = "fail"
+            elif tc.find("skipped") is not None or tc.get("status") in {"notrun", "disabled"}:
+                results[tc.get("name", "")] = "not-run"
+            else:
+                results[tc.get("name", "")] = "pass"
+    return results
 
 
 PROPERTY_RE = re.compile(r"^\[ RUN      \] (\S+)\.(\S+)$")
@@ -207,6 +205,9 @@ def step_availability(build: Path) -> dict | None:
     return d
 
 
+CALLGRIND_CYCLES = (100, 200)  # two runs: their difference cancels start-up and configuration
+
+
 def step_bench(build: Path, callgrind: bool = True) -> dict:
     sams = build / "bin" / "sams"
     log("benchmark: sams bench, n = 4 .. 64, and callgrind instructions per cycle")
@@ -220,14 +221,16 @@ def step_bench(build: Path, callgrind: bool = True) -> dict:
     instructions = None
     if callgrind and shutil.which("valgrind"):
         counts = []
-        for cycles in (100, 200):
+        for cycles in CALLGRIND_CYCLES:
             r = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", str(sams), "bench",
                                 "--n", "8", "--cycles", str(cycles)], text=True, capture_output=True)
             m = re.search(r"Collected : (\d+)", r.stderr)
             counts.append(int(m.group(1)) if m else None)
         if None not in counts:
-            instructions = (counts[1] - counts[0]) / 100
-    return {"rows": rows, "instructions_per_cycle_n8": instructions}
+            instructions = (counts[1] - counts[0]) / (CALLGRIND_CYCLES[1] - CALLGRIND_CYCLES[0])
+    demo = json.loads((ROOT / "scenes" / "demo.json").read_text())  # the scene of `sams bench`
+    return {"rows": rows, "instructions_per_cycle_n8": instructions, "callgrind_cycles": list(CALLGRIND_CYCLES),
+            "arc_segments": demo.get("arc_segments"), "sectors": (demo.get("scanner") or {}).get("sectors")}
 
 
 def step_coverage(out: Path) -> dict | None:
@@ -307,76 +310,81 @@ def step_cases(out: Path, props: dict, survey: dict | None) -> list[dict]:
 # ----- verdicts ---------------------------------------------------------------------------------
 
 def verdict(*parts: str) -> str:
+    """fail if any part fails; pass if one passes; not-judged when nothing gave evidence."""
     if any(p == "fail" for p in parts):
         return "fail"
-    if parts and all(p == "pass" for p in parts):
-        return "pass"
     if any(p == "pass" for p in parts):
         return "pass"
-    return "not-run"
+    return "not-judged"
 
 
-def props_verdict(props: dict, prefix: str) -> tuple[str, int, list]:
-    chosen = {k: v for k, v in props.items() if k.split("_")[0] == prefix}
-    if not chosen:
-        return "not-run", 0, []
-    v = verdict(*[p["verdict"] for p in chosen.values()])
-    return v, sum(p["cases"] for p in chosen.values()), sorted(chosen)
+def property_marks() -> dict[str, list[str]]:
+    """RapidCheck property 'Suite_name' (step_properties' key) -> the requirements it is marked with."""
+    marks = req_marks.marks(sorted(ROOT.glob("properties/*_props.cpp")))
+    return {k.replace(".", "_", 1): ids for k, ids in marks.items()}
 
 
-def label_verdict(ct: dict, label: str) -> str:
-    d = ct["labels"].get(label)
-    if not d:
-        return "not-run"
-    return "fail" if d["failed"] else "pass"
+def traceability(ct: dict, props: dict) -> dict[str, list[dict]]:
+    """requirement -> [{test, kind, result}]: every ctest test by its REQ:<ID> labels, with its result
+    from the JUnit XML (not-run when this bundle did not run it), and every property by its mark."""
+    matrix: dict[str, list[dict]] = {rid: [] for rid, _ in REQUIREMENTS}
+    for t in ct.get("tests", []):
+        if t["name"] not in ct["results"] and ({"properties", "nightly"} & set(t["labels"])):
+            continue  # a property group or a nightly test: its properties are listed one by one below
+        for rid in req_marks.req_ids(t["labels"]):
+            if rid in matrix:
+                matrix[rid].append({"test": t["name"], "kind": "ctest",
+                                    "result": ct["results"].get(t["name"], "not-run")})
+    marks = property_marks()
+    for name, p in sorted(props.items()):
+        for rid in marks.get(name, []):
+            if rid in matrix:
+                matrix[rid].append({"test": name, "kind": "property", "result": p["verdict"],
+                                    "cases": p["cases"]})
+    return matrix
 
 
-def build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed) -> list[dict]:
+def build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed, matrix) -> list[dict]:
+    """Per requirement: its own tests (the traceability matrix) and the inputs that belong to it
+    alone (survey, oracle margins, simulator, availability study); nothing shared across IDs."""
     reqs = []
     worst = (survey or {}).get("worst", {})
+    cli_errors = sum(t["name"].startswith("cli.error.") for t in ct.get("tests", []))
     rows = {
-        "BM-1": ("float32 BM vs MPFR BM at random (v, w); unit tests of τ's three branches", "property + unit tests",
-                 ["BM1"], ["unit"], None, None),
+        "BM-1": ("float32 BM vs MPFR BM at random (v, w); unit tests of τ's three branches", "property + unit tests"),
         "BM-2": ("oracle BM (own formula, MPFR) on a grid, random points and the extremes of every box",
-                 "property + fuzz replay + reference tests", ["BM2"], ["replay", "reference"], None, None),
+                 "property + fuzz replay + reference tests"),
         "BM-3": ("simulated stops (§6.2 simulator) against BM of the table measured in it; viscous negative control",
-                 "simulation property + tests", ["BM3"], [], None, None),
+                 "simulation property + tests"),
         "SZ-1": ("swept-arc oracle: λ grid, footprint boundary points, the motion's own points, q = 0",
-                 "property + reference tests", ["SZ1"], ["reference"], None, None),
-        "SZ-2": ("swept-arc oracle over the braking box (grid, corners, random), A(W; q)",
-                 "property + reference tests", ["SZ2"], ["reference"], None, None),
+                 "property + unit and reference tests"),
+        "SZ-2": ("swept-arc oracle over the braking box (grid, corners, random), A(W; q); the hull keeps every point",
+                 "property + unit and reference tests"),
         "SZ-3": ("swept-arc oracle over the velocity box through the oracle's BM, latency included",
-                 "property + reference tests", ["SZ3"], ["reference"], None, None),
+                 "property + reference tests"),
         "SC-1": ("exact sector extents of A(W; q) (boundary rays and arc peaks, own code) vs d_j, both directions",
-                 "property + unit tests + reference tests", ["SC1"], ["unit", "reference"], None, None),
-        "NUM-1": ("float32 vs MPFR (30 digits) on the demo boxes and random inputs, every output",
-                  "survey + property", ["NUM1"], [], worst, 1.0),
-        "NUM-2": ("A(W_ref; q_A + q_B) ⊆ A(W_f32; q_f32) on boundary points", "survey + property", ["NUM2"], [],
-                  None, None),
+                 "property + unit tests + reference tests"),
+        "NUM-1": ("float32 vs MPFR on the demo boxes and random inputs, every output", "survey + property + tests"),
+        "NUM-2": ("A(W_ref; q_A + q_B) ⊆ A(W_f32; q_f32) on boundary points", "survey + property + tests"),
         "OVF-1": ("FP flags around the core on domain and adversarial values; ASan + UBSan + FP traps on every corpus",
-                  "property + fuzz replay", ["OVF1"], ["replay"], None, None),
-        "IN-1": ("each domain rule broken alone → its status; buffers one short → untouched; 89 malformed CLI inputs",
-                 "property + unit + CLI tests", ["IN1"], ["unit", "cli"], None, None),
+                  "property + fuzz replay"),
+        "IN-1": ("each domain rule broken alone → its status; buffers one short → untouched; "
+                 f"{cli_errors} malformed CLI inputs", "property + unit + CLI tests"),
         "DET-1": ("allocation counter (replaced operator new), bit-identical reruns, golden hashes",
-                  "property + unit tests", ["DET1"], ["unit"], None, None),
+                  "property + unit tests"),
         "AV-1": ("zone area / simulated braking area over a (v, w) grid and at random (v, w), 1, 2 and 9 measurements",
-                 "availability study + property", ["AV1"], [], None, None),
+                 "availability study + property"),
     }
     for rid, text in REQUIREMENTS:
-        what, method, pprefixes, labels, _, bound = rows[rid]
-        parts, cases, names = [], 0, []
-        for pp in pprefixes:
-            v, c, n = props_verdict(props, pp)
-            if v != "not-run":
-                parts.append(v)
-            cases += c
-            names += n
-        for lb in labels:
-            v = label_verdict(ct, lb)
-            if v != "not-run":
-                parts.append(v)
+        what, method = rows.get(rid, ("no test yet" if rid in req_marks.NO_TEST_YET else "—", "—"))
+        tests = matrix.get(rid, [])
+        parts = [t["result"] for t in tests]
+        names = [t["test"] for t in tests if t["kind"] == "property"]
         entry = {"id": rid, "requirement": text, "checked": what, "method": method, "properties": names,
-                 "cases": cases, "seed": seed, "worst": None, "bound": None}
+                 "tests": len(tests), "tests_failed": sum(t["result"] == "fail" for t in tests),
+                 "cases": sum(t.get("cases", 0) for t in tests) + sum(t["result"] != "not-run" for t in tests
+                                                                      if t["kind"] == "ctest"),
+                 "seed": seed, "worst": None, "bound": None}
         if rid in {"NUM-1", "NUM-2"} and survey and "error" not in survey:
             entry["cases"] += survey.get("compared", 0)
             if rid == "NUM-1":
@@ -421,8 +429,11 @@ def build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed) -> list
             entry["bound"] = avail.get("paper_worst_factor")
             grid = avail.get("grid", {})
             entry["cases"] += len(grid.get("v", [])) * len(grid.get("w", [])) * 3
-            entry["note"] = "worst overestimation (1 measurement) against the paper's 62 %; every figure in the availability table"
-        entry["verdict"] = verdict(*parts) if parts else "not-run"
+            paper = avail.get("paper_worst_factor")
+            entry["note"] = ("worst overestimation (1 measurement) against the paper's "
+                             f"{paper:.0%}" if isinstance(paper, (int, float)) else "worst overestimation (1 measurement)"
+                             ) + "; every figure in the availability table"
+        entry["verdict"] = verdict(*parts)
         reqs.append(entry)
     return reqs
 
@@ -539,7 +550,7 @@ body{font-family:sans-serif;max-width:1180px;margin:24px auto;padding:0 16px;col
 h1{font-size:24px}h2{border-bottom:1px solid #ccc;padding-bottom:4px;margin-top:32px}
 table{border-collapse:collapse;margin:8px 0;font-size:13px}td,th{border:1px solid #ccc;padding:4px 8px;vertical-align:top}
 th{background:#f3f3f3}.pass{background:#d5f5e3;font-weight:bold}.fail{background:#f5b7b1;font-weight:bold}
-.not-run{background:#fdebd0}code{background:#f4f4f4;padding:1px 3px}.verdict-banner{padding:10px;font-size:18px}
+.not-run,.not-judged{background:#fdebd0}code{background:#f4f4f4;padding:1px 3px}.verdict-banner{padding:10px;font-size:18px}
 td code{word-break:break-all}figure{display:inline-block;margin:8px;vertical-align:top}figcaption{font-size:12px;color:#555;max-width:560px}
 .zone svg{max-width:560px;height:auto}
 """
@@ -553,6 +564,25 @@ def cell(v) -> str:
     return html.escape(str(v))
 
 
+def traceability_table(matrix: dict[str, list[dict]], verdicts: dict[str, str]) -> str:
+    """The matrix requirement -> tests -> result, collapsed: one row per requirement, its tests inside."""
+    rows = []
+    for rid, tests in matrix.items():
+        counts = {k: sum(t["result"] == k for t in tests) for k in ("pass", "fail", "not-run")}
+        listing = "".join(f"<li class='{html.escape(t['result'])}'>{html.escape(t['test'])}: {html.escape(t['result'])}</li>"
+                          for t in sorted(tests, key=lambda t: (t["result"] != "fail", t["test"])))
+        gap = " — no test yet" if rid in req_marks.NO_TEST_YET and not tests else ""
+        rows.append(f"<tr id='trace-{rid}'><td>{rid}</td><td class='{verdicts.get(rid, 'not-judged')}'>"
+                    f"{verdicts.get(rid, 'not-judged')}</td><td>{len(tests)}{gap}</td><td>{counts['pass']}</td>"
+                    f"<td>{counts['fail']}</td><td>{counts['not-run']}</td><td><details><summary>tests</summary>"
+                    f"<ul>{listing}</ul></details></td></tr>")
+    return ("<details id='traceability'><summary>Traceability: requirement → tests → result (a verdict comes "
+            "from the requirement's own tests, ctest labels <code>REQ:&lt;ID&gt;</code>, and its own survey, "
+            "simulation or study)</summary><table id='traceability-matrix'><tr><th>ID</th><th>verdict</th>"
+            "<th>tests</th><th>pass</th><th>fail</th><th>not run</th><th></th></tr>" + "".join(rows) +
+            "</table></details>")
+
+
 def write_page(out: Path, ev: dict) -> None:
     reqs = ev["requirements"]
     overall = "fail" if any(r["verdict"] == "fail" for r in reqs) else "pass"
@@ -562,7 +592,7 @@ def write_page(out: Path, ev: dict) -> None:
     p.append(f"<h1>SAMS safety zone — certification evidence</h1>")
     p.append(f"<div id='overall' class='verdict-banner {overall}'>Overall verdict: {overall.upper()} "
              f"({sum(r['verdict'] == 'pass' for r in reqs)} pass, {sum(r['verdict'] == 'fail' for r in reqs)} fail, "
-             f"{sum(r['verdict'] == 'not-run' for r in reqs)} not run) — tier {ev['tier']}, commit "
+             f"{sum(r['verdict'] == 'not-judged' for r in reqs)} not judged) — tier {ev['tier']}, commit "
              f"<code>{html.escape(ev['environment']['commit'])}</code>, {ev['stamp']}</div>")
     p.append("<h2 id='scope'>Scope and assumptions</h2>")
     p.append("<p>The float32 implementation in <code>core/</code> of the SAMS algorithm (Täubig et al., Autonomous "
@@ -583,6 +613,7 @@ def write_page(out: Path, ev: dict) -> None:
                  f"{(' at ' + html.escape(r['worst_where'])) if r.get('worst_where') else ''}</td>"
                  f"<td>{cell(r.get('bound'))}</td></tr>")
     p.append("</table>")
+    p.append(traceability_table(ev["traceability"], {r["id"]: r["verdict"] for r in reqs}))
     failing = [(k, v) for k, v in ev["properties"].items() if v["verdict"] == "fail"]
     p.append("<h2 id='findings'>Findings and counterexamples</h2>")
     if failing:
@@ -633,8 +664,10 @@ def write_page(out: Path, ev: dict) -> None:
     p.append("<table id='bench-table'><tr><th>n</th><th>median µs</th><th>min µs</th><th>max µs</th></tr>" +
              "".join(f"<tr><td>{r.get('n')}</td><td>{cell(r.get('median_us'))}</td><td>{cell(r.get('min_us'))}</td>"
                      f"<td>{cell(r.get('max_us'))}</td></tr>" for r in b["rows"]) + "</table>")
-    p.append(f"<p>callgrind: {cell(b.get('instructions_per_cycle_n8'))} instructions per cycle (n = 8, L = 8, "
-             f"540 sectors; difference of 200 and 100 cycles).</p>")
+    cycles = b.get("callgrind_cycles") or CALLGRIND_CYCLES
+    p.append(f"<p>callgrind: {cell(b.get('instructions_per_cycle_n8'))} instructions per cycle (n = 8, "
+             f"L = {cell(b.get('arc_segments'))}, {cell(b.get('sectors'))} sectors; difference of {cycles[1]} and "
+             f"{cycles[0]} cycles).</p>")
     p.append("<h2 id='fuzzing'>Fuzzing</h2>")
     fz = ev.get("fuzz")
     if fz and isinstance(fz.get("targets"), list):
@@ -770,7 +803,7 @@ def main() -> int:
     seed = a.seed if a.seed is not None else (20261212 if a.tier == "fast" else int(time.time()))
     t0 = time.time()
     log(f"bundle {out} (tier {a.tier}, seed {seed})")
-    ct = step_ctest(build, out) if "ctest" not in skip else {"labels": {}, "failed": [], "exit": 0}
+    ct = step_ctest(build, out) if "ctest" not in skip else ctest_inventory(build)
     props = step_properties(build, a.tier, seed) if "properties" not in skip else {}
     survey = step_survey(build, a.tier, seed, a.quick) if "survey" not in skip else None
     sim = step_json_tool(build, "sams_physics_check", ["--tier", a.tier], "physics check (BM-3)")
@@ -801,8 +834,10 @@ def main() -> int:
     plots["buffer"] = svg_heatmap(
         "plot-buffer-radius", "Buffer radius q for ±2 % encoder error (paper Fig. 24)",
         *(avail_grid(avail, "buffer_radius")), "v (m/s)", "w (rad/s)", " m")
-    reqs = build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed)
+    matrix = traceability(ct, props)
+    reqs = build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed, matrix)
     ev = {"stamp": stamp, "tier": a.tier, "seed": seed, "config_file": a.config, "requirements": reqs,
+          "traceability": matrix,
           "ctest": ct, "properties": props, "survey": survey, "physics": sim, "availability": avail,
           "bench": bench, "fuzz": fuzz, "time_to_find": time_to_find, "mutation": mutation, "coverage": coverage, "zones": zones, "cases": cases,
           "environment": environment(build), "elapsed_s": None}

@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: MIT
 """The evidence page really renders: evidence.py --quick writes a bundle into a temporary folder,
 headless Chromium loads index.html, dumps the DOM after rendering and takes a screenshot; the test
-checks the requirement table (a row per SPEC §4 ID), every plot and every zone drawing by element
-id, and that the screenshot is a real picture (PNG signature, size, more than one colour in it)."""
+checks the requirement table and the traceability matrix (a row per SPEC §4 ID in each), every plot
+and every zone drawing by element id, and that the screenshot is a real picture (PNG signature, size, more than one colour in it)."""
 import subprocess
 import sys
 import tempfile
@@ -11,10 +11,12 @@ import zlib
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "cmake"))
+import req_marks  # noqa: E402 - the requirement list
 IDS = ["overall", "assumptions", "domain", "requirements", "findings-table", "cases", "plot-cycle-time",
        "plot-num1-histogram", "plot-overestimation", "plot-buffer-radius", "zone-straight", "zone-curve",
-       "zone-spin", "zone-reverse", "bench-table", "tools"]
-REQS = ["BM-1", "BM-2", "BM-3", "SZ-1", "SZ-2", "SZ-3", "SC-1", "NUM-1", "NUM-2", "OVF-1", "IN-1", "DET-1", "AV-1"]
+       "zone-spin", "zone-reverse", "bench-table", "tools", "traceability", "traceability-matrix"]
+REQS = [rid for rid, _ in req_marks.requirements(ROOT)]
 
 
 def chromium(*args):
@@ -49,7 +51,7 @@ def main() -> int:
     dom = chromium("--dump-dom", page.as_uri())
     assert dom.returncode == 0 and "<html" in dom.stdout, f"chromium failed: {dom.stderr[-1500:]}"
     missing = [i for i in IDS if f'id="{i}"' not in dom.stdout]
-    missing += [f"req-{r}" for r in REQS if f'id="req-{r}"' not in dom.stdout]
+    missing += [f"{kind}-{r}" for r in REQS for kind in ("req", "trace") if f'id="{kind}-{r}"' not in dom.stdout]
     assert not missing, f"rendered page lacks ids: {missing}"
     shot = out / "screenshot.png"
     s = chromium("--window-size=1280,2400", f"--screenshot={shot}", page.as_uri())
