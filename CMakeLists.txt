@@ -27,6 +27,8 @@ set(SAMS_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-om
     -D_GLIBCXX_ASSERTIONS)
 
 enable_testing()
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(Traceability)  # REQ:<ID> test labels (sams_trace_gtest, sams_req_labels)
 
 add_subdirectory(core)
 add_subdirectory(scenes)  # the demo vehicle, generated from scenes/demo.json
@@ -39,3 +41,4 @@ add_subdirectory(docs)
 add_subdirectory(fuzz)
 add_subdirectory(properties)
 add_subdirectory(reports)
+sams_trace_check()

@@ -44,6 +44,8 @@ target_compile_options(sams_judge_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(sams_judge_tests
   PROPERTIES LABELS reference
   DISCOVERY_TIMEOUT 60)
+sams_trace_gtest(sams_judge_tests LABELS reference
+  SOURCES tests/num_test.cpp tests/oracle_test.cpp tests/broken_zone_test.cpp tests/core_findings_test.cpp)
 
 # Probes: the precision measurement behind kReferenceDigits, and the cost figures.
 add_executable(sams_reference_probe tools/probe.cpp tools/precision_probe.cpp)
