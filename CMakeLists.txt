@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
-project(sams VERSION 0.1.0 LANGUAGES CXX)
+# The project version is written here only: the core's sams/version.h, the CMake package's version
+# file and the pkg-config file are generated from it (CHANGELOG.md says what each version changed).
+project(sams VERSION 0.2.0 LANGUAGES CXX)
 
 # Production flags (DEVELOPERS.md): -O2, no FMA contraction, no -march=native, no -ffast-math.
 if(NOT CMAKE_BUILD_TYPE)
@@ -18,9 +20,18 @@ if(SAMS_COVERAGE)
   add_link_options(--coverage)
 endif()
 
+# A firmware or integrator build of the core alone: needs only a C++20 compiler (none of the
+# harness's RapidCheck, GoogleTest, MPFR, Boost, nlohmann-json or clang).
+option(SAMS_CORE_ONLY "Configure only the core library and its install rules" OFF)
+
 enable_testing()
 
 add_subdirectory(core)
+# The consumers of the installed core (examples/README.md), tested by ctest (label integration).
+add_subdirectory(examples)
+if(SAMS_CORE_ONLY)
+  return()
+endif()
 add_subdirectory(cli)
 add_subdirectory(tests)
 add_subdirectory(bench)

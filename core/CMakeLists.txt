@@ -6,13 +6,52 @@ add_library(sams_core
   src/safety_zone.cpp
   src/convex_hull.cpp
   src/sampling.cpp
-  src/pipeline.cpp)
+  src/pipeline.cpp
+  # The C API (sams/sams.h). Outside src/, whose *.cpp the fuzz builds glob into their copies of
+  # the core: it includes the generated sams/version.h, which only this target's users can see.
+  capi/sams_c.cpp)
 add_library(sams::core ALIAS sams_core)
-target_include_directories(sams_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+include(GNUInstallDirs)  # before the first ${CMAKE_INSTALL_...} below
+set_target_properties(sams_core PROPERTIES EXPORT_NAME core)
+# sams/version.h (C and C++) carries the project version of the top-level project() call.
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/sams/version.h @ONLY)
+target_include_directories(sams_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(sams_core PUBLIC cxx_std_20)
 target_compile_options(sams_core PRIVATE
   -Wall -Wextra -Wconversion -Wdouble-promotion -Wswitch-enum -Wshadow -Werror
   -fno-exceptions -fno-rtti)
+# libm (sqrt, sincos, nextafterf): a C program links with the C driver, which does not add it.
+target_link_libraries(sams_core PUBLIC m)
+# A C++ consumer instantiates the headers' inline code itself: without contraction, as the
+# core does, so that its results are the core's bit for bit (DET-1).
+target_compile_options(sams_core INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-ffp-contract=off>)
+
+# Install: headers, the static library, the CMake package (find_package(sams 0.2 CONFIG), target
+# sams::core) and a pkg-config file, all in COMPONENT core (cmake --install BUILD --component core).
+include(CMakePackageConfigHelpers)
+install(TARGETS sams_core EXPORT samsTargets COMPONENT core
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/sams ${CMAKE_CURRENT_BINARY_DIR}/include/sams COMPONENT core
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h" PATTERN "*.hpp")
+set(sams_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/sams)
+install(EXPORT samsTargets NAMESPACE sams:: DESTINATION ${sams_package_dir} COMPONENT core)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/samsConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/samsConfig.cmake INSTALL_DESTINATION ${sams_package_dir})
+# 0.x: a minor version may break the API (CHANGELOG.md), so 0.2 accepts 0.2.y only.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/samsConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/samsConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/samsConfigVersion.cmake
+        DESTINATION ${sams_package_dir} COMPONENT core)
+# The .pc file finds its prefix from its own place (${pcfiledir}), so that
+# cmake --install --prefix DIR gives a working file in any DIR.
+file(RELATIVE_PATH sams_pc_to_prefix /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" sams_pc_to_prefix "${sams_pc_to_prefix}")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/sams.pc.in ${CMAKE_CURRENT_BINARY_DIR}/sams.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sams.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT core)
 
 # Mutation testing (issue 7, reports/mutation/mutate.py): SAMS_CORE_OVERLAY names a full copy of
 # core/include into which the tool writes one mutant at a time. Every target that compiles

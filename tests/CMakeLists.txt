@@ -9,7 +9,8 @@ set(SAMS_UNIT_TESTS
   test_sampling
   test_invalid_input
   test_determinism
-  test_no_allocation)
+  test_no_allocation
+  test_c_api)
 
 foreach(name IN LISTS SAMS_UNIT_TESTS)
   # watchdog.cpp: a case that hangs fails after 10 s, naming itself.
