@@ -446,6 +446,62 @@ TEST(InvalidInput, ShapeCoordinateOutOfRange) {
   }
 }
 
+TEST(InvalidInput, ShapeTooSmall) {
+  const VehicleSpec base = no_scanner(demo_spec());
+  const float limit = kMinVehicleRadius;
+  {
+    // One point at D = 0.001f exactly, on either axis: at the limit, accepted.
+    VehicleSpec s = base;
+    s.shape = {{limit, 0.0f}};
+    expect_config_accepted(s, "D = 0.001f on x");
+    s.shape = {{0.0f, -limit}};
+    expect_config_accepted(s, "D = 0.001f on y");
+    // One float ulp below: rejected, naming the farthest point.
+    s.shape = {{down(limit), 0.0f}};
+    expect_config_rejected(s, Status::shape_too_small, "shape", 0, "radius");
+    Diagnostic d;
+    ASSERT_EQ(validate_vehicle(s.config(), &d), Status::shape_too_small);
+    EXPECT_EQ(d.value, static_cast<double>(down(limit))) << "the value is D";
+    EXPECT_EQ(d.limit, static_cast<double>(limit)) << "the limit is kMinVehicleRadius";
+  }
+  {
+    // D is the largest |R_i|, not a coordinate: (0.0006, 0.0008) has both coordinates below 1 mm
+    // and |R| just above it; every point inside 1 mm is rejected, with the farthest named.
+    VehicleSpec s = base;
+    s.shape = {{0.0f, 0.0f}, {0.0006f, 0.00080001f}};
+    expect_config_accepted(s, "|R_1| just above 1 mm");
+    s.shape = {{0.0001f, 0.0f}, {0.0006f, 0.0007999f}, {-0.0002f, 0.0003f}};
+    expect_config_rejected(s, Status::shape_too_small, "shape", 1, "radius");
+  }
+  {
+    // A subnormal footprint (the size of several fuzz findings) is no vehicle.
+    VehicleSpec s = base;
+    s.shape = {{kDenorm, 0.0f}, {0.0f, kDenorm}, {0.0f, 0.0f}};
+    expect_config_rejected(s, Status::shape_too_small, "shape", 0, "radius");
+  }
+  {
+    // The size rule comes after every per-point rule: a NaN or a far point is reported as such.
+    VehicleSpec s = base;
+    s.shape = {{0.0f, 0.0f}, {kNaN, 0.0f}};
+    expect_config_rejected(s, Status::value_not_finite, "shape", 1, "x");
+    s.shape = {{0.0f, 0.0f}, {0.0f, up(100.0f)}};
+    expect_config_rejected(s, Status::shape_coordinate_out_of_range, "shape", 1, "y");
+  }
+}
+
+TEST(InvalidInput, ShapeSizeIsDecidedWithoutRounding) {
+  // x^2 + y^2 is exact in double only after TwoSum: (1, 1.5 * 2^-27) has |p|^2 = 1 + 1.125 * 2^-53,
+  // whose double sum rounds up to 1 + 2^-52. Against r^2 = 1 + 2^-52 the rounded sum would say
+  // "at least"; the exact error says below. (No float point is known whose sum rounds onto
+  // kMinVehicleRadius^2 itself, so the branch is reached with this r^2.)
+  const Vec2 p{1.0f, 0x1.8p-27f};
+  EXPECT_FALSE(detail::radius_squared_at_least<float>(p, 1.0 + 0x1p-52));
+  EXPECT_TRUE(detail::radius_squared_at_least<float>(p, 1.0));
+  const Vec2 q{1.0f, 0x1p-27f};  // 1 + 2^-54 rounds down to 1: the error is positive
+  EXPECT_TRUE(detail::radius_squared_at_least<float>(q, 1.0));
+  EXPECT_FALSE(detail::radius_squared_at_least<float>(q, 1.0 + 0x1p-52));
+}
+
 TEST(InvalidInput, BrakingTableEmpty) {
   VehicleSpec s = demo_spec();
   s.braking.clear();
@@ -477,6 +533,39 @@ TEST(InvalidInput, BrakingSpeedNotPositive) {
     (void)validate_vehicle(s.config(), &d);
     EXPECT_EQ(d.value, static_cast<double>(v));  // the speed found
     EXPECT_EQ(d.limit, 0.0);                     // the bound it must exceed
+  }
+}
+
+TEST(InvalidInput, BrakingSpeedTooLow) {
+  const VehicleSpec base = demo_spec();
+  const float limit = kMinTableSpeed;
+  {
+    VehicleSpec s = base;
+    s.braking = {{limit, 0.0001f}, {2.5f, 1.05f}};  // slopes 0.1, 0.42: convex; s/v = 0.1 s
+    expect_config_accepted(s, "v_1 = 0.001f");
+    s.braking[0].v = down(limit);
+    expect_config_rejected(s, Status::braking_speed_too_low, "braking", 0, "v");
+    Diagnostic d;
+    ASSERT_EQ(validate_vehicle(s.config(), &d), Status::braking_speed_too_low);
+    EXPECT_EQ(d.value, static_cast<double>(down(limit))) << "the speed found";
+    EXPECT_EQ(d.limit, static_cast<double>(limit)) << "the lowest first speed";
+  }
+  // Positive but tiny speeds get this status; v_1 <= 0 keeps braking_speed_not_positive.
+  for (float v : {kDenorm, std::numeric_limits<float>::min(), 1e-10f}) {
+    VehicleSpec s = base;
+    s.braking[0].v = v;
+    expect_config_rejected(s, Status::braking_speed_too_low, "braking", 0, "v");
+  }
+  {
+    VehicleSpec s = base;
+    s.braking[0].v = 0.0f;
+    expect_config_rejected(s, Status::braking_speed_not_positive, "braking", 0, "v");
+  }
+  // Only v_1 has a lower bound of its own; later speeds must exceed the one before.
+  {
+    VehicleSpec s = base;
+    s.braking = {{limit, 0.0001f}, {up(limit), 0.0002f}};
+    expect_config_accepted(s, "v_2 one ulp above v_1 = 0.001f");
   }
 }
 
@@ -546,8 +635,8 @@ TEST(InvalidInput, BrakingTimeTooLong) {
     EXPECT_DOUBLE_EQ(d.value, 1002.0) << "the value is s / v";
     EXPECT_EQ(d.limit, 1000.0) << "the limit is the longest characteristic time";
   }
-  // A subnormal speed with a normal distance would make tau = s_1 / v_1 overflow float.
-  s.braking = {{kDenorm, 1.0f}};
+  // At the lowest first speed a normal distance still breaks the time rule: 2 m at 1 mm/s.
+  s.braking = {{kMinTableSpeed, 2.0f}};
   expect_config_rejected(s, Status::braking_time_too_long, "braking", 0, "s/v");
 }
 
@@ -1051,15 +1140,17 @@ TEST(InvalidInput, EdgeInputsRaiseNoFloatingPointException) {
     VelocityBox box;
   };
   const std::vector<Vec2> demo{{0.45f, 0.3f}, {-0.25f, 0.3f}, {-0.25f, -0.3f}, {0.45f, -0.3f}};
-  const std::vector<Vec2> tiny{{kDenorm, kDenorm}, {-kDenorm, kDenorm}, {-kDenorm, -kDenorm}, {kDenorm, -kDenorm}};
+  const float r = kMinVehicleRadius;  // the smallest footprint of the domain
+  const std::vector<Vec2> tiny{{r, 0}, {0, r}, {-r, 0}, {0, -r}};
   const std::vector<Vec2> big{{100, 100}, {-100, 100}, {-100, -100}, {100, -100}};
   const std::vector<BrakingMeasurement> table{{1.25f, 0.3f}, {2.5f, 1.05f}};
   const ScannerConfig full{0, 0, 0, -kPiF, kPiF, 4096, 1e-6f};
   const Scene scenes[] = {
       {"demo curve", demo, table, 0.1f, 8, {0.4f, 0, 0, -2.35619449f, 2.35619449f, 540, 0.001f}, {1.96f, 2.04f, 0.34f, 0.66f}},
       {"subnormal box", demo, table, 0.1f, 8, full, {-kDenorm, kDenorm, -kDenorm, kDenorm}},
-      {"subnormal footprint", tiny, table, 0.1f, 8, full, {0, 0, 0, 0}},
-      {"subnormal table", demo, {{kDenorm, kDenorm}}, 0.0f, 8, full, {0, 0, 0, 0}},
+      {"smallest footprint", tiny, table, 0.1f, 8, full, {0, 0, 0, 0}},
+      {"smallest footprint, spinning", tiny, table, 0.1f, 8, full, {-kDenorm, kDenorm, -20, 20}},
+      {"slowest table", demo, {{kMinTableSpeed, kDenorm}}, 0.0f, 8, full, {0, 0, 0, 0}},
       {"largest footprint, slow", big, {{20, 1000}}, 10, 64, {100, 100, 0, -kPiF, kPiF, 4096, 1.0f}, {-0.1f, 0.1f, -0.1f, 0.1f}},
       {"fastest, longest", demo, {{20, 1000}}, 10, 64, {0.4f, 0, 0, -kPiF, kPiF, 4096, 1e-5f}, {29.9f, 30, -0.01f, 0.01f}},
       {"overflowing scan", demo, {{20, 1000}}, 10, 64, full, {30, 30, 0, 0}},
@@ -1089,6 +1180,26 @@ TEST(InvalidInput, EdgeInputsRaiseNoFloatingPointException) {
                         << " invalid " << ((flags & FE_INVALID) != 0) << " divbyzero "
                         << ((flags & FE_DIVBYZERO) != 0);
     EXPECT_TRUE(buf.guards_intact()) << sc.name;
+  }
+  // Below the domain (subnormal footprint, subnormal first speed) the rejection raises none either.
+  struct Rejected {
+    const char* name;
+    std::vector<Vec2> shape;
+    std::vector<BrakingMeasurement> braking;
+    Status status;
+  };
+  const std::vector<Vec2> subnormal{{kDenorm, kDenorm}, {-kDenorm, kDenorm}, {-kDenorm, -kDenorm}, {kDenorm, -kDenorm}};
+  for (const Rejected& rj : {Rejected{"subnormal footprint", subnormal, table, Status::shape_too_small},
+                             Rejected{"subnormal table", demo, {{kDenorm, kDenorm}}, Status::braking_speed_too_low}}) {
+    VehicleSpec spec;
+    spec.shape = rj.shape;
+    spec.braking = rj.braking;
+    spec.has_scanner = true;
+    spec.scanner = full;
+    auto vehicle = std::make_unique<Vehicle>();
+    std::feclearexcept(FE_ALL_EXCEPT);
+    EXPECT_EQ(prepare_vehicle(spec.config(), vehicle.get()), rj.status) << rj.name;
+    EXPECT_EQ(std::fetestexcept(FE_OVERFLOW | FE_INVALID | FE_DIVBYZERO), 0) << rj.name;
   }
 }
 

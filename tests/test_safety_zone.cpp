@@ -352,9 +352,10 @@ TEST(SafetyZoneInterval, StandstillBufferIsTheNumericalMarginOnly) {
 
 TEST(SafetyZoneInterval, NumericalMarginIsTheSpecFormulaForASmallZone) {
   // SPEC §2 step 2*: q_num = 0.001 * max_k max(|W_k.x|, |W_k.y|), with no other term. A footprint
-  // of size 1e-4 m at standstill: W = R, largest coordinate 1e-4 (float), q_num = 1e-7 m, and
-  // q = q_num (h = 0). NUM-1 bounds |q - q_ref| by 0.1 % of the largest coordinate = 1e-7 m.
-  const float a = 1e-4f;
+  // of the smallest size SPEC §3 allows (a square of half-side 1 mm, D = 1.41 mm) at standstill:
+  // W = R, largest coordinate 1e-3 (float), q_num = 1e-6 m, and q = q_num (h = 0). NUM-1 bounds
+  // |q - q_ref| by 0.1 % of the largest coordinate = 1e-6 m.
+  const float a = 1e-3f;
   auto vehicle = prepare(points_vehicle({{a, a}, {-a, a}, {-a, -a}, {a, -a}}, 5));
   ASSERT_NE(vehicle, nullptr);
   const IntervalResult r = run_interval(*vehicle, BrakingBox{0.0f, 0.0f, 0.0f, 0.0f});

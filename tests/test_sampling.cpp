@@ -247,24 +247,6 @@ TEST(Sampling, OnePointFootprintIsADisk) {
   for (std::int32_t j = 0; j < sc.sectors; ++j) EXPECT_EQ(r.scan[j], 1) << "sector " << j;
 }
 
-TEST(Sampling, PointZoneAtTheScannerIsAtMostOneUnit) {
-  // One footprint point at the origin, standstill: by SPEC q_num = 0.001 * 0 = 0 and the zone is
-  // the scanner's own position, extent 0 in every sector: SC-1 allows d in [0, 0 * 1.002 + 1].
-  // Checked with the coarsest and the finest unit of the domain (1 mm here, 1e-6 m = the smallest).
-  VehicleSpec spec = square_vehicle(0.5f);
-  spec.shape = {{0.0f, 0.0f}};
-  for (float unit : {0.001f, 1e-6f}) {
-    const ScannerConfig sc = scanner(0.0f, 0.0f, 0.0f, -1.0f, 1.0f, 16, unit);
-    const ScanRun r = run_standstill(spec, sc);
-    ASSERT_NE(r.vehicle, nullptr);
-    EXPECT_EQ(r.zone.hull_count, 1);
-    for (std::int32_t j = 0; j < sc.sectors; ++j) {
-      EXPECT_GE(r.scan[j], 0) << "unit " << unit << " sector " << j;
-      EXPECT_LE(r.scan[j], 1) << "unit " << unit << " sector " << j;
-    }
-  }
-}
-
 // ----- sams::sampling directly, larger buffers -------------------------------------------------------
 
 struct DirectRun {
@@ -284,11 +266,38 @@ DirectRun run_sampling(const std::vector<Vec2>& hull, float q, const ScannerConf
   spec.shape = hull;  // the scanner must lie in conv(shape), as it lies in conv(W) in a cycle
   auto vehicle = prepare_with_scanner(spec, sc);
   DirectRun r{Status::safe, {}};
-  if (!vehicle) return r;
+  if (!vehicle) {
+    ADD_FAILURE() << "prepare_vehicle refused the hull as a footprint (D >= 1 mm, scanner inside)";
+    return r;
+  }
   std::vector<SamplingVertexOf<float>> work(hull.size());
   r.scan.assign(static_cast<std::size_t>(sc.sectors), -1);
   r.status = sampling(vehicle->scanner, std::span<const Vec2>(hull), q, std::span(work), std::span(r.scan));
   return r;
+}
+
+TEST(Sampling, PointZoneAtTheScannerIsAtMostOneUnit) {
+  // A zone that is the scanner's own position (hull one point at the scanner, q = 0): extent 0 in
+  // every sector, so SC-1 allows d in [0, 0 * 1.002 + 1]. Checked with the coarsest and the finest
+  // unit of the domain (1 mm here, 1e-6 m = the smallest). Through compute_zone this zone cannot
+  // arise: a one-point footprint at the origin has D = 0 < 1 mm (shape_too_small).
+  VehicleSpec point = square_vehicle(0.5f);
+  point.shape = {{0.0f, 0.0f}};
+  EXPECT_EQ(validate_vehicle(point.config()), Status::shape_too_small);
+  const std::vector<Vec2> hull{{0.0f, 0.0f}};
+  for (float unit : {0.001f, 1e-6f}) {
+    const ScannerConfig sc = scanner(0.0f, 0.0f, 0.0f, -1.0f, 1.0f, 16, unit);
+    const auto vehicle = prepare_with_scanner(square_vehicle(0.5f), sc);
+    ASSERT_NE(vehicle, nullptr);
+    std::vector<SamplingVertexOf<float>> work(1);
+    std::vector<std::int32_t> scan(static_cast<std::size_t>(sc.sectors), -1);
+    ASSERT_EQ(sampling(vehicle->scanner, std::span<const Vec2>(hull), 0.0f, std::span(work), std::span(scan)),
+              Status::safe);
+    for (std::int32_t j = 0; j < sc.sectors; ++j) {
+      EXPECT_GE(scan[static_cast<std::size_t>(j)], 0) << "unit " << unit << " sector " << j;
+      EXPECT_LE(scan[static_cast<std::size_t>(j)], 1) << "unit " << unit << " sector " << j;
+    }
+  }
 }
 
 TEST(Sampling, SquareWithALargeBuffer) {

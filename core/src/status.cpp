@@ -36,6 +36,8 @@ const char* status_name(Status status) noexcept {
     case Status::capacity_exceeded: return "capacity_exceeded";
     case Status::braking_angle_range_too_wide: return "braking_angle_range_too_wide";
     case Status::buffer_radius_negative: return "buffer_radius_negative";
+    case Status::shape_too_small: return "shape_too_small";
+    case Status::braking_speed_too_low: return "braking_speed_too_low";
   }
   return "unknown_status";
 }
@@ -78,6 +80,9 @@ const char* rule_text(Status status) noexcept {
     case Status::braking_angle_range_too_wide:
       return "rad of heading range is more than one turn (the zone would be meaningless), limit";
     case Status::buffer_radius_negative: return "m is negative: a buffer radius must be at least";
+    case Status::shape_too_small:
+      return "m is the vehicle's size D = max |R_i|, below the smallest vehicle radius (1 mm), limit";
+    case Status::braking_speed_too_low: return "m/s is below the lowest first table speed (1 mm/s), limit";
   }
   return "is invalid";
 }

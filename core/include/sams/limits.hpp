@@ -10,8 +10,20 @@ namespace sams {
 inline constexpr std::int32_t kMaxShapePoints = 64;
 /// |x|, |y| of a footprint point in metres: vehicles, not buildings.
 inline constexpr float kMaxCoordinate = 100.0f;
+/// Smallest vehicle size D = max_i |R_i| in metres (SPEC §3): no vehicle is smaller than a
+/// millimetre, and toward the subnormal range float32 rounds in absolute steps that outgrow the
+/// 0.1 % margin; the limit keeps every zone many orders of magnitude clear of that. The rule is
+/// decided exactly (no rounding) on the float coordinates against this float constant, 0.001f =
+/// 0.00100000005 m (the float nearest 1 mm lies above it): a D in [1 mm, 0.001f) is rejected, the
+/// conservative side; a point written as 0.001 (read as 0.001f) is accepted.
+inline constexpr float kMinVehicleRadius = 0.001f;
 /// Braking measurements per table.
 inline constexpr std::int32_t kMaxMeasurements = 16;
+/// Lowest first table speed v_1 in m/s (SPEC §3): a braking measurement below 1 mm/s says
+/// nothing a vehicle brakes from, and near float's subnormal speeds every product in step 1*
+/// rounds in absolute steps. For a float v_1 the test v_1 >= 0.001f is the decimal rule exactly
+/// (no float lies between 0.001 and 0.001f).
+inline constexpr float kMinTableSpeed = 0.001f;
 /// Highest table speed v_m in m/s.
 inline constexpr float kMaxTableSpeed = 30.0f;
 /// Largest measured braking distance s_j in metres.

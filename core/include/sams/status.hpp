@@ -40,9 +40,11 @@ enum class Status : std::uint8_t {
   capacity_exceeded = 26,           ///< A caller-provided buffer is too small; nothing was written.
   braking_angle_range_too_wide = 27,///< alpha_max - alpha_min above kMaxAngleRange (one turn).
   buffer_radius_negative = 28,      ///< q < 0 given to step 3* (sampling) by a direct caller.
+  shape_too_small = 29,             ///< D = max |R_i| below kMinVehicleRadius (1 mm).
+  braking_speed_too_low = 30,       ///< 0 < v_1 below kMinTableSpeed (1 mm/s); v_1 <= 0 is status 7.
 };
 
-inline constexpr int kStatusCount = 29;
+inline constexpr int kStatusCount = 31;
 
 /// Canonical snake_case name of a status (the JSON `status` field), e.g. "braking_table_not_convex".
 [[nodiscard]] const char* status_name(Status status) noexcept;

@@ -13,6 +13,44 @@
 
 namespace sams::detail {
 
+/// |p|^2 >= r2, decided exactly for float coordinates: x^2 and y^2 are exact in Wide (a float
+/// significand squared has 48 bits), and TwoSum splits their sum into the rounded sum and its
+/// exact error, so a sum that rounds onto r2 is judged by the error's sign. r2 must be exact too.
+template <class S>
+bool radius_squared_at_least(const Vec2T<S>& p, const WideOf<S>& r2) {
+  using W = WideOf<S>;
+  const W a = static_cast<W>(p.x) * static_cast<W>(p.x);
+  const W b = static_cast<W>(p.y) * static_cast<W>(p.y);
+  const W sum = a + b;
+  const W b_part = sum - a;
+  const W error = (a - (sum - b_part)) + (b - b_part);  // a + b = sum + error exactly
+  return sum > r2 || (sum == r2 && !(error < W(0)));
+}
+
+/// D = max_i |R_i| >= kMinVehicleRadius (SPEC §3), once every point is finite and in range. The
+/// diagnostic names the farthest point, with D rounded to double.
+template <class S>
+Status check_shape_size(std::span<const Vec2T<S>> shape, Diagnostic* d) {
+  using W = WideOf<S>;
+  const W limit(kMinVehicleRadius);
+  const W limit_squared = limit * limit;  // exact: 24 significant bits squared
+  std::size_t farthest = 0;
+  double largest = -1.0;
+  for (std::size_t i = 0; i < shape.size(); ++i) {
+    if (radius_squared_at_least(shape[i], limit_squared)) {
+      return Status::safe;
+    }
+    const double x = to_double(shape[i].x);
+    const double y = to_double(shape[i].y);
+    if (x * x + y * y > largest) {
+      largest = x * x + y * y;
+      farthest = i;
+    }
+  }
+  return reject(d, Status::shape_too_small, "shape", static_cast<std::int32_t>(farthest), "radius",
+                std::sqrt(largest), kMinVehicleRadius);
+}
+
 template <class S>
 Status check_shape(std::span<const Vec2T<S>> shape, Diagnostic* d) {
   using std::abs;
@@ -41,7 +79,7 @@ Status check_shape(std::span<const Vec2T<S>> shape, Diagnostic* d) {
                     kMaxCoordinate);
     }
   }
-  return Status::safe;
+  return check_shape_size(shape, d);
 }
 
 /// The table checks of SPEC §3. Convexity is tested without dividing (a slope between two close
@@ -72,6 +110,9 @@ Status check_braking_table(std::span<const BrakingMeasurementT<S>> table, Diagno
     const S& s = table[j].s;
     if (j == 0 && !(v > S(0))) {
       return reject(d, Status::braking_speed_not_positive, "braking", index, "v", to_double(v), 0.0);
+    }
+    if (j == 0 && !(v >= S(kMinTableSpeed))) {
+      return reject(d, Status::braking_speed_too_low, "braking", index, "v", to_double(v), kMinTableSpeed);
     }
     if (j > 0 && !(v > table[j - 1].v)) {
       return reject(d, Status::braking_speeds_not_increasing, "braking", index, "v", to_double(v),
