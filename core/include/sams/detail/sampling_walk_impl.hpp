@@ -1,0 +1,315 @@
+// SPDX-License-Identifier: MIT
+// Step 3*'s view of the zone A(hull; q): the hull vertices in the scanner frame, the boundary
+// features (arc, offset edge, arc, ...) in angular order as the sweep walks them, and each
+// feature's extent along a ray.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <span>
+
+#include "sams/detail/common.hpp"
+#include "sams/types.hpp"
+
+namespace sams {
+
+/// One hull vertex in the scanner frame with what the sweep needs of it.
+template <class W>
+struct SamplingVertexT {
+  W x{};
+  W y{};
+  W cx{};          ///< the vertex in C0, from which the edge vectors are taken
+  W cy{};
+  W nx{};          ///< outward unit normal of the edge from this vertex to the next
+  W ny{};
+  W norm{};        ///< distance from the scanner
+  W peak{};        ///< pseudo-angle of the vertex direction (where its arc is farthest)
+  W arc_start{};   ///< pseudo-angle of P_i + q n_{i-1}, where the arc around P_i begins
+  W edge_start{};  ///< pseudo-angle of P_i + q n_i, where the offset edge begins
+  W support{};     ///< n_i . P_i + q: the offset edge line is n_i . x = support
+};
+
+}  // namespace sams
+
+namespace sams::detail {
+
+/// Monotone stand-in for the angle of (x, y) in [0, 4) ("diamond angle"): 0 at +x, 1 at +y,
+/// 2 at -x, 3 at -y. Comparing these needs one division instead of an atan2.
+template <class W>
+W pseudo_angle(const W& x, const W& y) {
+  const W zero(0);
+  if (x == zero && y == zero) {
+    return zero;
+  }
+  if (y >= zero) {
+    return x >= zero ? y / (x + y) : W(1) - x / (y - x);
+  }
+  return x < zero ? W(2) - y / (-x - y) : W(3) + x / (x - y);
+}
+
+/// The neighbours of vertex i around a hull of ng vertices.
+inline std::size_t next_vertex(std::int32_t i, std::int32_t ng) {
+  return static_cast<std::size_t>(i + 1 < ng ? i + 1 : 0);
+}
+inline std::size_t previous_vertex(std::int32_t i, std::int32_t ng) {
+  return static_cast<std::size_t>(i > 0 ? i - 1 : ng - 1);
+}
+
+/// max_i P_i . u + q: the support line of A(hull; q) in direction u, an upper bound of the
+/// zone's extent along the ray t u that needs no feature order.
+template <class W>
+W support_bound(std::span<const SamplingVertexT<W>> v, const W& ux, const W& uy, const W& q) {
+  W best = v[0].x * ux + v[0].y * uy;
+  for (const SamplingVertexT<W>& p : v) {
+    best = max_of(best, p.x * ux + p.y * uy);
+  }
+  return best + q;
+}
+
+/// Far intersection of the ray t u, t >= 0, with the disk of radius q around p; a disk inside the
+/// zone, so this never exceeds the zone's extent. Falls back to the support bound when the ray
+/// misses (rounding at a feature change).
+template <class W>
+W disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p, const W& ux,
+              const W& uy, const W& q) {
+  using std::sqrt;
+  const W along = p.x * ux + p.y * uy;
+  const W across = ux * p.y - uy * p.x;
+  const W disc = q * q - across * across;
+  if (disc < W(0)) {
+    return support_bound(v, ux, uy, q);
+  }
+  return along + sqrt(disc);
+}
+
+/// The disk extent t of vertex p, kept only when its exit point leaves p within p's normal cone
+/// [n_before, n_p], i.e. on the zone's boundary. Otherwise the walk met a disk the ray does not
+/// leave through (a test-harness finding: at a vertex whose turn was below the resolution of a
+/// short edge's normal, the feature order came out wrong and d_j = 0 where the zone reaches 1.74 m),
+/// and t is only a point inside the zone: the bound is then the smallest of the support bound
+/// and the two adjacent offset edge lines that face the ray, each a line supporting the zone.
+template <class W>
+W checked_disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& before,
+                      const SamplingVertexT<W>& p, const W& ux, const W& uy, const W& q, const W& t) {
+  const W dx = t * ux - p.x;
+  const W dy = t * uy - p.y;
+  if (before.nx * dy - before.ny * dx >= W(0) && dx * p.ny - dy * p.nx >= W(0)) {
+    return t;
+  }
+  W bound = support_bound(v, ux, uy, q);
+  const auto line = [&](const SamplingVertexT<W>& e) {
+    const W facing = e.nx * ux + e.ny * uy;
+    if (facing > W(0)) {
+      bound = min_of(bound, e.support / facing);
+    }
+  };
+  line(before);
+  line(p);
+  return bound;
+}
+
+/// Intersection of the ray with the offset edge line n.x = n.p + q. That line supports the zone,
+/// so the value is never below the extent, whatever feature the ray really leaves through. A hit
+/// on the offset edge itself is at most max(|P_i|, |P_i+1|) + q from the scanner; a farther one
+/// means the ray really leaves through an arc: the walk's feature order is unreliable at edges
+/// far shorter than q (a fuzz finding: a cluster of points 1e-20 m apart gave 217 units where the
+/// zone's extent was 1), so the value is capped by the support bound, also an upper bound and
+/// there the tight one.
+template <class W>
+W edge_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p,
+              const SamplingVertexT<W>& next, const W& ux, const W& uy, const W& q) {
+  // p.support = n . P + q, precomputed per vertex.
+  const W facing = p.nx * ux + p.ny * uy;
+  if (!(facing > W(0))) {
+    return support_bound(v, ux, uy, q);
+  }
+  const W t = p.support / facing;
+  if (t > max_of(p.norm, next.norm) + q) {
+    return min_of(t, support_bound(v, ux, uy, q));
+  }
+  return t;
+}
+
+/// Fills each vertex's C0 position (cx, cy), its scanner-frame position (x, y), distance `norm`
+/// and direction `peak` from the hull; returns the largest distance, `farthest`.
+template <class S>
+WideOf<S> place_in_scanner_frame(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hull,
+                                 std::span<SamplingVertexT<WideOf<S>>> v) {
+  using W = WideOf<S>;
+  using std::sqrt;
+  const W sx = static_cast<W>(scanner.config.x);
+  const W sy = static_cast<W>(scanner.config.y);
+  W farthest(0);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    SamplingVertexT<W>& p = v[i];
+    p.cx = static_cast<W>(hull[i].x);
+    p.cy = static_cast<W>(hull[i].y);
+    const W dx = p.cx - sx;
+    const W dy = p.cy - sy;
+    p.x = scanner.cos_theta * dx + scanner.sin_theta * dy;
+    p.y = scanner.cos_theta * dy - scanner.sin_theta * dx;
+    p.norm = sqrt(p.x * p.x + p.y * p.y);
+    p.peak = pseudo_angle(p.x, p.y);
+    farthest = max_of(farthest, p.norm);
+  }
+  return farthest;
+}
+
+/// Fills each vertex's outward unit normal (nx, ny) of the edge to the next vertex and its offset
+/// line `support` = n . P + q; a zero-length edge gets the zero normal (no division).
+template <class S>
+void compute_edge_normals(const PreparedScannerT<S>& scanner, std::span<SamplingVertexT<WideOf<S>>> v,
+                          const WideOf<S>& q) {
+  using W = WideOf<S>;
+  using std::sqrt;
+  const auto ng = static_cast<std::int32_t>(v.size());
+  for (std::int32_t i = 0; i < ng; ++i) {
+    SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
+    const SamplingVertexT<W>& next = v[next_vertex(i, ng)];
+    // The edge vector rotated from the difference of the C0 vertices (exact in Wide for most
+    // floats), not the difference of the rotated ones: that loses the rotation's rounding of
+    // the coordinates (2^-53 of |P|) against the edge's length, and a normal wrong by more than
+    // the vertex's turn put the features out of order (the finding of checked_disk_extent).
+    const W ecx = next.cx - p.cx;
+    const W ecy = next.cy - p.cy;
+    const W ex = scanner.cos_theta * ecx + scanner.sin_theta * ecy;
+    const W ey = scanner.cos_theta * ecy - scanner.sin_theta * ecx;
+    const W length = sqrt(ex * ex + ey * ey);
+    // Distinct float vertices give length >= ~2^-150; a repeated vertex of a direct caller's hull,
+    // or wider coordinates 2^-1074 apart, give 0: no division then, and the normal is taken from
+    // the edge before (inherit_normals_of_zero_length_edges).
+    p.nx = length > W(0) ? ey / length : W(0);
+    p.ny = length > W(0) ? -ex / length : W(0);
+    p.support = p.nx * p.x + p.ny * p.y + q;
+  }
+}
+
+/// After it, every vertex has a nonzero normal unless all have (a hull of one repeated point).
+/// A zero-length edge (a vertex repeated in a direct caller's hull) takes the normal of the edge
+/// before it: it and the copy's arc then have zero width where the vertex's arc begins. With the
+/// zero normal both started at the vertex's own direction, out of the walk's order, and rays
+/// stayed on a disk whose exit check the zero normal disarmed (a harness finding: d_164 = 4206
+/// units where the zone reaches 4287.6, SC-1 coverage).
+template <class W>
+void inherit_normals_of_zero_length_edges(std::span<SamplingVertexT<W>> v, const W& q) {
+  const auto ng = static_cast<std::int32_t>(v.size());
+  std::int32_t last_edge = -1;
+  for (std::int32_t i = 0; i < ng; ++i) {
+    const SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
+    if (p.nx != W(0) || p.ny != W(0)) {
+      last_edge = i;
+    }
+  }
+  if (last_edge < 0) {
+    return;
+  }
+  for (std::int32_t k = 1; k < ng; ++k) {
+    const std::int32_t i = (last_edge + k) % ng;
+    SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
+    if (p.nx == W(0) && p.ny == W(0)) {
+      const SamplingVertexT<W>& prev = v[previous_vertex(i, ng)];
+      p.nx = prev.nx;
+      p.ny = prev.ny;
+      p.support = p.nx * p.x + p.ny * p.y + q;
+    }
+  }
+}
+
+/// Fills the pseudo-angles where each vertex's arc (P_i + q n_{i-1}) and each offset edge
+/// (P_i + q n_i) begin, from the normals.
+template <class W>
+void compute_feature_starts(std::span<SamplingVertexT<W>> v, const W& q) {
+  const auto ng = static_cast<std::int32_t>(v.size());
+  for (std::int32_t i = 0; i < ng; ++i) {
+    SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
+    const SamplingVertexT<W>& prev = v[previous_vertex(i, ng)];
+    p.arc_start = pseudo_angle(p.x + q * prev.nx, p.y + q * prev.ny);
+    p.edge_start = pseudo_angle(p.x + q * p.nx, p.y + q * p.ny);
+  }
+}
+
+/// Where feature f begins: f = 2i is the arc around P_i, f = 2i + 1 the offset edge P_i P_{i+1}.
+template <class W>
+const W& feature_start(std::span<const SamplingVertexT<W>> v, std::int32_t f) {
+  const SamplingVertexT<W>& p = v[static_cast<std::size_t>(f >> 1)];
+  return (f & 1) == 0 ? p.arc_start : p.edge_start;
+}
+
+/// The sweep's place among the 2 ng features in angular order. Invariant: `next_start` is the
+/// start of feature `next` unwrapped into the current turn, so it never decreases while the walk
+/// advances; `steps_left` bounds the walk whatever rounding does to the order.
+template <class W>
+struct FeatureWalk {
+  std::int32_t count = 0;      ///< 2 ng features
+  std::int32_t first = 0;      ///< the feature after the wrap of the starts: one turn begins here
+  std::int32_t f = 0;          ///< the feature the walk is on
+  std::int32_t next = 0;       ///< the one after it
+  W next_start{};              ///< where `next` begins, plus `turn`
+  W turn{};                    ///< 4 per completed turn around the features
+  std::int32_t steps_left = 0;
+};
+
+/// A walk on its first feature. Around the hull the feature starts increase except once, where
+/// the pseudo-angle wraps; the walk starts after that step, so one turn of features from there
+/// increases within [start, start + 4). The wrap is the largest backward step, not
+/// merely the smallest start: a feature of zero width (an edge between vertices that coincide in
+/// the scanner frame) can start exactly where, or a rounding behind where, the feature after it
+/// does, and taken first it held the rays of the whole last arc (a harness finding: d_61 = 479
+/// units where the zone reaches 426, SC-1 tightness).
+template <class W>
+FeatureWalk<W> begin_feature_walk(std::span<const SamplingVertexT<W>> v) {
+  FeatureWalk<W> walk;
+  walk.count = 2 * static_cast<std::int32_t>(v.size());
+  const std::int32_t nf = walk.count;
+  W wrap = feature_start(v, 0) - feature_start(v, nf - 1);
+  for (std::int32_t f = 1; f < nf; ++f) {
+    const W back = feature_start(v, f) - feature_start(v, f - 1);
+    if (back < wrap) {
+      wrap = back;
+      walk.first = f;
+    }
+  }
+  walk.f = walk.first;
+  walk.turn = W(0);
+  walk.next = walk.first + 1 < nf ? walk.first + 1 : 0;
+  walk.next_start = feature_start(v, walk.next) + (walk.next == walk.first ? W(4) : W(0));
+  walk.steps_left = 3 * nf;  // the rays span one turn; this bounds the walk regardless
+  return walk;
+}
+
+/// Moves the walk onto its next feature; `turn` adds 4 each time the walk comes round again.
+template <class W>
+void advance_feature(std::span<const SamplingVertexT<W>> v, FeatureWalk<W>* walk) {
+  walk->f = walk->next;
+  if (walk->f == walk->first) {
+    walk->turn += W(4);
+  }
+  walk->next = walk->f + 1 < walk->count ? walk->f + 1 : 0;
+  walk->next_start = feature_start(v, walk->next) + walk->turn + (walk->next == walk->first ? W(4) : W(0));
+  --walk->steps_left;
+}
+
+/// Advances the walk onto the feature that holds pseudo-angle `at` (or until its step bound).
+template <class W>
+void advance_feature_to(std::span<const SamplingVertexT<W>> v, const W& at, FeatureWalk<W>* walk) {
+  while (walk->steps_left > 0 && walk->next_start <= at) {
+    advance_feature(v, walk);
+  }
+}
+
+/// The extent along ray r of the walk's current feature: the checked disk of its vertex, or the
+/// line of its offset edge; an upper bound of the zone's extent along r either way.
+template <class W>
+W feature_extent(std::span<const SamplingVertexT<W>> v, const FeatureWalk<W>& walk, const ScanRayT<W>& r,
+                 const W& q) {
+  const auto ng = static_cast<std::int32_t>(v.size());
+  const std::int32_t i = walk.f >> 1;
+  const SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
+  if ((walk.f & 1) == 0) {
+    const W t = disk_extent(v, p, r.ux, r.uy, q);
+    return checked_disk_extent(v, v[previous_vertex(i, ng)], p, r.ux, r.uy, q, t);
+  }
+  return edge_extent(v, p, v[next_vertex(i, ng)], r.ux, r.uy, q);
+}
+
+}  // namespace sams::detail
