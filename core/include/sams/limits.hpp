@@ -50,13 +50,13 @@ inline constexpr float kMaxScanUnit = 1.0f;
 inline constexpr std::int32_t kMaxSectors = 4096;
 /// Largest sector distance, and largest |coordinate| of the zone, in scan units (extends SPEC
 /// §3's "fits Int32"): float32's W and q carry ~4e-7 relative error, so beyond ~2.5e6 units d_j
-/// cannot stay within 1 unit of the exact zone (NUM-1; reference and property findings). 2^20
-/// keeps a factor 2.4: 1 km at 1 mm, 1 m at 1 um.
+/// cannot stay within 1 unit of the exact zone (NUM-1). 2^20 keeps a factor 2.4: 1 km at 1 mm,
+/// 1 m at 1 um.
 inline constexpr std::int32_t kMaxScanUnits = 1 << 20;
 /// Widest braking box heading range alpha_max - alpha_min in rad (extends SPEC §3): beyond one
 /// full turn the heading is unknown, q_A = h^2/6 max|s| outgrows the zone's points by orders of
-/// magnitude and float32 can no longer hold q within NUM-1 (a reference finding: q = 46 km around
-/// points within 1.35 m). Within one turn q <= ~15 max|W|.
+/// magnitude (tens of km around a vehicle-sized W) and float32 can no longer hold q within
+/// NUM-1. Within one turn q <= ~15 max|W|.
 inline constexpr float kMaxAngleRange = 6.28318530717958647692f;
 /// pi and pi/2 as the domain checks use them, the same constants for every scalar type so that
 /// the reference accepts exactly the float core's domain: the float nearest pi (3.14159274, above

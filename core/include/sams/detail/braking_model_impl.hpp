@@ -91,9 +91,8 @@ S round_up(const WideOf<S>& x) {
   }
 }
 
-/// 1.5 v_m in Wide, where the product of a float and 3/2 is exact. In float it rounds, up as well
-/// as down: at v_m = 2^-149 it gave 2^-148, and a box reaching u = 2^-148 was accepted (a
-/// nightly fuzz finding, IN-1).
+/// 1.5 v_m in Wide, where the product of a float and 3/2 is exact, so the limit never exceeds
+/// 1.5 v_m (IN-1). In float it rounds, up as well as down (by half an ulp, at any speed).
 template <class S>
 WideOf<S> speed_limit(const VehicleT<S>& vehicle) {
   using W = WideOf<S>;
@@ -157,8 +156,9 @@ std::int32_t interval_candidates(const S& lo, const S& hi, S (&out)[3]) {
 /// rounded outward to S: u is bracketed by its rounding error (a few ulp of Wide), tau is
 /// monotone in u for a convex table, so tau(u_lo) and tau(u_hi), each widened by its own rounding,
 /// bracket the exact tau; the products with v and w are widened once more. The box therefore
-/// contains BM(v, w) evaluated exactly (BM-2). Wide matters for float: subnormal speeds lose all
-/// relative precision in float products (a fuzz finding, corpus/regressions/braking/), not in double.
+/// contains BM(v, w) evaluated exactly (BM-2). Wide matters for float: near and below FLT_MIN float
+/// products round in absolute steps that a relative widening cannot cover; in double, products
+/// of float values stay far above the subnormal range.
 template <class S>
 Status braking_model_interval(const VehicleT<S>& vehicle, const VelocityBoxT<S>& box,
                               BrakingBoxT<S>* out, Diagnostic* d) {

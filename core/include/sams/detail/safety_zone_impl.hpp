@@ -185,7 +185,8 @@ Status safety_zone_interval(const VehicleT<S>& vehicle, const BrakingBoxT<S>& bo
   }
   // 0.1 % of the largest coordinate (paper §4.6), and at least kMinNumericalMargin (extends
   // SPEC §2): below M ~ 1e-35 m the 0.1 % is subnormal and cannot absorb float's absolute
-  // rounding (a fuzz finding); the floor changes no zone larger than that.
+  // rounding; the floor changes no zone larger than that (no zone of the domain, D >= 1 mm, is
+  // near it: it guards direct callers of step 2*).
   const S q_num = max_of(largest / S(1000), S(kMinNumericalMargin));
   radius->q_a = q_a;
   radius->q_b = q_b;

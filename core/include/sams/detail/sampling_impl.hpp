@@ -50,8 +50,8 @@ void prepare_scan_rays(PreparedScannerT<S>* scanner) {
 /// grazing ray loses up to rho/q * 2^-52 < 2^-40 relative; the allowed excess is 0.2 % + 1 unit.
 /// The ceiling is taken by truncation and one step up (no libm call on the hot path). A NaN
 /// extent (none is known) is refused with the overflow, never clamped to 0: max_of keeps its first
-/// argument when the comparison fails (a test finding: the clamp's operands the other way round
-/// stored d = 0).
+/// argument when the comparison fails, so the extent comes first (the other order stores d = 0,
+/// a sector with no zone).
 template <class W>
 Status store_sector(const W& extent, const W& scale, std::int32_t sector, std::int32_t* out,
                     Diagnostic* d) {
@@ -98,7 +98,7 @@ Status check_sampling_inputs(std::int32_t sectors, std::span<const Vec2T<S>> hul
   }
   // A direct caller's q and hull are inputs like any other (IN-1). A NaN would slip past the
   // comparisons below (max_of keeps its first argument when they fail), and a negative q has
-  // no zone: the coarse path would store negative counts (a finding of the mutation review).
+  // no zone: the coarse path would store negative counts.
   if (!is_finite(q_in)) {
     return reject(d, Status::value_not_finite, "q", -1, nullptr, to_double(q_in), 0.0);
   }
@@ -115,11 +115,9 @@ Status check_sampling_inputs(std::int32_t sectors, std::span<const Vec2T<S>> hul
   return Status::safe;
 }
 
-/// The zone's largest coordinate M (at a hull vertex) in scan units is at most kMaxScanUnits.
-/// The zone's coordinates must be resolvable in scan units: float32 rounds W at ~2^-24 of its
-/// largest coordinate M (the max over conv(W) is at a hull vertex), so d_j can stay within 1
-/// unit of the exact zone (NUM-1) only while M / unit <= kMaxScanUnits (a property finding: a
-/// point at 20 m scanned in micrometres was 2 units off).
+/// The zone's largest coordinate M (at a hull vertex) in scan units is at most kMaxScanUnits:
+/// float32 rounds W at ~2^-24 of M, so d_j can stay within 1 unit of the exact zone (NUM-1) only
+/// while M / unit <= kMaxScanUnits, however small the extents themselves are.
 template <class S>
 Status check_scan_coordinates(std::span<const Vec2T<S>> hull, const S& unit, Diagnostic* d) {
   using W = WideOf<S>;

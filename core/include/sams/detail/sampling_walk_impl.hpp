@@ -84,10 +84,10 @@ W disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p
 
 /// The disk extent t of vertex p, kept only when its exit point leaves p within p's normal cone
 /// [n_before, n_p], i.e. on the zone's boundary. Otherwise the walk met a disk the ray does not
-/// leave through (a test-harness finding: at a vertex whose turn was below the resolution of a
-/// short edge's normal, the feature order came out wrong and d_j = 0 where the zone reaches 1.74 m),
-/// and t is only a point inside the zone: the bound is then the smallest of the support bound
-/// and the two adjacent offset edge lines that face the ray, each a line supporting the zone.
+/// leave through (where a vertex turns by less than its short edge's normal can resolve, the
+/// feature order is not reliable), and t is only a point inside the zone, no bound: the bound is
+/// then the smallest of the support bound and the two adjacent offset edge lines that face the
+/// ray, each a line supporting the zone.
 template <class W>
 W checked_disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& before,
                       const SamplingVertexT<W>& p, const W& ux, const W& uy, const W& q, const W& t) {
@@ -112,9 +112,8 @@ W checked_disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVerte
 /// so the value is never below the extent, whatever feature the ray really leaves through. A hit
 /// on the offset edge itself is at most max(|P_i|, |P_i+1|) + q from the scanner; a farther one
 /// means the ray really leaves through an arc: the walk's feature order is unreliable at edges
-/// far shorter than q (a fuzz finding: a cluster of points 1e-20 m apart gave 217 units where the
-/// zone's extent was 1), so the value is capped by the support bound, also an upper bound and
-/// there the tight one.
+/// far shorter than q, where a grazing line hit can lie far beyond the zone, so the value is
+/// capped by the support bound, also an upper bound and there the tight one.
 template <class W>
 W edge_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p,
               const SamplingVertexT<W>& next, const W& ux, const W& uy, const W& q) {
@@ -169,7 +168,7 @@ void compute_edge_normals(const PreparedScannerT<S>& scanner, std::span<Sampling
     // The edge vector rotated from the difference of the C0 vertices (exact in Wide for most
     // floats), not the difference of the rotated ones: that loses the rotation's rounding of
     // the coordinates (2^-53 of |P|) against the edge's length, and a normal wrong by more than
-    // the vertex's turn put the features out of order (the finding of checked_disk_extent).
+    // the vertex's turn puts the features out of order.
     const W ecx = next.cx - p.cx;
     const W ecy = next.cy - p.cy;
     const W ex = scanner.cos_theta * ecx + scanner.sin_theta * ecy;
@@ -187,9 +186,9 @@ void compute_edge_normals(const PreparedScannerT<S>& scanner, std::span<Sampling
 /// After it, every vertex has a nonzero normal unless all have (a hull of one repeated point).
 /// A zero-length edge (a vertex repeated in a direct caller's hull) takes the normal of the edge
 /// before it: it and the copy's arc then have zero width where the vertex's arc begins. With the
-/// zero normal both started at the vertex's own direction, out of the walk's order, and rays
-/// stayed on a disk whose exit check the zero normal disarmed (a harness finding: d_164 = 4206
-/// units where the zone reaches 4287.6, SC-1 coverage).
+/// zero normal both would start at the vertex's own direction, out of the walk's order, and rays
+/// would stay on a disk whose exit check the zero normal disarms, below the zone's extent (SC-1
+/// coverage).
 template <class W>
 void inherit_normals_of_zero_length_edges(std::span<SamplingVertexT<W>> v, const W& q) {
   const auto ng = static_cast<std::int32_t>(v.size());
@@ -254,8 +253,8 @@ struct FeatureWalk {
 /// increases within [start, start + 4). The wrap is the largest backward step, not
 /// merely the smallest start: a feature of zero width (an edge between vertices that coincide in
 /// the scanner frame) can start exactly where, or a rounding behind where, the feature after it
-/// does, and taken first it held the rays of the whole last arc (a harness finding: d_61 = 479
-/// units where the zone reaches 426, SC-1 tightness).
+/// does, and taken first it would hold the rays of the whole last arc, judged by its line
+/// (covering, but loose: SC-1 tightness).
 template <class W>
 FeatureWalk<W> begin_feature_walk(std::span<const SamplingVertexT<W>> v) {
   FeatureWalk<W> walk;
