@@ -10,8 +10,20 @@ namespace sams {
 inline constexpr std::int32_t kMaxShapePoints = 64;
 /// |x|, |y| of a footprint point in metres: vehicles, not buildings.
 inline constexpr float kMaxCoordinate = 100.0f;
+/// Smallest vehicle size D = max_i |R_i| in metres (SPEC §3): no vehicle is smaller than a
+/// millimetre, and toward the subnormal range float32 rounds in absolute steps that outgrow the
+/// 0.1 % margin; the limit keeps every zone many orders of magnitude clear of that. The rule is
+/// decided exactly (no rounding) on the float coordinates against this float constant, 0.001f =
+/// 0.00100000005 m (the float nearest 1 mm lies above it): a D in [1 mm, 0.001f) is rejected, the
+/// conservative side; a point written as 0.001 (read as 0.001f) is accepted.
+inline constexpr float kMinVehicleRadius = 0.001f;
 /// Braking measurements per table.
 inline constexpr std::int32_t kMaxMeasurements = 16;
+/// Lowest first table speed v_1 in m/s (SPEC §3): a braking measurement below 1 mm/s says
+/// nothing a vehicle brakes from, and near float's subnormal speeds every product in step 1*
+/// rounds in absolute steps. For a float v_1 the test v_1 >= 0.001f is the decimal rule exactly
+/// (no float lies between 0.001 and 0.001f).
+inline constexpr float kMinTableSpeed = 0.001f;
 /// Highest table speed v_m in m/s.
 inline constexpr float kMaxTableSpeed = 30.0f;
 /// Largest measured braking distance s_j in metres.
@@ -38,13 +50,13 @@ inline constexpr float kMaxScanUnit = 1.0f;
 inline constexpr std::int32_t kMaxSectors = 4096;
 /// Largest sector distance, and largest |coordinate| of the zone, in scan units (extends SPEC
 /// §3's "fits Int32"): float32's W and q carry ~4e-7 relative error, so beyond ~2.5e6 units d_j
-/// cannot stay within 1 unit of the exact zone (NUM-1; reference and property findings). 2^20
-/// keeps a factor 2.4: 1 km at 1 mm, 1 m at 1 um.
+/// cannot stay within 1 unit of the exact zone (NUM-1). 2^20 keeps a factor 2.4: 1 km at 1 mm,
+/// 1 m at 1 um.
 inline constexpr std::int32_t kMaxScanUnits = 1 << 20;
 /// Widest braking box heading range alpha_max - alpha_min in rad (extends SPEC §3): beyond one
 /// full turn the heading is unknown, q_A = h^2/6 max|s| outgrows the zone's points by orders of
-/// magnitude and float32 can no longer hold q within NUM-1 (a reference finding: q = 46 km around
-/// points within 1.35 m). Within one turn q <= ~15 max|W|.
+/// magnitude (tens of km around a vehicle-sized W) and float32 can no longer hold q within
+/// NUM-1. Within one turn q <= ~15 max|W|.
 inline constexpr float kMaxAngleRange = 6.28318530717958647692f;
 /// pi and pi/2 as the domain checks use them, the same constants for every scalar type so that
 /// the reference accepts exactly the float core's domain: the float nearest pi (3.14159274, above
