@@ -3,8 +3,8 @@
 # Usage: fuzz/build-libfuzzer.sh [target ...]   (default: every target of fuzz/targets.txt)
 #
 # What is instrumented (coverage + sanitizers): core/, cli/config_json.cpp (the code under test)
-# and each target's own file. reference/ (the double/MPFR reference and the oracles) and
-# fuzz/zone_harness.cpp (the fast oracles) are compiled -O2 with the same strict FP flags but
+# and each target's own file. reference/ (the double/MPFR reference and the oracles) and judge/
+# (every requirement's check) are compiled -O2 with the same strict FP flags but
 # without sanitizers or coverage: they are the judge, not the subject; their coverage would only
 # add noise to the corpus and their instrumentation costs most of the time of an execution.
 #
@@ -84,10 +84,9 @@ compile() {  # compile SRC OBJ FLAGS...
 }
 
 rm -f "$obj/.failed"
-needs_reference=0 needs_config=0
+needs_reference=1 needs_config=0  # every target judges with judge/ (and so the reference)
 for t in "${targets[@]}"; do
   case "$t" in
-    zone_diff|zone_diff_mpfr|sampling) needs_reference=1 ;;
     config_json) needs_config=1 ;;
   esac
 done
@@ -109,14 +108,20 @@ for src in "$root"/core/src/*.cpp; do
 done
 if ((needs_reference)); then
   # The reference sources the targets use (the rest of reference/, e.g. the simulator, is not needed).
-  for name in reference_double reference_mpfr compare oracle_geometry oracle_braking oracle_swept oracle_tangent oracle_scan oracle_suite; do
+  for name in reference_double reference_mpfr oracle_points oracle_geometry oracle_braking oracle_swept oracle_tangent oracle_scan; do
     src="$root/reference/$name.cpp"
     o="$obj/reference_$name.o"
     compile "$src" "$o" "${plain[@]}"
     ref_objs+=("$o")
   done
-  compile "$root/fuzz/zone_harness.cpp" "$obj/fuzz_zone_harness.o" "${plain[@]}"
-  ref_objs+=("$obj/fuzz_zone_harness.o")
+  # judge/ without the DET-1 allocation counter (it replaces the global operator new).
+  for src in "$root"/judge/*.cpp; do
+    name="$(basename "${src%.cpp}")"
+    [[ "$name" == alloc_count ]] && continue
+    o="$obj/judge_$name.o"
+    compile "$src" "$o" "${plain[@]}"
+    ref_objs+=("$o")
+  done
 fi
 if ((needs_config)); then
   o="$obj/cli_config_json.o"
@@ -140,9 +145,10 @@ for t in "${targets[@]}"; do
   fi
   libs=()
   case "$t" in
-    zone_diff|zone_diff_mpfr|sampling) objs+=("${ref_objs[@]}"); libs=(-lmpfr -lgmp) ;;
     config_json) objs+=("${config_objs[@]}") ;;
   esac
+  objs+=("${ref_objs[@]}")
+  libs=(-lmpfr -lgmp)
   "$cxx" "${instrument[@]}" "${engine[@]}" "${objs[@]}" "${libs[@]}" ${LDFLAGS:-} -o "$out/$t"
   echo "built $out/$t"
 done

@@ -2,7 +2,7 @@
 # tools it runs that are not tests: the NUM-1/NUM-2 survey.
 find_package(nlohmann_json REQUIRED)
 add_executable(sams_num_survey tools/num_survey.cpp)
-target_link_libraries(sams_num_survey PRIVATE sams_reference nlohmann_json::nlohmann_json)
+target_link_libraries(sams_num_survey PRIVATE sams_judge nlohmann_json::nlohmann_json)
 
 # The evidence page renders in headless Chromium with every table and plot (label "evidence").
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
