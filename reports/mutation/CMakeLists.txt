@@ -23,3 +23,8 @@ add_test(NAME mutation_catalogue
                  --jobs ${SAMS_MUTATION_JOBS} --workdir ${SAMS_MUTATION_WORKDIR}
                  --time-budget ${SAMS_MUTATION_BUDGET} --report --fail-under ${SAMS_MUTATION_FAIL_UNDER})
 set_tests_properties(mutation_catalogue PROPERTIES LABELS "nightly" TIMEOUT 259200 RUN_SERIAL TRUE)
+# The sharding of mutate.py (a partition of any selection) and the merge of shard stores into the
+# one-machine report, on the committed results; no build, seconds.
+add_test(NAME mutation_shard_merge
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_shard_merge.py)
+set_tests_properties(mutation_shard_merge PROPERTIES LABELS "mutation")
