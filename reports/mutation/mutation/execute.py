@@ -12,7 +12,7 @@ import re
 import time
 from pathlib import Path
 
-from .job import Job, TierTest, _sha
+from .job import Job, TierTest, file_sha
 from .operators import Mutant
 
 # Change detectors: tests that compare outputs with stored hashes. They kill any mutant that
@@ -108,7 +108,7 @@ def run_mutant(job: Job, m: Mutant, stop_at_first=True) -> dict:
         checked: set = set()
         odr: list[str] = []
         if job.mode == "overlay":
-            changed = [o for o, h in job.core_hashes.items() if _sha(job.build / o) != h]
+            changed = [o for o, h in job.core_hashes.items() if file_sha(job.build / o) != h]
             rec["changed_objects"] = [Path(o).name for o in changed]
             odr += job.odr_check(t_start, checked)
             if not changed and job.opts.tce:

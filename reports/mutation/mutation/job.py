@@ -203,7 +203,7 @@ class Job:
                 self.core_objects[obj] = target
             elif (self.build / obj).exists():
                 others.append(self.build / obj)
-        self.core_hashes = {o: _sha(self.build / o) for o, t in self.core_objects.items() if t == "sams_core"}
+        self.core_hashes = {o: file_sha(self.build / o) for o, t in self.core_objects.items() if t == "sams_core"}
         foreign = defined_symbols(others)
         self.foreign = {s for s in foreign if "4sams" in s}
         core_syms = defined_symbols([self.build / o for o in self.core_objects])
@@ -410,7 +410,8 @@ class Job:
                 pass
 
 
-def _sha(p: Path) -> str:
+def file_sha(p: Path) -> str:
+    """SHA-256 of a file's bytes; "" when it does not exist."""
     try:
         return hashlib.sha256(p.read_bytes()).hexdigest()
     except FileNotFoundError:
