@@ -101,7 +101,7 @@ def render_mode(rep, L, level="##", brief=False):
         lr = c.get("last_run")
         if lr and lr.get("mutants"):
             shards = f" in {lr['shards']} shards" if lr.get("shards") else ""
-        L.append(f"Last run: {lr['mutants']} mutants in {lr['seconds']:.0f} s with {lr['jobs']} job(s){shards} "
+            L.append(f"Last run: {lr['mutants']} mutants in {lr['seconds']:.0f} s with {lr['jobs']} job(s){shards} "
                      f"({lr['seconds'] / lr['mutants']:.1f} s per mutant of wall time), after {lr['prepare_s']:.0f} s "
                      f"of preparation.\n")
     else:

@@ -22,6 +22,7 @@ sys.path.insert(0, str(HERE))
 
 from mutation.catalogue import catalogue, in_shard, parse_shard, select, shard_of  # noqa: E402
 from mutation.cli import main  # noqa: E402
+from mutation.render import render_md  # noqa: E402
 from mutation.report import build_report  # noqa: E402
 from mutation.store import Store, merge_meta  # noqa: E402
 
@@ -112,6 +113,15 @@ class Merge(unittest.TestCase):
             r.pop("generated")
         self.assertEqual(merged["overall"], whole["overall"])
         self.assertEqual(merged, whole)
+
+    def test_a_shard_store_without_meta_renders(self):
+        # a shard that was interrupted before its first job was ready has results but no meta
+        with tempfile.TemporaryDirectory() as tmp:
+            lines = (HERE / "results.jsonl").read_text().splitlines(True)[-5:]
+            (Path(tmp) / "results.jsonl").write_text("".join(lines))
+            md = render_md(build_report([Store(tmp)]))
+        self.assertIn("## Cost", md)
+        self.assertNotIn("Last run:", md)
 
     def test_one_store_meta_is_kept_and_shards_add_up(self):
         a = {"overlay": {"tests": ["t"], "jobs": 1, "prepare_s": 5.0, "excluded_tests": {"x": "fail"},
