@@ -24,3 +24,8 @@ add_test(NAME mutation_catalogue
                  --time-budget ${SAMS_MUTATION_BUDGET} --report --fail-under ${SAMS_MUTATION_FAIL_UNDER})
 # REQ:none: it measures the tests (can they fail?), not a requirement of the core.
 set_tests_properties(mutation_catalogue PROPERTIES LABELS "nightly;REQ:none" TIMEOUT 259200 RUN_SERIAL TRUE)
+# The sharding of mutate.py (a partition of any selection) and the merge of shard stores into the
+# one-machine report, on the committed results; no build, seconds.
+add_test(NAME mutation_shard_merge
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_shard_merge.py)
+set_tests_properties(mutation_shard_merge PROPERTIES LABELS "mutation;REQ:none")
