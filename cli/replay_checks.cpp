@@ -308,13 +308,13 @@ struct DirectRun {
 
   DirectRun(const VehicleConfig& config, const VelocityBox& box) {
     const ZoneBuffers buffers = storage->buffers();
-    const long before = allocation_count();
+    const long before = judge::allocation_count();
     std::feclearexcept(FE_ALL_EXCEPT);
     prepared = prepare_vehicle(config, vehicle.get(), &why);
     status = prepared == Status::safe ? compute_zone(*vehicle, box, buffers, &zone, &why) : prepared;
     flags = std::fetestexcept(FE_OVERFLOW | FE_INVALID | FE_DIVBYZERO);
     std::feclearexcept(FE_ALL_EXCEPT);
-    allocations = allocation_count() - before;
+    allocations = judge::allocation_count() - before;
   }
 
   [[nodiscard]] std::span<const Vec2> points() const {

@@ -9,4 +9,4 @@ set_tests_properties(docs_requirements_complete PROPERTIES LABELS "docs;REQ:IN-1
 add_test(NAME docs_requirements_check_can_fail
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_requirements.py
                  --root ${PROJECT_SOURCE_DIR} --self-test)
-set_tests_properties(docs_requirements_check_can_fail PROPERTIES LABELS "docs" TIMEOUT 60)
+set_tests_properties(docs_requirements_check_can_fail PROPERTIES LABELS "docs;REQ:none" TIMEOUT 60)

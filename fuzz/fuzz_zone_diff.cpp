@@ -29,6 +29,7 @@
 #include "judge/sc1.hpp"
 #include "judge/sweep.hpp"
 #include "reference/oracle_points.hpp"
+#include "reference/oracle_swept.hpp"
 #include "reference/oracle_tangent.hpp"
 #ifdef SAMS_LIBFUZZER
 #include "fuzz/zone_mutator.hpp"

@@ -89,6 +89,8 @@ rc::Gen<Broken> broken_case() {
         c.braking[j].v = lowered(j);
         field = "braking.s/v";
         expected = {Status::braking_time_too_long};
+        // A first speed lowered below 1 mm/s (s_1 < 1 m) breaks v_1 >= 1 mm/s too, checked first.
+        if (j == 0 && c.braking[0].v < sams::kMinTableSpeed) expected.push_back(Status::braking_speed_too_low);
         break;
       }
       default:

@@ -2,6 +2,7 @@
 // The C API (sams/sams.h): its status enum mirrors sams::Status name by name, every function
 // gives the C++ API's result bit for bit (DET-1), and the C-only rules (an unprepared vehicle,
 // negative counts, step 3* without a scanner, out-of-range status values) hold.
+// REQ-FILE: DET-1 IN-1
 #include <gtest/gtest.h>
 
 #include <cctype>

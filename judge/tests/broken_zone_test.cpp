@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "judge/num1.hpp"
@@ -40,20 +41,24 @@ struct Zones {
 
 Zones zones_of(const Input& in) {
   Zones z{core_zone_f32(in.config(), in.velocity), reference_zone_mpfr(in.config(), in.velocity)};
-  EXPECT_EQ(z.zone.status, Status::safe) << in.to_json();
-  EXPECT_EQ(z.ref.status, Status::safe) << in.to_json();
+  // Fatal: the broken-zone checks index into the zone.
+  if (z.zone.status != Status::safe || z.ref.status != Status::safe) {
+    ADD_FAILURE() << in.to_json() << ": " << status_name(z.zone.status) << " / " << status_name(z.ref.status);
+    throw std::runtime_error("the demo zone was refused");
+  }
   return z;
 }
 
 // REQ: SZ-2
 TEST(BrokenZones, HalvedBufferIsCaughtBySweptArcs) {
-  // Where the buffer is needed: a point robot (D = 0, so q = q_A + q_num) driving 2 m/s with a
-  // turn-rate interval around 0. The end points T(s, alpha) 0 of the configurations between the
-  // alpha corners bulge beyond the chord of the corner end points by ~ s h^2 / 6 = q_A, which the
-  // corner motions' own sweeps do not cover; half of q leaves them outside.
+  // Where the buffer is needed: a robot of the smallest size the domain allows (one point at
+  // D = 2 mm, so q ~ q_A + q_num) driving 2 m/s with a turn-rate interval around 0. The end
+  // points of the configurations between the alpha corners bulge beyond the chord of the corner
+  // end points by ~ s h^2 / 6 = q_A, which the corner motions' own sweeps do not cover; half of q
+  // leaves them outside.
   Input in = demo("demo/straight");
-  in.shape = {{0.0f, 0.0f}};
-  in.scanner.x = 0.0f;
+  in.shape = {{0.002f, 0.0f}};
+  in.scanner.x = 0.002f;
   in.scanner.y = 0.0f;
   in.velocity = {1.96f, 2.04f, -0.8f, 0.8f};
   Zones z = zones_of(in);
@@ -66,7 +71,10 @@ TEST(BrokenZones, HalvedBufferIsCaughtBySweptArcs) {
   EXPECT_NE(r.sc1.witness.find("not tight"), std::string::npos) << r.sc1.summary();
   const Comparison c = compare_zones(z.zone, z.ref, &in.scanner);
   EXPECT_FALSE(c.num1_holds);
-  EXPECT_EQ(c.worst_name, "q");
+  // q itself is beyond its bound (the worst output may be a d_j: the scan of the full q is now
+  // many units above the exact scan of the halved zone).
+  ASSERT_EQ(c.scalars.back().name, std::string("q"));
+  EXPECT_GT(c.scalars.back().error, 1.0);
   EXPECT_FALSE(c.num2_holds);
 }
 
