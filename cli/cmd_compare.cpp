@@ -46,8 +46,7 @@ int run_compare(std::span<const std::string_view> args) {
   if (f32.status != Status::safe) {
     return report(core_failure(f32.diagnostic));  // the input is outside SPEC §3: bad input, as for zone
   }
-  const judge::Comparison c = judge::compare_zones(f32, reference::reference_zone_mpfr(config, velocity),
-                                                       config.has_scanner ? &config.scanner : nullptr);
+  const judge::Comparison c = judge::compare_zones(f32, reference::reference_zone_mpfr(config, velocity), config);
   const std::string out = judge::comparison_json(c) + "\n";
   std::fputs(out.c_str(), stdout);
   return c.num1_holds ? kExitOk : kExitCheckFailed;

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "reference/oracle_tangent.hpp"
+#include "judge/domain.hpp"
 #include "judge/num1.hpp"
 #include "reference/oracle_braking.hpp"
 #include "reference/oracle_geometry.hpp"
@@ -103,6 +104,10 @@ DomainVerdict restate_domain(const VehicleConfig& c, const VelocityBox& b) {
       d2 = std::max(d2, static_cast<LD>(p.x) * p.x + static_cast<LD>(p.y) * p.y);
     }
   }
+  // D >= 1 mm, with judge/domain.hpp's limit (decided on D^2, exact in long double).
+  if (shape_ok && d2 < judge::kMinRadiusL * judge::kMinRadiusL) {
+    r.broken("D = " + num(static_cast<double>(std::sqrt(d2))) + " m is below 1 mm", {S::shape_too_small});
+  }
   // Braking table.
   const std::size_t m = c.braking.size();
   bool table_ok = m >= 1 && m <= 16;
@@ -121,6 +126,10 @@ DomainVerdict restate_domain(const VehicleConfig& c, const VelocityBox& b) {
     }
     if (j == 0 && !(bm.v > 0.0f)) {
       r.broken(at + ".v = " + num(bm.v) + " is not above 0", {S::braking_speed_not_positive});
+      table_ok = false;
+    }
+    if (j == 0 && bm.v > 0.0f && static_cast<LD>(bm.v) < judge::kMinTableSpeedL) {
+      r.broken(at + ".v = " + num(bm.v) + " is below 1 mm/s", {S::braking_speed_too_low});
       table_ok = false;
     }
     if (j > 0 && finite(c.braking[j - 1].v) && !(bm.v > c.braking[j - 1].v)) {
@@ -658,7 +667,7 @@ ReplayResult run_replay_checks(const VehicleConfig& config, const VelocityBox& b
                                                        std::to_string(first.points().size()) +
                                                        " points: counter-clockwise, convex, complete")
                                     : fail("HULL", hull));
-  const judge::Comparison c = judge::compare_zones(f32, ref, config.has_scanner ? &config.scanner : nullptr);
+  const judge::Comparison c = judge::compare_zones(f32, ref, config);
   if (!c.compared) {
     out.checks.push_back(fail("NUM-1", std::string("float32 core safe, MPFR reference ") + out.reference_status));
     out.checks.push_back(not_run("NUM-2", "the reference has no zone"));

@@ -4,16 +4,11 @@
 // keeps the input and the replay test fails).
 #pragma once
 
-#include <cfenv>
-#include <cmath>
-#include <limits>
-#include <cstdio>
-#include <cstdlib>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
-#include <vector>
 
 #include "judge/fuzz_record.hpp"
 #include "judge/verdict.hpp"

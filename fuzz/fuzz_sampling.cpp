@@ -15,10 +15,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "fuzz/fuzz_input.hpp"
-#include "judge/core_run.hpp"
-#include "judge/domain.hpp"
-#include "judge/num1.hpp"
+#include "fuzz/zone_run.hpp"
 #include "judge/sc1.hpp"
 #ifdef SAMS_LIBFUZZER
 #include "fuzz/zone_mutator.hpp"
@@ -54,12 +51,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       s.y = static_cast<float>((static_cast<double>(in.shape[i].y) + in.shape[j].y) / 2);
     }
   }
-  judge::CoreRunOptions run;
-  run.trap = true;
-  const judge::CoreZone core = judge::run_core(in.config, in.box, run);
-  fuzz::require(core.buffers);
-  const Domain domain = judge::input_domain(in.config, in.box);
-  fuzz::require(judge::judge_in1(in.config, in.box, core, domain));
+  const judge::CoreZone core = fuzz::run_judged(in).core;
   if (core.status != Status::safe) return 0;
   const reference::ReferenceZone<float>& zone = core.zone;
   judge::ScanGeometry g = judge::scan_geometry(zone.points, zone.radius.q, in.config.scanner);

@@ -21,11 +21,8 @@
 #include <cstdio>
 #include <string>
 
-#include "fuzz/fuzz_input.hpp"
+#include "fuzz/zone_run.hpp"
 #include "judge/bm.hpp"
-#include "judge/core_run.hpp"
-#include "judge/domain.hpp"
-#include "judge/num1.hpp"
 #include "judge/sc1.hpp"
 #include "judge/sweep.hpp"
 #include "reference/oracle_points.hpp"
@@ -52,14 +49,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   judge::decode_zone(data, size, &in);
   fuzz::g_current_input = &in;
   const std::uint32_t flags = judge::byte_at(data, size, judge::Layout::kFlags);
-  judge::CoreRunOptions run;
-  run.trap = true;
-  run.plan = {(flags & 2u) != 0, static_cast<int>((flags >> 2) & 7u)};
-  const judge::CoreZone core = judge::run_core(in.config, in.box, run);
-  fuzz::require(core.buffers);
-  if (run.plan.short_one) return 0;  // run_core judged the capacity rules
-  const Domain domain = judge::input_domain(in.config, in.box);
-  fuzz::require(judge::judge_in1(in.config, in.box, core, domain));
+  const judge::BufferPlan plan{(flags & 2u) != 0, static_cast<int>((flags >> 2) & 7u)};
+  const fuzz::JudgedRun judged = fuzz::run_judged(in, plan);
+  if (plan.short_one) return 0;  // run_judged judged the capacity rules
+  const judge::CoreZone& core = judged.core;
+  const Domain domain = judged.domain;
   const reference::ReferenceZone<double> ref = reference::reference_zone_double(in.config, in.box);
   if (ref.status != core.status) {
     const bool scan_involved = ref.status == Status::scan_overflow || core.status == Status::scan_overflow;
@@ -94,10 +88,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   compare.scan = in.config.has_scanner ? &g : nullptr;
   compare.zone = &a;
   const judge::Comparison cmp =
-      judge::compare_zones(zone, ref, in.config.has_scanner ? &in.config.scanner : nullptr, compare);
-  if (!cmp.num1_holds) std::fprintf(stderr, "%s\n", judge::comparison_json(cmp).substr(0, 2000).c_str());
-  fuzz::require(cmp.num1());
-  fuzz::require(cmp.num2());
+      judge::compare_zones(zone, ref, in.config, compare);
+  fuzz::require_num(cmp);
   if (hash % 16 == 0) {  // the judges' building blocks against independent forms
     const std::vector<oracle::P2> footprint = oracle::footprint_samples(in.config.shape, 1);
     for (const std::string& e : {judge::cross_check_motion(footprint, zone.box.s_max, zone.box.alpha_max),

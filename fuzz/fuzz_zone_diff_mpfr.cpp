@@ -13,11 +13,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "fuzz/fuzz_input.hpp"
+#include "fuzz/zone_run.hpp"
 #include "judge/containment.hpp"
-#include "judge/core_run.hpp"
-#include "judge/domain.hpp"
-#include "judge/num1.hpp"
 #include "judge/suite.hpp"
 #include "reference/oracle_points.hpp"
 #ifdef SAMS_LIBFUZZER
@@ -98,12 +95,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   judge::ZoneInput in;
   judge::decode_zone(data, size, &in);
   fuzz::g_current_input = &in;
-  judge::CoreRunOptions run;
-  run.trap = true;
-  const judge::CoreZone core = judge::run_core(in.config, in.box, run);
-  fuzz::require(core.buffers);
-  const Domain domain = judge::input_domain(in.config, in.box);
-  fuzz::require(judge::judge_in1(in.config, in.box, core, domain));
+  const fuzz::JudgedRun judged = fuzz::run_judged(in);
+  const judge::CoreZone& core = judged.core;
+  const Domain domain = judged.domain;
   if (core.prepared != Status::safe) {
     // The reference prepares the same configuration (and must refuse it too); skip the MPFR cost
     // of a configuration that is plainly outside.
@@ -124,10 +118,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (core.status != Status::safe) return 0;
   const judge::Comparison cmp =
-      judge::compare_zones(core.zone, ref, in.config.has_scanner ? &in.config.scanner : nullptr);
-  if (!cmp.num1_holds) std::fprintf(stderr, "%s\n", judge::comparison_json(cmp).substr(0, 2000).c_str());
-  fuzz::require(cmp.num1());
-  fuzz::require(cmp.num2());
+      judge::compare_zones(core.zone, ref, in.config);
+  fuzz::require_num(cmp);
   judge::SuiteOptions options;
   options.bm_grid = 9;
   options.bm_random = 16;

@@ -104,12 +104,14 @@ inline bool table_and_shape_in_domain(const VehicleConfig& c) {
   return c.arc_segments >= 5 && c.arc_segments <= 64;
 }
 
-/// D >= 1 mm. The core computes D in float (rounded), so within 1e-6 relative of the limit the
-/// rule is borderline.
+/// D >= 1 mm, decided on D^2 against the float limit squared (exact in long double). The core
+/// decides it exactly too; radius_squared's sum rounds by 2^-64 relative, so only a D^2 within
+/// 2^-60 relative of the limit is borderline.
 inline Domain radius_in_domain(const VehicleConfig& c) {
-  const long double d = std::sqrt(radius_squared(c));
-  if (d < kMinRadiusL * (1 - 1e-6L)) return Domain::outside;
-  if (d < kMinRadiusL * (1 + 1e-6L)) return Domain::borderline;
+  const long double d2 = radius_squared(c);
+  const long double limit2 = kMinRadiusL * kMinRadiusL;
+  if (d2 < limit2 * (1 - 0x1p-60L)) return Domain::outside;
+  if (d2 < limit2 * (1 + 0x1p-60L)) return Domain::borderline;
   return Domain::inside;
 }
 

@@ -73,7 +73,7 @@ void judge_scan(Comparison* c, const reference::ReferenceZone<float>& f32, const
 
 template <class R>
 Comparison compare_zones(const reference::ReferenceZone<float>& f32, const reference::ReferenceZone<R>& ref,
-                         const ScannerConfig* scanner, const CompareOptions& options) {
+                         const VehicleConfig& config, const CompareOptions& options) {
   using std::abs;
   Comparison c;
   c.status_f32 = f32.status;
@@ -123,7 +123,7 @@ Comparison compare_zones(const reference::ReferenceZone<float>& f32, const refer
       consider(&c, "W", static_cast<int>(k), ".y", ey);
     }
   }
-  if (scanner != nullptr) judge_scan(&c, f32, *scanner, options);
+  if (config.has_scanner) judge_scan(&c, f32, config.scanner, options);
   c.num1_holds = c.worst_error <= 1.0;  // false for NaN
   // NUM-2: the reference zone without q_num inside the float zone.
   std::vector<P2> inner;
@@ -146,14 +146,14 @@ Comparison compare_zones(const reference::ReferenceZone<float>& f32, const refer
 }
 
 template Comparison compare_zones<Mp>(const reference::ReferenceZone<float>&, const reference::ReferenceZone<Mp>&,
-                                      const ScannerConfig*, const CompareOptions&);
+                                      const VehicleConfig&, const CompareOptions&);
 template Comparison compare_zones<double>(const reference::ReferenceZone<float>&,
-                                          const reference::ReferenceZone<double>&, const ScannerConfig*,
+                                          const reference::ReferenceZone<double>&, const VehicleConfig&,
                                           const CompareOptions&);
 
 Comparison compare(const VehicleConfig& config, const VelocityBox& velocity) {
   return compare_zones(reference::core_zone_f32(config, velocity), reference::reference_zone_mpfr(config, velocity),
-                       config.has_scanner ? &config.scanner : nullptr);
+                       config);
 }
 
 Verdict Comparison::num1() const {

@@ -89,11 +89,11 @@ struct CompareOptions {
   const FastZone* zone = nullptr;
 };
 
-/// Compares two computed zones (statuses, and outputs when both are safe); NUM-2 when both safe.
-/// `scanner` is the configuration's scanner (nullptr without one: no d_j to judge).
+/// Compares two computed zones of `config` (statuses, and outputs when both are safe); NUM-2 when
+/// both are safe; the d_j when the configuration has a scanner.
 template <class R>
 Comparison compare_zones(const reference::ReferenceZone<float>& f32, const reference::ReferenceZone<R>& ref,
-                         const ScannerConfig* scanner, const CompareOptions& options = {});
+                         const VehicleConfig& config, const CompareOptions& options = {});
 
 /// Runs the float32 core and the MPFR reference on one input and compares them.
 Comparison compare(const VehicleConfig& config, const VelocityBox& velocity);

@@ -69,7 +69,7 @@ TEST(BrokenZones, HalvedBufferIsCaughtBySweptArcs) {
   EXPECT_FALSE(r.sz3.holds) << r.summary();
   EXPECT_TRUE(r.sc1.failed()) << r.summary();  // the scan of the full q is now too large for the zone
   EXPECT_NE(r.sc1.witness.find("not tight"), std::string::npos) << r.sc1.summary();
-  const Comparison c = compare_zones(z.zone, z.ref, &in.scanner);
+  const Comparison c = compare_zones(z.zone, z.ref, in.config());
   EXPECT_FALSE(c.num1_holds);
   // q itself is beyond its bound (the worst output may be a d_j: the scan of the full q is now
   // many units above the exact scan of the halved zone).
@@ -99,7 +99,7 @@ TEST(BrokenZones, DroppedQuarterOfPointsIsCaughtBySweptArcs) {
   const judge::SuiteReport r = judge::check_zone(in.config(), in.velocity, z.zone, z.ref);
   EXPECT_FALSE(r.sz2.holds) << r.summary();
   EXPECT_FALSE(r.sz3.holds) << r.summary();
-  EXPECT_FALSE(compare_zones(z.zone, z.ref, &in.scanner).num2_holds);
+  EXPECT_FALSE(compare_zones(z.zone, z.ref, in.config()).num2_holds);
 }
 
 // REQ: SZ-2

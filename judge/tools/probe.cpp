@@ -74,7 +74,7 @@ int check(const Input& in) {
   const VehicleConfig config = in.config();
   const ReferenceZone<float> zone = core_zone_f32(config, in.velocity);
   const ReferenceZone<Mp> ref = reference_zone_mpfr(config, in.velocity);
-  const Comparison c = compare_zones(zone, ref, config.has_scanner ? &config.scanner : nullptr);
+  const Comparison c = compare_zones(zone, ref, config);
   std::printf("status %s / reference %s\nNUM-1 %s: worst %s = %.4g of the bound\n", status_name(zone.status),
               status_name(ref.status), c.num1_holds ? "holds" : "FAILS", c.worst_name.c_str(), c.worst_error);
   for (const ScalarError& e : c.scalars) {
