@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Inputs on which the core broke, or breaks, a requirement, kept as tests (reference/README.md,
+// Inputs on which the core broke, or breaks, a requirement, kept as tests (corpus/README.md,
 // "Findings"). A test here that fails is a finding still open; nothing is loosened to pass it.
 #include <gtest/gtest.h>
 
