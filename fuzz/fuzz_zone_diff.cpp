@@ -84,6 +84,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   judge::CompareOptions compare;
   compare.depth = judge::Depth::fast;
   compare.budget = kBudget;
+  compare.scan_budget = kBudget / 10;  // the sectors SC-1 visits below (same offset): rays computed once
   compare.offset = hash;
   compare.scan = in.config.has_scanner ? &g : nullptr;
   compare.zone = &a;

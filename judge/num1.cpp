@@ -55,7 +55,7 @@ void judge_scan(Comparison* c, const reference::ReferenceZone<float>& f32, const
     return;
   }
   const Real unit = scanner.unit;
-  const std::size_t stride = o.depth == Depth::fast ? scan_stride(g.sectors(), g.hull.size(), o.budget) : 1;
+  const std::size_t stride = o.depth == Depth::fast ? scan_stride(g.sectors(), g.hull.size(), o.scan_budget) : 1;
   for (std::size_t j = o.offset % stride; j < f32.scan.size(); j += stride) {
     const Real extent = sector_extent(g, j);
     const Real tol = oracle::kRelativeTolerance * std::max(Real(1), extent);

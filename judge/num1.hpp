@@ -79,9 +79,12 @@ class FastZone;
 
 struct CompareOptions {
   Depth depth = Depth::exhaustive;
-  /// fast: the d_j of every stride-th sector ((N + 1) x hull within `budget`) and NUM-2's hard
-  /// points within `budget` membership tests x hull edges, from `offset`.
+  /// fast: NUM-2's hard points within `budget` membership tests x hull edges, and the d_j of every
+  /// stride-th sector with (N + 1) x hull within `scan_budget` (as Sc1Options::budget, so that a
+  /// caller judging SC-1 on the same geometry and offset visits the same sectors, each once), from
+  /// `offset`.
   std::size_t budget = 200000;
+  std::size_t scan_budget = 20000;
   std::uint32_t offset = 0;
   /// The scan geometry of A(W_f32; q_f32) when the caller has it already (SC-1 uses the same).
   ScanGeometry* scan = nullptr;
