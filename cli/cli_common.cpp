@@ -110,4 +110,14 @@ std::string json_string(std::string_view s) {
   return nlohmann::json(std::string(s)).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
+std::optional<int> parse_command(std::string_view command, std::span<const std::string_view> args,
+                                 std::span<const OptionSpec> specs, std::string_view summary, ParsedOptions* out) {
+  if (auto f = parse_options(command, args, specs, out)) return report(*f);
+  if (out->help) {
+    print_usage(command, summary, specs);
+    return kExitOk;
+  }
+  return std::nullopt;
+}
+
 }  // namespace sams::cli

@@ -46,6 +46,11 @@ struct OptionSpec {
   bool required = false;
 };
 
+/// The options that name one input of the core: the vehicle file and the velocity box (zone, compare).
+inline constexpr OptionSpec kConfigOption{"config", "FILE", "vehicle configuration (JSON, docs/requirements.md §5), e.g. scenes/demo.json", true};
+inline constexpr OptionSpec kSpeedOption{"v", "VMIN:VMAX", "speed interval in m/s, e.g. 1.9:2.1", true};
+inline constexpr OptionSpec kTurnRateOption{"w", "WMIN:WMAX", "turn-rate interval in rad/s, e.g. -0.1:0.1", true};
+
 struct ParsedOptions {
   bool help = false;
   std::map<std::string, std::string, std::less<>> values;
@@ -62,6 +67,12 @@ struct ParsedOptions {
 
 /// Prints "usage: sams COMMAND OPTIONS" and the option table to stdout.
 void print_usage(std::string_view command, std::string_view summary, std::span<const OptionSpec> specs);
+
+/// A command's start: parses `args` against `specs`; a bad option is reported (exit 2), --help
+/// prints the usage with `summary` (exit 0). Returns the exit status when the command is done.
+[[nodiscard]] std::optional<int> parse_command(std::string_view command, std::span<const std::string_view> args,
+                                               std::span<const OptionSpec> specs, std::string_view summary,
+                                               ParsedOptions* out);
 
 /// Parses a decimal integer in [lo, hi] given to `option`.
 [[nodiscard]] std::optional<Failure> parse_int(std::string_view text, std::string_view option, long long lo,

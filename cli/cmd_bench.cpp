@@ -22,19 +22,17 @@ constexpr std::array kOptions{
     OptionSpec{"cycles", "C", "number of timed cycles, 0 runs none (default 1000)", false},
 };
 
+constexpr std::string_view kSummary =
+    "Runs C full cycles (sams::compute_zone) of the demo vehicle with a regular N-gon footprint\n"
+    "and the demo velocity box, and prints {\"n\", \"cycles\", \"median_us\", \"min_us\", \"max_us\"}\n"
+    "(the times are null when C = 0).";
+
 }  // namespace
 
 int run_bench(std::span<const std::string_view> args) {
   ParsedOptions opt;
-  if (auto f = parse_options("bench", args, kOptions, &opt)) {
-    return report(*f);
-  }
-  if (opt.help) {
-    print_usage("bench", "Runs C full cycles (sams::compute_zone) of the demo vehicle with a regular N-gon footprint\n"
-                "and the demo velocity box, and prints {\"n\", \"cycles\", \"median_us\", \"min_us\", \"max_us\"}\n"
-                "(the times are null when C = 0).",
-                kOptions);
-    return kExitOk;
+  if (const auto done = parse_command("bench", args, kOptions, kSummary, &opt)) {
+    return *done;
   }
   long long n = 8;
   long long cycles = 1000;

@@ -13,28 +13,26 @@ namespace sams::cli {
 namespace {
 
 constexpr std::array kOptions{
-    OptionSpec{"config", "FILE", "vehicle configuration (JSON, SPEC §5), e.g. scenes/demo.json", true},
-    OptionSpec{"v", "VMIN:VMAX", "speed interval in m/s, e.g. 1.9:2.1", true},
-    OptionSpec{"w", "WMIN:WMAX", "turn-rate interval in rad/s, e.g. -0.1:0.1", true},
+    kConfigOption,
+    kSpeedOption,
+    kTurnRateOption,
 };
+
+constexpr std::string_view kSummary =
+    "Runs the float32 core and the same algorithm in MPFR (30 digits) on one input and prints one\n"
+    "JSON object: both statuses, the bounds, every scalar output (s_min, s_max, alpha_min, alpha_max,\n"
+    "q) with its f32 and reference values and normalised error (1.0 = at the bound), the normalised\n"
+    "error of every W_k ([x, y]), every d_j's distance in units from the exact scan of the float32\n"
+    "zone, the worst, \"num1_holds\" and \"num2\" (the reference zone without q_num inside the float\n"
+    "zone). Exit 0 when NUM-1 holds, 1 when it fails, 2 on bad input (as 'sams zone'; also when the\n"
+    "core rejects the input).";
 
 }  // namespace
 
 int run_compare(std::span<const std::string_view> args) {
   ParsedOptions opt;
-  if (auto f = parse_options("compare", args, kOptions, &opt)) {
-    return report(*f);
-  }
-  if (opt.help) {
-    print_usage("compare",
-                "Runs the float32 core and the same algorithm in MPFR (30 digits) on one input and prints one\n"
-                "JSON object: both statuses, the bounds, every scalar output (s_min, s_max, alpha_min, alpha_max,\n"
-                "q) with its f32 and reference values and normalised error (1.0 = at the bound), the normalised\n"
-                "error of every W_k ([x, y]) and d_j, the worst, \"num1_holds\" and \"num2\" (the reference zone\n"
-                "without q_num inside the float zone). Exit 0 when NUM-1 holds, 1 when it fails, 2 on bad input\n"
-                "(as 'sams zone'; also when the core rejects the input).",
-                kOptions);
-    return kExitOk;
+  if (const auto done = parse_command("compare", args, kOptions, kSummary, &opt)) {
+    return *done;
   }
   VelocityBox velocity;
   VehicleFile file;

@@ -61,25 +61,22 @@ Failure sim_failure(sim::SimStatus st, const std::string& what) {
   return Failure{name, name + ": sams simulate: " + what + ": " + why + "."};
 }
 
+constexpr std::string_view kSummary =
+    "Brakes the simulator vehicle (paper §6.2: curvature kept, A2; torques about the instantaneous\n"
+    "centre (0, V/W); brakes coulomb F = c, proportional F = c w, power F = c / max(w, 0.01 m/s),\n"
+    "viscous F = c w^2 at the brake point's speed w) and prints\n"
+    "{\"stop\": [s, alpha], \"table\": [[v, s], ...], \"bm\": [s, alpha]}: the simulated stop without\n"
+    "latency (double, 17 digits), the straight braking table measured in the simulator at the --table\n"
+    "speeds (float32 as given to the core: s rounded up), and BM(V, W) of the float32 core\n"
+    "(sams::braking_model) from that table with latency 0 (9 digits). V and W are rounded to float32\n"
+    "for both. Exit 0 on success, 2 on bad input (also when the core rejects the table or (V, W)).";
+
 }  // namespace
 
 int run_simulate(std::span<const std::string_view> args) {
   ParsedOptions opt;
-  if (auto f = parse_options("simulate", args, kOptions, &opt)) {
-    return report(*f);
-  }
-  if (opt.help) {
-    print_usage("simulate",
-                "Brakes the simulator vehicle (paper §6.2: curvature kept, A2; torques about the instantaneous\n"
-                "centre (0, V/W); brakes coulomb F = c, proportional F = c w, power F = c / max(w, 0.01 m/s),\n"
-                "viscous F = c w^2 at the brake point's speed w) and prints\n"
-                "{\"stop\": [s, alpha], \"table\": [[v, s], ...], \"bm\": [s, alpha]}: the simulated stop without\n"
-                "latency (double, 17 digits), the straight braking table measured in the simulator at the --table\n"
-                "speeds (float32 as given to the core: s rounded up), and BM(V, W) of the float32 core\n"
-                "(sams::braking_model) from that table with latency 0 (9 digits). V and W are rounded to float32\n"
-                "for both. Exit 0 on success, 2 on bad input (also when the core rejects the table or (V, W)).",
-                kOptions);
-    return kExitOk;
+  if (const auto done = parse_command("simulate", args, kOptions, kSummary, &opt)) {
+    return *done;
   }
   float v = 0, w = 0;
   if (auto f = parse_float(*opt.get("v"), "--v", &v)) return report(*f);

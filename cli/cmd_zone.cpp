@@ -15,9 +15,9 @@ namespace sams::cli {
 namespace {
 
 constexpr std::array kOptions{
-    OptionSpec{"config", "FILE", "vehicle configuration (JSON, SPEC §5), e.g. scenes/demo.json", true},
-    OptionSpec{"v", "VMIN:VMAX", "speed interval in m/s, e.g. 1.9:2.1", true},
-    OptionSpec{"w", "WMIN:WMAX", "turn-rate interval in rad/s, e.g. -0.1:0.1", true},
+    kConfigOption,
+    kSpeedOption,
+    kTurnRateOption,
     OptionSpec{"svg", "FILE", "also draw the case into an SVG file", false},
 };
 
@@ -47,19 +47,17 @@ bool all_finite(const Zone& z, std::span<const Vec2> points, std::span<const Vec
   return ok;
 }
 
+constexpr std::string_view kSummary =
+    "Computes the braking safety zone of the vehicle for the velocity box (steps 1*-3*) and\n"
+    "prints {\"status\": \"safe\", \"s\", \"alpha\", \"points\", \"buffer_radius\", \"buffer_parts\",\n"
+    "\"hull\", \"scan\" (with a scanner)}. Exit 0 only when safe; 2 on any bad input.";
+
 }  // namespace
 
 int run_zone(std::span<const std::string_view> args) {
   ParsedOptions opt;
-  if (auto f = parse_options("zone", args, kOptions, &opt)) {
-    return report(*f);
-  }
-  if (opt.help) {
-    print_usage("zone", "Computes the braking safety zone of the vehicle for the velocity box (steps 1*-3*) and\n"
-                "prints {\"status\": \"safe\", \"s\", \"alpha\", \"points\", \"buffer_radius\", \"buffer_parts\",\n"
-                "\"hull\", \"scan\" (with a scanner)}. Exit 0 only when safe; 2 on any bad input.",
-                kOptions);
-    return kExitOk;
+  if (const auto done = parse_command("zone", args, kOptions, kSummary, &opt)) {
+    return *done;
   }
   VelocityBox velocity;
   VehicleFile file;
