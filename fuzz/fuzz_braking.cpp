@@ -53,6 +53,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       !std::isfinite(box.alpha_max)) {
     fuzz::report_finding("OVF-1", "a braking box bound is not finite");
   }
-  fuzz::require(judge::judge_bm2_grid(in.config, in.box, box, 6));
+  fuzz::require(judge::judge_bm2(in.config, in.box, box, 7, 0));
   return 0;
 }

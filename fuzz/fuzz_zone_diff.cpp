@@ -67,7 +67,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (core.status != Status::safe) return 0;
   const reference::ReferenceZone<float>& zone = core.zone;
-  fuzz::require(judge::judge_bm2_grid(in.config, in.box, zone.box, 4));
+  fuzz::require(judge::judge_bm2(in.config, in.box, zone.box, 5, 0));
   // Step 2*'s points against the exact tangent polygon: the reference shares the template, so
   // only this sees a construction that is too large (containment still holds).
   if (const oracle::TangentReport t = oracle::check_tangent_points(in.config.shape, in.config.arc_segments, zone.box,

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
-// BM of docs/requirements.md §2 in long double, written from the formulas, not from core/; and BM-2
-// on a grid of the velocity box with it (the fuzz targets' fast form; the suite judges BM-2 with the
-// MPFR oracle of reference/oracle_braking.hpp and its analytic extremes).
+// BM of docs/requirements.md §2 in long double, written from the formulas, not from core/ (the
+// domain's alpha rules and the fast SZ-3 sweep move points with it); and BM-2, judged once, by the
+// MPFR oracle.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
@@ -46,8 +47,11 @@ inline void bm_long_double(const VehicleConfig& c, long double v, long double w,
 }
 
 
-/// BM-2: BM(v, w) in long double (bm_long_double) on a (grid+1)^2 grid with both ends and the
-/// zero crossings lies in the float braking box.
-Verdict judge_bm2_grid(const VehicleConfig& config, const VelocityBox& b, const BrakingBox& box, int grid);
+/// BM-2 (docs/requirements.md §4): every BM(v, w) of the velocity box lies in the braking box,
+/// judged by the MPFR oracle (reference/oracle_braking.hpp: the analytic extremes, a `grid` x `grid`
+/// grid with the zero crossings, `random` seeded points). The fuzz targets pass a small grid and no
+/// random points; the suite a dense one. worst: the largest excess beyond the box (m or rad).
+Verdict judge_bm2(const VehicleConfig& config, const VelocityBox& velocity, const BrakingBox& box, int grid,
+                  int random, std::uint64_t seed = 1);
 
 }  // namespace sams::judge

@@ -95,17 +95,25 @@ Verdict sweep_verdict(const char* id, const SweepReport& r, const char* what) {
 
 }  // namespace
 
-std::vector<Verdict> SuiteReport::verdicts() const {
-  std::vector<Verdict> out;
+Verdict bm2_verdict(const BrakingCoverageReport& r) {
   Verdict b;
   b.id = "BM-2";
   b.unit = "m or rad";
   b.bound = 0;
-  b.cases = bm2.checked;
-  b.worst = bm2.worst_excess;
-  b.outcome = bm2.holds ? Outcome::pass : Outcome::fail;
-  b.witness = "BM in MPFR over the velocity box against the float32 braking box";
-  out.push_back(b);
+  b.cases = r.checked;
+  b.worst = r.worst_excess;
+  b.outcome = r.holds ? Outcome::pass : Outcome::fail;
+  char text[200];
+  std::snprintf(text, sizeof text, "BM in MPFR at %zu (v, w) of the velocity box; worst at (%.9g, %.9g), %s by %.6g",
+                r.checked, r.worst_v, r.worst_w, r.holds ? "inside" : r.worst_bound, r.worst_excess);
+  b.witness = text;
+  if (!r.holds) b.witness += ": BM(v, w) lies outside the braking box";
+  return b;
+}
+
+std::vector<Verdict> SuiteReport::verdicts() const {
+  std::vector<Verdict> out;
+  out.push_back(bm2_verdict(bm2));
   out.push_back(sweep_verdict("SZ-1", sz1, "step 2 of the reference, q = 0"));
   out.push_back(sweep_verdict("SZ-2", sz2, "A(W; q) over the braking box"));
   out.push_back(sweep_verdict("SZ-2", sz2_margin_free, "the margin-free reference zone over its box"));

@@ -56,4 +56,7 @@ SuiteReport check_zone(const VehicleConfig& config, const VelocityBox& velocity,
 
 using oracle::to_oracle_points;
 
+/// BM-2's Verdict from the MPFR oracle's coverage report (judge_bm2 and the suite).
+Verdict bm2_verdict(const BrakingCoverageReport& r);
+
 }  // namespace sams::judge
