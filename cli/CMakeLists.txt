@@ -22,6 +22,12 @@ target_compile_options(sams PRIVATE -Wall -Wextra)
 target_sources(sams PRIVATE cmd_compare.cpp cmd_replay.cpp replay_case.cpp replay_checks.cpp replay_bm1.cpp)
 target_link_libraries(sams PRIVATE sams_judge)
 target_sources(sams PRIVATE cmd_simulate.cpp)  # the §6.2 simulator (reference/simulator.hpp, via sams_reference)
+# export (EXP-1): the zones per velocity band, written for Nav2 or as scanner field sets.
+add_library(sams_export STATIC export_bands.cpp export_polygon.cpp)
+target_link_libraries(sams_export PUBLIC sams_config sams_reference)
+target_compile_options(sams_export PRIVATE -Wall -Wextra)
+target_sources(sams PRIVATE cmd_export.cpp)
+target_link_libraries(sams PRIVATE sams_export)
 
 # Tests (label "cli"): one ctest per malformed input of tests/error_cases.txt, plus the positive
 # checks of tests/check_cli.py.

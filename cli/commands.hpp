@@ -13,5 +13,6 @@ int run_compare(std::span<const std::string_view> args);
 int run_replay(std::span<const std::string_view> args);
 int run_evidence(std::span<const std::string_view> args);
 int run_simulate(std::span<const std::string_view> args);
+int run_export(std::span<const std::string_view> args);
 
 }  // namespace sams::cli

@@ -22,6 +22,7 @@ constexpr std::array kCommands{
     Command{"replay", "re-run a saved counterexample through every check", sams::cli::run_replay},
     Command{"evidence", "the certification evidence bundle (reports/out/<UTC time>/)", sams::cli::run_evidence},
     Command{"simulate", "the paper's §6.2 braking simulator: stop, measured table and BM (SPEC §5)", sams::cli::run_simulate},
+    Command{"export", "zones per velocity band as Nav2 velocity polygons or scanner field sets (EXP-1)", sams::cli::run_export},
 };
 
 void print_help() {

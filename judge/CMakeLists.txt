@@ -17,6 +17,7 @@ set(SAMS_JUDGE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/sweep.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/suite.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/alloc_count.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/exp1.cpp
   CACHE INTERNAL "judge/ sources")
 function(sams_judge_library name reference)
   add_library(${name} STATIC ${SAMS_JUDGE_SOURCES})
