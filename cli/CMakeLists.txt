@@ -101,3 +101,17 @@ foreach(case_file IN LISTS kept_property_cases)
   sams_req_case_labels(req ${case_name} ${property_sources})  # the marks of the property that found it
   set_tests_properties(replay.properties.${case_name} PROPERTIES LABELS "replay;${req}" TIMEOUT 300)
 endforeach()
+
+# EXP-1 (label "cli"): the Nav2 file of `sams export` read with yaml-cpp and judged by judge_exp1
+# against the core's zones; the judge failing on polygons that do not contain their zone.
+find_package(yaml-cpp REQUIRED)
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(sams_export_tests tests/export_test.cpp)
+target_link_libraries(sams_export_tests PRIVATE sams_export sams_judge yaml-cpp GTest::gtest GTest::gtest_main)
+target_compile_definitions(sams_export_tests PRIVATE SAMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SAMS_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}" SAMS_EXE="$<TARGET_FILE:sams>")
+target_compile_options(sams_export_tests PRIVATE -Wall -Wextra)
+add_dependencies(sams_export_tests sams)
+gtest_discover_tests(sams_export_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+sams_trace_gtest(sams_export_tests LABELS cli SOURCES tests/export_test.cpp)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -16,9 +17,13 @@ using oracle::Real;
 
 namespace {
 
-std::string point_text(P2 p) {
-  return "(" + std::to_string(static_cast<double>(p.x)) + ", " + std::to_string(static_cast<double>(p.y)) + ")";
+std::string num(Real v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", static_cast<double>(v));
+  return buf;
 }
+
+std::string point_text(P2 p) { return "(" + num(p.x) + ", " + num(p.y) + ")"; }
 
 Verdict exp1_verdict(Outcome outcome, std::size_t cases, Real worst, std::string witness) {
   Verdict v;
@@ -51,7 +56,7 @@ std::string convexity_failure(std::span<const P2> poly) {
     turning += std::atan2(oracle::cross(b - a, c - b), oracle::dot(b - a, c - b));
   }
   if (std::fabs(turning - 2 * std::numbers::pi_v<Real>) > 1e-6L) {
-    return "the polygon turns " + std::to_string(static_cast<double>(turning)) + " rad, not once around";
+    return "the polygon turns " + num(turning) + " rad, not once around";
   }
   return {};
 }
@@ -87,8 +92,8 @@ Verdict judge_exp1(std::span<const P2> w, Real q, std::span<const P2> polygon, R
         first = false;
         if (q - distance > 0) {
           worst = q - distance;
-          witness = "hull vertex " + point_text(p) + " is " + std::to_string(static_cast<double>(distance)) +
-                    " m from edge " + std::to_string(e) + ", less than q = " + std::to_string(static_cast<double>(q));
+          witness = "hull vertex " + point_text(p) + " is " + num(distance) +
+                    " m from edge " + std::to_string(e) + ", less than q = " + num(q);
         }
       }
     }
@@ -107,9 +112,9 @@ Verdict judge_exp1(std::span<const P2> w, Real q, std::span<const P2> polygon, R
   if (largest_excess != nullptr) {
     *largest_excess = excess;
   }
-  const std::string excess_text = "largest excess " + std::to_string(static_cast<double>(excess)) + " m at vertex " +
+  const std::string excess_text = "largest excess " + num(excess) + " m at vertex " +
                                   std::to_string(excess_at) + " (stated " +
-                                  std::to_string(static_cast<double>(stated_excess)) + " m)";
+                                  num(stated_excess) + " m)";
   if (worst > 0) {
     return exp1_verdict(Outcome::fail, cases, worst, witness + "; " + excess_text);
   }
@@ -120,7 +125,7 @@ Verdict judge_exp1(std::span<const P2> w, Real q, std::span<const P2> polygon, R
   }
   return exp1_verdict(Outcome::pass, cases, 0,
                       "every hull vertex at least q from every edge (closest by " +
-                          std::to_string(static_cast<double>(closest)) + " m); " + excess_text);
+                          num(closest) + " m); " + excess_text);
 }
 
 }  // namespace sams::judge

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   cmake g++ make python3
   libgtest-dev libbenchmark-dev valgrind
-  nlohmann-json3-dev libcli11-dev
+  nlohmann-json3-dev libcli11-dev libyaml-cpp-dev
   libboost-dev libmpfr-dev libgmp-dev libeigen3-dev
   librapidcheck-dev
   clang-19 libclang-rt-19-dev
