@@ -140,5 +140,59 @@ TEST(Export, JudgeFailsChordsTooShortAndExcessBeyondTheStated) {
   EXPECT_TRUE(judge_exp1(w, zone.q, reversed, kStatedExcess).failed());
 }
 
+std::string run(const std::string& args) {
+  const std::string cmd = std::string(SAMS_EXE) + " export --config " + SAMS_SOURCE_DIR + "/scenes/demo.json " + args +
+                          " 2>/dev/null";
+  std::string out;
+  if (FILE* pipe = popen(cmd.c_str(), "r")) {
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) {
+      out.append(buf, n);
+    }
+    pclose(pipe);
+  }
+  return out;
+}
+
+// REQ: EXP-1 IN-1
+TEST(Export, BandOutsideTheDomainIsNamedNotSkipped) {
+  const std::string out = run("--format nav2 --v-bands 0:1,1:31 --w-bands -0.2:0.2");
+  EXPECT_NE(out.find("\"status\": \"speed_out_of_range\""), std::string::npos) << out;
+  EXPECT_NE(out.find("band v 1:31 x w -0.2:0.2"), std::string::npos) << out;
+  EXPECT_EQ(out.find("velocity_polygons"), std::string::npos) << out;
+}
+
+// REQ: EXP-1 SC-1
+TEST(Export, CsvIsTheCoresScanPerBand) {
+  const std::string out = run("--format csv --v-bands 0:0.5,1.5:2 --w-bands -0.2:0.2");
+  Demo demo;
+  const ScannerConfig& s = demo.zones.vehicle().scanner.config;
+  std::size_t row = 0;
+  std::size_t pos = out.find('\n') + 1;  // after the header
+  for (const float v0 : {0.f, 1.5f}) {
+    const BandZone zone = demo.zone(v0, v0 + 0.5f, -0.2f, 0.2f);
+    ASSERT_EQ(zone.scan.size(), static_cast<std::size_t>(s.sectors));
+    for (std::size_t j = 0; j < zone.scan.size(); ++j, ++row) {
+      const std::size_t end = out.find('\n', pos);
+      ASSERT_NE(end, std::string::npos) << "row " << row;
+      const std::string line = out.substr(pos, end - pos);
+      pos = end + 1;
+      // band,v_min,v_max,w_min,w_max,sector,angle_start,angle_end,d,distance
+      std::vector<std::string> cells;
+      for (std::size_t a = 0, b; a <= line.size(); a = b + 1) {
+        b = std::min(line.find(',', a), line.size());
+        cells.push_back(line.substr(a, b - a));
+      }
+      ASSERT_EQ(cells.size(), 10u) << line;
+      EXPECT_EQ(std::stoul(cells[5]), j) << line;
+      EXPECT_EQ(std::stol(cells[8]), zone.scan[j]) << line;
+      const double delta = (static_cast<double>(s.fov_max) - static_cast<double>(s.fov_min)) / s.sectors;
+      EXPECT_NEAR(std::stod(cells[6]), static_cast<double>(s.fov_min) + static_cast<double>(j) * delta, 1e-9) << line;
+      EXPECT_NEAR(std::stod(cells[9]), zone.scan[j] * static_cast<double>(s.unit), 1e-9) << line;
+    }
+  }
+  EXPECT_EQ(pos, out.size());
+}
+
 }  // namespace
 }  // namespace sams::cli
