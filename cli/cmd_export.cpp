@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include "cli_common.hpp"
@@ -29,7 +30,9 @@ constexpr std::string_view kSummary =
     "AGV runs: --format nav2 a Nav2 collision monitor parameter file whose velocity_polygon\n"
     "sub-polygons each contain their band's zone A(W; q) within --max-excess (EXP-1); --format csv\n"
     "the laser-scan form per band (sector angles in the scanner frame, distances in m).\n"
-    "Exit 0 on success; 2 on bad input or a band outside the domain (named).";
+    "Exit 0 on success; 2 on bad input or a band outside the domain (named).\n"
+    "Test hook: SAMS_EXPORT_BREAK=chords writes the hull of W instead (the arcs replaced by chords, q\n"
+    "ignored), so that the tests can show the EXP-1 judge failing on a broken exporter.";
 
 // Exactly the float the core used: Nav2 reads a double, and %.17g of a float reads back as that float.
 std::string exact(double v) {
@@ -53,7 +56,7 @@ struct Bands {
   std::vector<Band> v, w;
 };
 
-std::optional<Failure> write_nav2(const BandZones& zones, const Bands& bands, double max_excess,
+std::optional<Failure> write_nav2(const BandZones& zones, const Bands& bands, double max_excess, bool break_chords,
                                   const std::string& command, std::string* out) {
   std::string names;
   std::string subs;
@@ -67,6 +70,12 @@ std::optional<Failure> write_nav2(const BandZones& zones, const Bands& bands, do
       ExportPolygon poly;
       if (auto bad = outward_polygon(zone.hull, zone.q, max_excess, &poly)) {
         return Failure{status::kArgumentInvalid, std::string(status::kArgumentInvalid) + ": " + *bad + "."};
+      }
+      if (break_chords) {
+        poly.points.clear();
+        for (const Vec2& p : zone.hull) {
+          poly.points.push_back(oracle::P2{p.x, p.y});
+        }
       }
       largest = std::max(largest, poly.excess);
       const std::string name = band_name(iv, iw);
@@ -164,6 +173,12 @@ int run_export(std::span<const std::string_view> args) {
                                                           ": --max-excess = " + *text + " must be at least 1e-6 m."});
     }
   }
+  const char* hook = std::getenv("SAMS_EXPORT_BREAK");
+  const bool break_chords = hook != nullptr && *hook != '\0';
+  if (break_chords && std::string_view(hook) != "chords") {
+    return report(Failure{status::kArgumentInvalid, std::string(status::kArgumentInvalid) + ": SAMS_EXPORT_BREAK = " +
+                                                        json_string(hook) + " is not a test hook (known: chords)."});
+  }
   Bands bands;
   if (auto f = parse_bands(*opt.get("v-bands"), "--v-bands", &bands.v)) {
     return report(*f);
@@ -185,7 +200,7 @@ int run_export(std::span<const std::string_view> args) {
     command += " --max-excess " + *text;
   }
   std::string text;
-  if (auto f = format == "nav2" ? write_nav2(zones, bands, max_excess, command, &text) : write_csv(zones, bands, &text)) {
+  if (auto f = format == "nav2" ? write_nav2(zones, bands, max_excess, break_chords, command, &text) : write_csv(zones, bands, &text)) {
     return report(*f);
   }
   if (const std::string* path = opt.get("out")) {

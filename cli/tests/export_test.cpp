@@ -49,10 +49,18 @@ struct Demo {
   }
 };
 
-// REQ: EXP-1
-TEST(Export, DemoNav2FileContainsEveryBandsZone) {
-  const std::string out = std::string(SAMS_BINARY_DIR) + "/export_test_demo.yaml";
-  const std::string cmd = std::string(SAMS_EXE) + " export --format nav2 --config " + SAMS_SOURCE_DIR +
+struct FileVerdicts {
+  std::size_t passed = 0;
+  std::size_t failed = 0;
+  Real largest_excess = 0;
+  std::string largest_at;
+};
+
+// Writes the demo's Nav2 file with `env` (a test hook or nothing), reads it as Nav2 does and
+// judges every sub-polygon against its band's zone recomputed by the core.
+void judge_demo_file(const std::string& env, FileVerdicts* result) {
+  const std::string out = std::string(SAMS_BINARY_DIR) + "/export_test_demo" + (env.empty() ? "" : "_broken") + ".yaml";
+  const std::string cmd = env + std::string(SAMS_EXE) + " export --format nav2 --config " + SAMS_SOURCE_DIR +
                           "/scenes/demo.json --v-bands 0:0.5,0.5:1,1:1.5,1.5:2,-0.5:0 --w-bands -1:-0.2,-0.2:0.2,0.2:1"
                           " --out " + out;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
@@ -69,8 +77,6 @@ TEST(Export, DemoNav2FileContainsEveryBandsZone) {
   ASSERT_EQ(names.size(), 15u);  // 5 v bands x 3 w bands, none silently missing
 
   Demo demo;
-  Real largest = 0;
-  std::string largest_at;
   std::vector<std::array<double, 4>> seen;
   for (const std::string& name : names) {
     const YAML::Node sub = vp[name];
@@ -93,16 +99,35 @@ TEST(Export, DemoNav2FileContainsEveryBandsZone) {
                                     static_cast<float>(band[2]), static_cast<float>(band[3]));
     Real excess = 0;
     const judge::Verdict v = judge_exp1(as_points(zone.points), zone.q, polygon, kStatedExcess, &excess);
-    EXPECT_TRUE(v.passed()) << name << ": " << v.summary();
-    if (excess > largest) {
-      largest = excess;
-      largest_at = name + " (" + v.summary() + ")";
+    ++(v.passed() ? result->passed : result->failed);
+    if (!v.passed()) {
+      std::printf("%s: %s\n", name.c_str(), v.summary().c_str());
+    }
+    if (excess > result->largest_excess) {
+      result->largest_excess = excess;
+      result->largest_at = name + " (" + v.summary() + ")";
     }
   }
   std::sort(seen.begin(), seen.end());
   EXPECT_EQ(std::unique(seen.begin(), seen.end()), seen.end()) << "a band written twice";
-  std::printf("EXP-1 demo: 15 sub-polygons judged, largest excess %.9g m (stated %.9g m) at %s\n",
-              static_cast<double>(largest), kStatedExcess, largest_at.c_str());
+}
+
+// REQ: EXP-1
+TEST(Export, DemoNav2FileContainsEveryBandsZone) {
+  FileVerdicts r;
+  judge_demo_file("", &r);
+  EXPECT_EQ(r.passed, 15u);
+  EXPECT_EQ(r.failed, 0u);
+  std::printf("EXP-1 demo: %zu sub-polygons judged, largest excess %.9g m (stated %.9g m) at %s\n", r.passed + r.failed,
+              static_cast<double>(r.largest_excess), kStatedExcess, r.largest_at.c_str());
+}
+
+// REQ: EXP-1
+TEST(Export, BrokenExporterFailsTheSameJudgement) {
+  FileVerdicts r;
+  judge_demo_file("SAMS_EXPORT_BREAK=chords ", &r);  // the hull of W: arcs as chords, q ignored
+  EXPECT_EQ(r.passed, 0u);
+  EXPECT_EQ(r.failed, 15u);
 }
 
 // REQ: EXP-1
