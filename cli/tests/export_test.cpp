@@ -165,6 +165,24 @@ TEST(Export, JudgeFailsChordsTooShortAndExcessBeyondTheStated) {
   EXPECT_TRUE(judge_exp1(w, zone.q, reversed, kStatedExcess).failed());
 }
 
+// REQ: EXP-1
+TEST(Export, DegenerateHullsAndTightExcess) {
+  // One point (a full turn of arc), two points (two half turns), a thin triangle (sharp vertices),
+  // each with a tight and a loose excess.
+  const std::vector<std::vector<Vec2>> hulls{{{1.f, 2.f}}, {{0.f, 0.f}, {3.f, 1.f}}, {{0.f, 0.f}, {5.f, 0.f}, {0.f, 0.01f}}};
+  for (const auto& hull : hulls) {
+    for (const double excess : {1e-4, 0.01, 0.5}) {
+      ExportPolygon poly;
+      ASSERT_FALSE(outward_polygon(hull, 0.25f, excess, &poly).has_value());
+      EXPECT_LE(static_cast<double>(poly.excess), excess);
+      const judge::Verdict v = judge_exp1(as_points(hull), 0.25f, poly.points, excess);
+      EXPECT_TRUE(v.passed()) << hull.size() << " points, excess " << excess << ": " << v.summary();
+    }
+  }
+  ExportPolygon poly;
+  EXPECT_TRUE(outward_polygon(hulls[0], 0.25f, 1e-7, &poly).has_value());  // below kMinExportExcess
+}
+
 std::string run(const std::string& args) {
   const std::string cmd = std::string(SAMS_EXE) + " export --config " + SAMS_SOURCE_DIR + "/scenes/demo.json " + args +
                           " 2>/dev/null";
