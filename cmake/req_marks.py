@@ -31,27 +31,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 # Requirements without any test yet, built by other issues: reported as a stated gap, not a failure.
-NO_TEST_YET = {"TGT-1": "target build under QEMU (issue 15)", "COV-1": "MC/DC coverage of core/ (issue 15)",
-               "EXP-1": "sams export (issue 15)"}
-# Used only while docs/requirements.md (the requirements' one home) does not exist yet.
-FALLBACK_REQUIREMENTS = [
-    ("BM-1", "Step 1 computes the formulas of §2 (float32 within the numerical bound of the reference)."),
-    ("BM-2", "Step 1*: every BM(v, w) of the velocity box lies in the braking box (high precision)."),
-    ("BM-3", "Physics: the simulated stop never exceeds BM (Coulomb, proportional, power brakes); viscous must violate."),
-    ("SZ-1", "Step 2: every arc T(λs, λα) p of one motion lies in conv(R ∪ W)."),
-    ("SZ-2", "Step 2*: every arc of every (s, α) of the braking box lies in A(W; q)."),
-    ("SZ-3", "End to end: the area swept while driving Δt and braking lies in A(W; q)."),
-    ("SC-1", "Step 3*: A(W; q) ∩ field of view ⊆ scan field; d_j exceeds the extent by ≤ 0.2 % + 1 unit."),
-    ("NUM-1", "Every float32 output within its bound of the MPFR reference."),
-    ("NUM-2", "The float32 zone contains the reference zone without its numerical margin."),
-    ("OVF-1", "No overflow, invalid operation, division by zero, UB or out-of-bounds access in the domain."),
-    ("IN-1", "Every input outside §3 gets its specific status, never safe; buffers untouched past capacity."),
-    ("DET-1", "No allocation, no recursion, no exceptions on the production path; bit-identical results."),
-    ("AV-1", "Availability: zone area over true braking area, not above the paper's figures."),
-    ("TGT-1", "On Cortex-M4F and M7: builds, links with no heap and no stdio, output bits equal to the host's."),
-    ("COV-1", "MC/DC of every decision of core/ by the fast tier, every unshown condition explained."),
-    ("EXP-1", "Every polygon `sams export` writes contains the zone of its velocity band."),
-]
+NO_TEST_YET = {"TGT-1": "target build under QEMU (issue 17)", "COV-1": "MC/DC coverage of core/ (issue 18)"}
 NONE = "none"
 ID_RE = re.compile(r"^[A-Z]+-[0-9]+$")
 MARK_RE = re.compile(r"^\s*//\s*REQ(-FILE)?:(.*)$")
@@ -63,18 +43,16 @@ MARKED_SOURCES = ["tests/*.cpp", "reference/tests/*.cpp", "properties/*_props.cp
 
 def requirements(root: Path = ROOT) -> list[tuple[str, str]]:
     """(ID, text) of every requirement: the rows `| ID | text | ... |` of docs/requirements.md §4."""
-    doc = root / "docs" / "requirements.md"
-    if doc.exists():
-        text = doc.read_text()
-        m = re.search(r"^#+\s*§?4\b.*?$(.*?)(?=^#+\s|\Z)", text, re.M | re.S)
-        rows = []
-        for line in (m.group(1) if m else text).splitlines():
-            cells = [c.strip() for c in line.strip().strip("|").split("|")] if line.lstrip().startswith("|") else []
-            if cells and ID_RE.match(cells[0]):
-                rows.append((cells[0], cells[1] if len(cells) > 1 else ""))
-        if rows:
-            return rows
-    return FALLBACK_REQUIREMENTS
+    text = (root / "docs" / "requirements.md").read_text()
+    m = re.search(r"^#+\s*§?4\b.*?$(.*?)(?=^#+\s|\Z)", text, re.M | re.S)
+    rows = []
+    for line in (m.group(1) if m else text).splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")] if line.lstrip().startswith("|") else []
+        if cells and ID_RE.match(cells[0]):
+            rows.append((cells[0], cells[1] if len(cells) > 1 else ""))
+    if not rows:
+        raise SystemExit(f"req_marks: no requirement rows in §4 of {root / 'docs' / 'requirements.md'}")
+    return rows
 
 
 class MarkError(Exception):
