@@ -28,6 +28,7 @@ import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+from export_plot import export_html, step_export
 from markdown_table import markdown_table, section as markdown_section
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -642,6 +643,7 @@ def write_page(out: Path, ev: dict) -> None:
         p.append(f"<figure class='zone'>{inline_svg(z.pop('svg', ''), 'zone-' + z['name'])}<figcaption>{z['name']}: "
                  f"v {z['v']}, w {z['w']} → {z.get('status')}, s {z.get('s')}, α {z.get('alpha')}, "
                  f"q {z.get('buffer_radius')}</figcaption></figure>")
+    p.append(export_html(ev.get("export")))
     p.append("<h3>Availability, buffer radius, cycle time, numerical error</h3>")
     p.extend(ev["plots"].values())
     av = ev.get("availability") or {}
@@ -828,6 +830,8 @@ def main() -> int:
     time_to_find = json.loads(ttf_file.read_text()) if ttf_file.exists() else None
     coverage = step_coverage(out) if "coverage" not in skip else None
     zones = step_zones(build, Path(a.config), out)
+    log("export: sams export --format nav2 of the vehicle's velocity bands")
+    export = step_export(build / "bin" / "sams", Path(a.config), out)
     cases = step_cases(out, props, survey)
     plots = {
         "cycle": svg_line_plot("plot-cycle-time", "Cycle time against n (paper Fig. 25)",
@@ -848,7 +852,7 @@ def main() -> int:
     ev = {"stamp": stamp, "tier": a.tier, "seed": seed, "config_file": a.config, "requirements": reqs,
           "traceability": matrix,
           "ctest": ct, "properties": props, "survey": survey, "physics": sim, "availability": avail,
-          "bench": bench, "fuzz": fuzz, "time_to_find": time_to_find, "mutation": mutation, "coverage": coverage, "zones": zones, "cases": cases,
+          "bench": bench, "fuzz": fuzz, "time_to_find": time_to_find, "mutation": mutation, "coverage": coverage, "zones": zones, "export": export, "cases": cases,
           "environment": environment(build), "elapsed_s": None}
     ev["elapsed_s"] = round(time.time() - t0, 1)
     ev["plots"] = plots

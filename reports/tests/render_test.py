@@ -4,6 +4,7 @@
 headless Chromium loads index.html, dumps the DOM after rendering and takes a screenshot; the test
 checks the requirement table and the traceability matrix (a row per SPEC §4 ID in each), every plot
 and every zone drawing by element id, and that the screenshot is a real picture (PNG signature, size, more than one colour in it)."""
+import json
 import subprocess
 import sys
 import tempfile
@@ -13,7 +14,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "cmake"))
 import req_marks  # noqa: E402 - the requirement list
-IDS = ["overall", "assumptions", "domain", "requirements", "findings-table", "cases", "plot-cycle-time",
+IDS = ["export", "overall", "assumptions", "domain", "requirements", "findings-table", "cases", "plot-cycle-time",
        "plot-num1-histogram", "plot-overestimation", "plot-buffer-radius", "zone-straight", "zone-curve",
        "zone-spin", "zone-reverse", "bench-table", "tools", "traceability", "traceability-matrix"]
 REQS = [rid for rid, _ in req_marks.requirements(ROOT)]
@@ -55,6 +56,9 @@ def main() -> int:
     assert not missing, f"rendered page lacks ids: {missing}"
     notes = sorted((out / "notes").glob("*.md"))
     assert notes, "the bundle has no notes/ for the findings table's links"
+    exported = json.loads((out / "evidence.json").read_text()).get("export") or {}
+    assert (out / "nav2_polygons.yaml").exists() and len(exported.get("bands", [])) == 15, \
+        f"the bundle lacks the 15 exported Nav2 polygons (EXP-1): {str(exported)[:300]}"
     shot = out / "screenshot.png"
     s = chromium("--window-size=1280,2400", f"--screenshot={shot}", page.as_uri())
     assert shot.exists(), f"no screenshot: {s.stderr[-1500:]}"
