@@ -51,7 +51,8 @@
 
 namespace sams::sim {
 
-enum class BrakeKind : std::uint8_t { coulomb, proportional, power, viscous };
+/// The core's brake kinds (sams/types.hpp): one enumeration for the vehicle file and the simulator.
+using BrakeKind = sams::BrakeKind;
 
 [[nodiscard]] const char* brake_kind_name(BrakeKind kind);
 
@@ -72,6 +73,12 @@ struct SimVehicle {
   double mass = 0;   ///< kg
   double v_max = 0;  ///< m/s; the default table speeds are v_max / 2 and v_max
   std::vector<Brake> brakes;
+  /// The mass distribution: uniform density over conv(shape) unless `explicit_moments`, in which
+  /// case J about C0's origin and the mass centre are these (a zone file's `physics`).
+  bool explicit_moments = false;
+  double inertia = 0;  ///< kg m^2 about the reference point
+  double cx = 0;       ///< mass centre, m
+  double cy = 0;
 };
 
 /// Force of one brake at point speed w >= 0.

@@ -38,6 +38,15 @@ const char* status_name(Status status) noexcept {
     case Status::buffer_radius_negative: return "buffer_radius_negative";
     case Status::shape_too_small: return "shape_too_small";
     case Status::braking_speed_too_low: return "braking_speed_too_low";
+    case Status::physics_mass_out_of_range: return "physics_mass_out_of_range";
+    case Status::physics_brakes_empty: return "physics_brakes_empty";
+    case Status::physics_brakes_too_many: return "physics_brakes_too_many";
+    case Status::physics_brake_kind_invalid: return "physics_brake_kind_invalid";
+    case Status::physics_brake_viscous: return "physics_brake_viscous";
+    case Status::physics_brake_coefficient_out_of_range: return "physics_brake_coefficient_out_of_range";
+    case Status::physics_coordinate_out_of_range: return "physics_coordinate_out_of_range";
+    case Status::physics_inertia_out_of_range: return "physics_inertia_out_of_range";
+    case Status::physics_dissipation_ratio_too_large: return "physics_dissipation_ratio_too_large";
   }
   return "unknown_status";
 }
@@ -83,6 +92,18 @@ const char* rule_text(Status status) noexcept {
     case Status::shape_too_small:
       return "m is the vehicle's size D = max |R_i|, below the smallest vehicle radius (1 mm), limit";
     case Status::braking_speed_too_low: return "m/s is below the lowest first table speed (1 mm/s), limit";
+    case Status::physics_mass_out_of_range: return "kg must be in (0, 1e6] kg, limit";
+    case Status::physics_brakes_empty: return "brakes; physics needs at least";
+    case Status::physics_brakes_too_many: return "brakes is more than the maximum";
+    case Status::physics_brake_kind_invalid: return "is not a brake kind (0 coulomb, 1 proportional, 2 power, 3 viscous); at most";
+    case Status::physics_brake_viscous:
+      return "is a viscous brake, which assumption A3b excludes (braking by c w^2 alone never ends); allowed kinds below";
+    case Status::physics_brake_coefficient_out_of_range: return "must be in (0, 1e7], limit";
+    case Status::physics_coordinate_out_of_range: return "m is beyond the coordinate limit of +/-";
+    case Status::physics_inertia_out_of_range:
+      return "kg m^2 must exceed m |centroid|^2 (the inertia about the mass centre must be positive) =";
+    case Status::physics_dissipation_ratio_too_large:
+      return "is the largest ratio of straight to curved dissipation at equal energy (brakes of one kind at one point of the y axis let the vehicle turn almost without braking), limit";
   }
   return "is invalid";
 }

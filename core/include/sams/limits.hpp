@@ -64,6 +64,25 @@ inline constexpr float kMaxAngleRange = 6.28318530717958647692f;
 inline constexpr float kPi = 3.14159265358979323846f;
 inline constexpr float kHalfPi = 1.57079632679489661923f;
 
+/// Physics of BM* (SPEC §2 "Step 1 with physics", §5 `physics`). Brakes per vehicle: a vehicle
+/// has a few wheels; 16 bounds the prepared vehicle's arrays and the cost of preparing it.
+inline constexpr std::int32_t kMaxBrakes = 16;
+/// Largest mass in kg and largest brake coefficient (N, N s/m or W by kind). BM* uses only the
+/// ratios J/m and c_k / C: the limits keep every product of them far inside float's range.
+inline constexpr float kMaxMass = 1.0e6f;
+inline constexpr float kMaxBrakeCoefficient = 1.0e7f;
+/// Largest ratio of straight to curved dissipation at equal energy (rho, docs/braking-model.md)
+/// over all directions of motion. A larger one means the brakes of one kind sit at (or next to)
+/// one point of the y axis, about which the vehicle can turn almost without braking: the model
+/// would stretch the zone by that factor. Refusing says so instead.
+inline constexpr float kMaxDissipationRatio = 1000.0f;
+/// Direction sectors of the prepared rho bounds (a multiple of 4: each quadrant of (v, D w) has
+/// kBmStarSectors / 4 sectors of equal diamond angle).
+inline constexpr std::int32_t kBmStarSectors = 64;
+/// Step 1* with BM*: each quadrant part of the velocity box is cut into at most this many parts
+/// per axis when its directions span more than two sectors.
+inline constexpr std::int32_t kBmStarSubdivisions = 4;
+
 /// Floor of the numerical margin q_num in metres (extends SPEC §2): 0.1 % of a zone smaller
 /// than ~1e-35 m is subnormal, where float rounds in absolute steps larger than the margin.
 inline constexpr float kMinNumericalMargin = 1e-30f;

@@ -90,7 +90,16 @@ typedef enum sams_status {
   /* Coming with the domain rules of 0.2 (sams::Status gains them in the same release): */
   SAMS_SHAPE_TOO_SMALL = 29,               /* D = max |R_i| below 1 mm */
   SAMS_BRAKING_SPEED_TOO_LOW = 30,         /* 0 < v_1 below 1 mm/s */
-  SAMS_STATUS_COUNT = 31                   /* number of values, not a status */
+  SAMS_PHYSICS_MASS_OUT_OF_RANGE = 31,     /* mass <= 0 or above 1e6 kg */
+  SAMS_PHYSICS_BRAKES_EMPTY = 32,          /* physics without a brake */
+  SAMS_PHYSICS_BRAKES_TOO_MANY = 33,       /* more than 16 brakes */
+  SAMS_PHYSICS_BRAKE_KIND_INVALID = 34,    /* not one of the four kinds */
+  SAMS_PHYSICS_BRAKE_VISCOUS = 35,         /* viscous brakes are excluded (A3b) */
+  SAMS_PHYSICS_BRAKE_COEFFICIENT_OUT_OF_RANGE = 36, /* c <= 0 or above 1e7 */
+  SAMS_PHYSICS_COORDINATE_OUT_OF_RANGE = 37,/* a brake or the centroid beyond +/-100 m */
+  SAMS_PHYSICS_INERTIA_OUT_OF_RANGE = 38,  /* J not above m |centroid|^2 */
+  SAMS_PHYSICS_DISSIPATION_RATIO_TOO_LARGE = 39, /* rho above 1000 in some direction */
+  SAMS_STATUS_COUNT = 40                   /* number of values, not a status */
 } sams_status;
 
 /* Canonical snake_case name of a status ("braking_table_not_convex", the JSON `status` field of
@@ -189,7 +198,7 @@ typedef struct sams_vehicle_config {
 /* A prepared vehicle: the validated configuration and its derived constants. Opaque: only
    sams_prepare_vehicle writes it. An object it has not accepted (e.g. zero-initialised) is
    treated as the empty configuration: every function taking it fails with SAMS_SHAPE_EMPTY. */
-#define SAMS_VEHICLE_STORAGE_DOUBLES 12381
+#define SAMS_VEHICLE_STORAGE_DOUBLES 12488
 typedef struct sams_vehicle {
   double storage[SAMS_VEHICLE_STORAGE_DOUBLES];
   uint32_t prepared;

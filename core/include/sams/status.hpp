@@ -42,9 +42,18 @@ enum class Status : std::uint8_t {
   buffer_radius_negative = 28,      ///< q < 0 given to step 3* (sampling) by a direct caller.
   shape_too_small = 29,             ///< D = max |R_i| below kMinVehicleRadius (1 mm).
   braking_speed_too_low = 30,       ///< 0 < v_1 below kMinTableSpeed (1 mm/s); v_1 <= 0 is status 7.
+  physics_mass_out_of_range = 31,   ///< mass <= 0 or above kMaxMass.
+  physics_brakes_empty = 32,        ///< physics without a brake.
+  physics_brakes_too_many = 33,     ///< more brakes than kMaxBrakes.
+  physics_brake_kind_invalid = 34,  ///< a BrakeKind value that is none of the four kinds.
+  physics_brake_viscous = 35,       ///< a viscous brake: excluded by A3b (its stop never ends).
+  physics_brake_coefficient_out_of_range = 36,  ///< c <= 0 or above kMaxBrakeCoefficient.
+  physics_coordinate_out_of_range = 37,  ///< |x| or |y| of a brake or the centroid above kMaxCoordinate.
+  physics_inertia_out_of_range = 38,     ///< J not above m |centroid|^2 (no inertia about the mass centre).
+  physics_dissipation_ratio_too_large = 39,  ///< rho above kMaxDissipationRatio in some direction.
 };
 
-inline constexpr int kStatusCount = 31;
+inline constexpr int kStatusCount = 40;
 
 /// Canonical snake_case name of a status (the JSON `status` field), e.g. "braking_table_not_convex".
 [[nodiscard]] const char* status_name(Status status) noexcept;

@@ -71,6 +71,34 @@ struct ScannerConfigT {
   S unit{};
 };
 
+/// Brake kinds of the physics model (SPEC §5 `physics`): the force at the brake's point as a
+/// function of that point's speed w. The values are stable (files, C API).
+enum class BrakeKind : std::uint8_t {
+  coulomb = 0,       ///< F = c (N)
+  proportional = 1,  ///< F = c w (N s/m)
+  power = 2,         ///< F = c / w (c is the power, W)
+  viscous = 3,       ///< F = c w^2: excluded by A3b (never stops); refused by prepare_vehicle
+};
+
+/// One brake: its point of the robot frame C0, kind and coefficient.
+template <class S>
+struct BrakeT {
+  Vec2T<S> at{};
+  BrakeKind kind = BrakeKind::coulomb;
+  S c{};
+};
+
+/// The vehicle's physics as BM* needs it (SPEC §5 `physics`). The file's defaults for `inertia`
+/// and `centroid` (uniform density over conv(shape)) are filled in by the file reader; the core
+/// takes explicit values.
+template <class S>
+struct PhysicsConfigT {
+  S mass{};                            ///< kg
+  std::span<const BrakeT<S>> brakes;   ///< at least one, at most kMaxBrakes
+  S inertia{};                         ///< J about the reference point (C0's origin), kg m^2
+  Vec2T<S> centroid{};                 ///< the mass centre in C0, m
+};
+
 /// A vehicle configuration as the caller gives it. Spans point into caller memory; nothing is
 /// copied until prepare_vehicle.
 template <class S>
@@ -81,6 +109,10 @@ struct VehicleConfigT {
   std::int32_t arc_segments = kDefaultArcSegments;
   bool has_scanner = false;
   ScannerConfigT<S> scanner{};
+  /// With physics, step 1 is BM* unless `paper_braking_model` asks for the paper's BM.
+  bool has_physics = false;
+  PhysicsConfigT<S> physics{};
+  bool paper_braking_model = false;
 };
 
 /// A sector boundary ray of the scanner, precomputed once per configuration in Wide precision:
@@ -101,6 +133,28 @@ struct PreparedScannerT {
   std::array<ScanRayT<Wide>, kMaxSectors + 1> rays{};
 };
 
+/// BM*'s prepared physics (docs/braking-model.md): the energy form, the brakes per kind, and per
+/// direction sector an enclosure [rho_lo, rho_hi] of the dissipation ratio rho.
+template <class S>
+struct PreparedPhysicsT {
+  using Wide = WideOf<S>;
+  std::array<BrakeT<S>, kMaxBrakes> brakes{};
+  std::int32_t brake_count = 0;
+  S mass{};
+  S inertia{};
+  Vec2T<S> centroid{};
+  /// u*^2 = v^2 + 2 energy_vw v w + energy_ww w^2 = 2 E / m (energy_vw = -y_g, energy_ww = J / m).
+  Wide energy_vw{};
+  Wide energy_ww{};
+  /// Scale of w in the directions (v, scale w) that the sectors divide: D.
+  Wide scale{};
+  /// Sum of c_k per kind (coulomb, proportional, power); 0 for a kind that is absent.
+  std::array<Wide, 3> total{};
+  std::array<S, kBmStarSectors> rho_lo{};
+  std::array<S, kBmStarSectors> rho_hi{};
+  S rho_max{};  ///< max of rho_hi: the most the layout stretches a stop
+};
+
 /// A validated vehicle: configuration checks done once (SPEC §3), derived constants cached.
 /// Only prepare_vehicle fills it; every cycle function takes it as read-only input.
 template <class S>
@@ -115,6 +169,10 @@ struct VehicleT {
   std::int32_t arc_segments = kDefaultArcSegments;
   bool has_scanner = false;
   PreparedScannerT<S> scanner{};
+  /// Step 1 is BM* (physics given and not overridden by `paper_braking_model`).
+  bool uses_physics = false;
+  bool has_physics = false;
+  PreparedPhysicsT<S> physics{};
 };
 
 using Vec2 = Vec2T<float>;
@@ -124,6 +182,8 @@ using BrakingBox = BrakingBoxT<float>;
 using BrakingConfig = BrakingConfigT<float>;
 using BufferRadius = BufferRadiusT<float>;
 using ScannerConfig = ScannerConfigT<float>;
+using Brake = BrakeT<float>;
+using PhysicsConfig = PhysicsConfigT<float>;
 using VehicleConfig = VehicleConfigT<float>;
 using Vehicle = VehicleT<float>;
 

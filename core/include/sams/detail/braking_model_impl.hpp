@@ -7,6 +7,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "sams/detail/braking_star_impl.hpp"
 #include "sams/detail/common.hpp"
 #include "sams/types.hpp"
 
@@ -64,33 +65,6 @@ T equivalent_speed_as(const VehicleT<S>& vehicle, const S& v, const S& w) {
   return sqrt(tv * tv + dw * dw);
 }
 
-/// x rounded to S towards -inf (down) or +inf (up); the identity when S is already Wide.
-template <class S>
-S round_down(const WideOf<S>& x) {
-  if constexpr (std::is_same_v<S, WideOf<S>>) {
-    return x;
-  } else {
-    S r = static_cast<S>(x);
-    if (static_cast<WideOf<S>>(r) > x) {
-      r = std::nextafter(r, -std::numeric_limits<S>::infinity());
-    }
-    return r;
-  }
-}
-
-template <class S>
-S round_up(const WideOf<S>& x) {
-  if constexpr (std::is_same_v<S, WideOf<S>>) {
-    return x;
-  } else {
-    S r = static_cast<S>(x);
-    if (static_cast<WideOf<S>>(r) < x) {
-      r = std::nextafter(r, std::numeric_limits<S>::infinity());
-    }
-    return r;
-  }
-}
-
 /// 1.5 v_m in Wide, where the product of a float and 3/2 is exact, so the limit never exceeds
 /// 1.5 v_m (IN-1). In float it rounds, up as well as down (by half an ulp, at any speed).
 template <class S>
@@ -118,7 +92,8 @@ Status check_velocity(const S& v, const S& w, const char* field, std::int32_t in
   return Status::safe;
 }
 
-/// BM(v, w) = (tau(u) + latency) (v, w), paper eq. (24).
+/// BM(v, w) = (tau(u) + latency) (v, w), paper eq. (24); with physics BM*(v, w) =
+/// (rho tau(u*) + latency) (v, w) (docs/braking-model.md (4.6)).
 template <class S>
 Status braking_model(const VehicleT<S>& vehicle, const S& v, const S& w, BrakingConfigT<S>* out,
                      Diagnostic* d) {
@@ -126,13 +101,22 @@ Status braking_model(const VehicleT<S>& vehicle, const S& v, const S& w, Braking
     return st;
   }
   using W = WideOf<S>;
-  const W u = equivalent_speed_as<S, W>(vehicle, v, w);
   const W limit = speed_limit(vehicle);
+  W u(0);
+  W tau(0);
+  if (vehicle.uses_physics) {  // BM*: u is the energy-equivalent speed u*, tau stretched by rho
+    tau = star_time(vehicle, static_cast<W>(v), static_cast<W>(w), &u);
+  } else {
+    u = equivalent_speed_as<S, W>(vehicle, v, w);
+  }
   if (u > limit) {
     return reject(d, Status::speed_beyond_braking_table, "velocity", -1, "u", to_double(u),
                   to_double(limit));
   }
-  const W time = characteristic_time_as(vehicle, u) + static_cast<W>(vehicle.latency);
+  if (!vehicle.uses_physics) {
+    tau = characteristic_time_as(vehicle, u);
+  }
+  const W time = tau + static_cast<W>(vehicle.latency);
   out->s = static_cast<S>(time * static_cast<W>(v));
   out->alpha = static_cast<S>(time * static_cast<W>(w));
   return accept(d);
@@ -176,6 +160,9 @@ Status braking_model_interval(const VehicleT<S>& vehicle, const VelocityBoxT<S>&
   if (box.w_max < box.w_min) {
     return reject(d, Status::velocity_interval_reversed, "velocity", 1, "w", to_double(box.w_max),
                   to_double(box.w_min));
+  }
+  if (vehicle.uses_physics) {
+    return braking_star_interval(vehicle, box, out, speed_limit(vehicle), d);
   }
   S vs[3];
   S ws[3];

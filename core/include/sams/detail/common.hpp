@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
+#include "sams/scalar.hpp"
 #include "sams/status.hpp"
 
 namespace sams::detail {
@@ -75,6 +77,33 @@ const S& max_of(const S& a, const S& b) {
 template <class S>
 const S& min_of(const S& a, const S& b) {
   return b < a ? b : a;
+}
+
+/// x rounded to S towards -inf (down) or +inf (up); the identity when S is already Wide.
+template <class S>
+S round_down(const WideOf<S>& x) {
+  if constexpr (std::is_same_v<S, WideOf<S>>) {
+    return x;
+  } else {
+    S r = static_cast<S>(x);
+    if (static_cast<WideOf<S>>(r) > x) {
+      r = std::nextafter(r, -std::numeric_limits<S>::infinity());
+    }
+    return r;
+  }
+}
+
+template <class S>
+S round_up(const WideOf<S>& x) {
+  if constexpr (std::is_same_v<S, WideOf<S>>) {
+    return x;
+  } else {
+    S r = static_cast<S>(x);
+    if (static_cast<WideOf<S>>(r) < x) {
+      r = std::nextafter(r, std::numeric_limits<S>::infinity());
+    }
+    return r;
+  }
 }
 
 }  // namespace sams::detail

@@ -8,6 +8,7 @@
 #include "sams/detail/braking_model_impl.hpp"
 #include "sams/detail/common.hpp"
 #include "sams/detail/convex_hull_impl.hpp"
+#include "sams/detail/physics_impl.hpp"
 #include "sams/detail/sampling_impl.hpp"
 #include "sams/types.hpp"
 
@@ -210,6 +211,20 @@ Status check_scanner(const ScannerConfigT<S>& sc, std::span<const Vec2T<S>> shap
   return Status::safe;
 }
 
+/// D = max_i |R_i| in Wide: exact squares of float in double, one rounding of the largest.
+template <class S>
+WideOf<S> shape_radius(std::span<const Vec2T<S>> shape) {
+  using W = WideOf<S>;
+  using std::sqrt;
+  W largest(0);
+  for (const Vec2T<S>& p : shape) {
+    const W x = static_cast<W>(p.x);
+    const W y = static_cast<W>(p.y);
+    largest = max_of(largest, x * x + y * y);
+  }
+  return sqrt(largest);
+}
+
 template <class S>
 Status validate_vehicle(const VehicleConfigT<S>& config, Diagnostic* d) {
   if (const Status st = check_shape(config.shape, d); st != Status::safe) {
@@ -234,6 +249,17 @@ Status validate_vehicle(const VehicleConfigT<S>& config, Diagnostic* d) {
       return st;
     }
   }
+  if (config.has_physics) {
+    if (const Status st = check_physics(config.physics, d); st != Status::safe) {
+      return st;
+    }
+    // The ratio rule needs rho's sector bounds: computed here as prepare_vehicle computes them.
+    PreparedPhysicsT<S> scratch;
+    if (const Status st = prepare_physics(config.physics, shape_radius(config.shape), &scratch, d);
+        st != Status::safe) {
+      return st;
+    }
+  }
   return accept(d);
 }
 
@@ -244,16 +270,10 @@ Status prepare_vehicle(const VehicleConfigT<S>& config, VehicleT<S>* vehicle, Di
     return st;
   }
   vehicle->shape_count = static_cast<std::int32_t>(config.shape.size());
-  using W = WideOf<S>;
-  W largest(0);
   for (std::size_t i = 0; i < config.shape.size(); ++i) {
-    const Vec2T<S>& p = config.shape[i];
-    vehicle->shape[i] = p;
-    const W x = static_cast<W>(p.x);
-    const W y = static_cast<W>(p.y);
-    largest = max_of(largest, x * x + y * y);  // exact squares of float in double, one rounding
+    vehicle->shape[i] = config.shape[i];
   }
-  vehicle->max_radius_wide = sqrt(largest);
+  vehicle->max_radius_wide = shape_radius(config.shape);
   vehicle->max_radius = round_up<S>(widen_up(vehicle->max_radius_wide, 2));
   vehicle->braking_count = static_cast<std::int32_t>(config.braking.size());
   for (std::size_t j = 0; j < config.braking.size(); ++j) {
@@ -265,6 +285,14 @@ Status prepare_vehicle(const VehicleConfigT<S>& config, VehicleT<S>* vehicle, Di
   if (config.has_scanner) {
     vehicle->scanner.config = config.scanner;
     prepare_scan_rays(&vehicle->scanner);
+  }
+  vehicle->has_physics = config.has_physics;
+  vehicle->uses_physics = config.has_physics && !config.paper_braking_model;
+  if (config.has_physics) {
+    if (const Status st = prepare_physics(config.physics, vehicle->max_radius_wide, &vehicle->physics, d);
+        st != Status::safe) {
+      return st;  // not reached: validate_vehicle ran the same preparation
+    }
   }
   return accept(d);
 }
