@@ -115,3 +115,8 @@ target_compile_options(sams_export_tests PRIVATE -Wall -Wextra)
 add_dependencies(sams_export_tests sams)
 gtest_discover_tests(sams_export_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 sams_trace_gtest(sams_export_tests LABELS cli SOURCES tests/export_test.cpp)
+
+# BM-3 for the evidence: the configured vehicle's physics over its velocity domain, and the survey.
+add_executable(sams_physics_check tools/physics_check.cpp)
+target_link_libraries(sams_physics_check PRIVATE sams_config sams_judge nlohmann_json::nlohmann_json)
+target_compile_options(sams_physics_check PRIVATE -Wall -Wextra)

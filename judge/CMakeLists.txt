@@ -7,6 +7,8 @@ find_package(nlohmann_json 3 REQUIRED)
 set(SAMS_JUDGE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/verdict.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bm.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bm3.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bm3_survey.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/core_run.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/domain.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scan_extents.cpp

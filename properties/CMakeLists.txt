@@ -25,15 +25,7 @@ foreach(group IN LISTS SAMS_PROPERTY_GROUPS SAMS_REFERENCE_PROPERTY_GROUPS)
     target_link_libraries(properties_${group} PRIVATE sams_judge)
     set(cases 60)
   endif()
-  # BM-3 as SPEC words it fails on known vehicles (A3a, and eq. 12's missing cross term; see
-  # reference/SIMULATOR.md): the literal property stays out of the fast tier, which must stay
-  # green on regressions; the nightly tier and the evidence report run it and show it failing,
-  # and the BM3Finding.* tests pin each counterexample.
-  set(filter "")
-  if(group STREQUAL "bm3")
-    set(filter "--gtest_filter=-BM3.simulatedStopNeverExceedsTheBrakingModel")
-  endif()
-  add_test(NAME properties_${group} COMMAND properties_${group} ${filter})
+  add_test(NAME properties_${group} COMMAND properties_${group})
   sams_req_labels(req ${group}_props.cpp)  # the union of its properties' REQ marks
   set_tests_properties(properties_${group} PROPERTIES LABELS "properties;${req}"
                        ENVIRONMENT "RC_PARAMS=seed=${SAMS_PROPERTY_SEED} max_success=${cases}")

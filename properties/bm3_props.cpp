@@ -1,22 +1,22 @@
 // SPDX-License-Identifier: MIT
-// BM-3: physics. Random vehicles of the kinds A3 allows (Coulomb, proportional, power-limited
-// brakes, in random layouts, alone and mixed) braked in the paper's §6.2 simulator
-// (reference/simulator.hpp); their straight braking table is measured in the same simulator and BM
-// is the float32 core's enclosure of BM on the point box (what the zone is built from).
+// BM-3: physics. Random vehicles of the kinds BM* admits (Coulomb, proportional, power brakes, in
+// random layouts, alone and mixed, with the mass centre off the x axis and extra inertia) braked in
+// the paper's §6.2 simulator (reference/simulator.hpp); their straight braking table is measured
+// in the same simulator, and the bound is the float32 core's enclosure on the point box (what the
+// zone is built from).
 //
-//  - BM3_simulatedStopNeverExceedsTheBrakingModel: the requirement as written. A3a is an
-//    approximation (reference/SIMULATOR.md, reference/tests/simulator_test.cpp BM3Finding.*):
-//    this property finds its counterexamples and keeps the shrunk one; it is expected to FAIL
-//    until BM-3's scope or the braking model changes. It is not weakened to pass.
-//  - BM3_stopWithinTheModelWhenCurvedBrakingIsNoSlowerThanStraightBrakingFromU: the part of BM-3
-//    that is a theorem. Whenever the simulated characteristic time of the motion, alpha / w (s / v
+//  - BM3_simulatedStopNeverExceedsBmStar: the requirement (docs/requirements.md §4 BM-3): BM*
+//    (docs/braking-model.md) bounds every stop. The paper's BM does not (A3a; see
+//    judge/bm3_survey.hpp for the side-by-side survey and BM3Finding.* for the pinned cases).
+//  - BM3_stopWithinTheModelWhenCurvedBrakingIsNoSlowerThanStraightBrakingFromU: the part of the
+//    paper's BM that is a theorem. Whenever the simulated characteristic time of the motion, alpha / w (s / v
 //    when straight), is at most that of straight braking from u = sqrt(v^2 + D^2 w^2) in the same
 //    simulator (A3a and eq. (12) in the form BM uses them), BM must cover the stop: what remains
 //    are A3b/A3c (convex interpolation, cubic extrapolation) and the core's arithmetic.
 //  - BM3_viscousBrakingViolatesTheModel: the negative control. Every viscous-dominated vehicle
 //    (viscous brakes plus a Coulomb floor of at most 20 % at v_max, so that it stops at all)
-//    exceeds BM from a one-measurement table somewhere on the straight line below v_max; the
-//    property is "for every such vehicle there exists a violation".
+//    exceeds BM from a one-measurement table somewhere on the straight line below v_max, and BM*
+//    refuses it (physics_brake_viscous).
 //
 // A failing case is written as a simulator case (vehicle file + table speeds + (v, w)) to
 // corpus/regressions/properties/simulator/NAME.json (a subfolder: `sams replay` reads the
@@ -126,6 +126,14 @@ rc::Gen<SimVehicle> allowed_vehicle() {
       b.c = b.kind == BrakeKind::coulomb ? force : b.kind == BrakeKind::proportional ? force / v.v_max : force * v.v_max;
       v.brakes.push_back(b);
     }
+    if (*sams::gen::in_range(0, 3) == 0) {
+      // The mass centre off the x axis (a payload), and up to 50 % more inertia about it.
+      v.explicit_moments = true;
+      v.cx = fp.cx + (x1 - x0) * *sams::gen::uniform(-0.2f, 0.2f);
+      v.cy = fp.cy + (y1 - y0) * *sams::gen::uniform(-0.2f, 0.2f);
+      const double about_centre = fp.inertia_about(v.mass, fp.cx, fp.cy) * *sams::gen::uniform(0.8f, 1.5f);
+      v.inertia = about_centre + v.mass * (v.cx * v.cx + v.cy * v.cy);
+    }
     return v;
   });
 }
@@ -200,15 +208,21 @@ void classify(const Drawn& d) {
 }  // namespace
 
 // REQ: BM-3
-RC_GTEST_PROP(BM3, simulatedStopNeverExceedsTheBrakingModel, ()) {
-  const Drawn d = draw_allowed();
+RC_GTEST_PROP(BM3, simulatedStopNeverExceedsBmStar, ()) {
+  Drawn d = draw_allowed();
+  d.c.vehicle = float_vehicle(d.c.vehicle);  // the numbers the core's physics holds
+  d.table = measure_table(d.c.vehicle, d.c.speeds);
   classify(d);
+  RC_CLASSIFY(d.c.vehicle.cy != 0, "mass centre off the x axis");
   RC_ASSERT(d.table.status == SimStatus::ok);  // allowed kinds always stop
-  const Bm3Check r = check_bm3(d.c.vehicle, d.table.core, d.c.v, d.c.w);
-  RC_PRE(r.core_status == Status::safe);  // u beyond 1.5 v_m after float rounding
+  const Bm3Check r = check_bm3(d.c.vehicle, d.table.core, d.c.v, d.c.w, {}, Model::star);
+  // u* beyond 1.5 v_m after float rounding, or a layout BM* refuses (rho above 1000: brakes of a
+  // kind next to one point of the y axis): outside the domain.
+  RC_CLASSIFY(r.core_status == Status::physics_dissipation_ratio_too_large, "refused: rho above 1000");
+  RC_PRE(r.core_status == Status::safe);
   RC_ASSERT(r.sim_status == SimStatus::ok);
-  keep_if_failing(r.holds, d.c, "BM3_simulatedStopNeverExceedsTheBrakingModel", r,
-                  "the simulated stop exceeds BM: " + describe(d.c, r));
+  keep_if_failing(r.holds, d.c, "BM3_simulatedStopNeverExceedsBmStar", r,
+                  "the simulated stop exceeds BM*: " + describe(d.c, r));
 }
 
 // REQ: BM-3
@@ -268,4 +282,6 @@ RC_GTEST_PROP(BM3, viscousBrakingViolatesTheModel, ()) {
   }
   keep_if_failing(found, c, "BM3_viscousBrakingViolatesTheModel", last,
                   "no violation found for a viscous-dominated vehicle on 63 straight speeds");
+  const Bm3Check star = check_bm3(c.vehicle, one.core, c.v, c.w, {}, Model::star);
+  RC_ASSERT(star.core_status == Status::physics_brake_viscous);  // BM* refuses what A3b excludes
 }

@@ -63,14 +63,14 @@ add_executable(sams_availability tools/availability_main.cpp)
 target_link_libraries(sams_availability PRIVATE sams_simulator)
 target_compile_options(sams_availability PRIVATE -Wall -Wextra)
 
-add_executable(sams_simulator_tests tests/simulator_test.cpp)
+add_executable(sams_simulator_tests tests/simulator_test.cpp tests/bm_star_test.cpp)
 target_link_libraries(sams_simulator_tests PRIVATE sams_simulator nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_options(sams_simulator_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(sams_simulator_tests PRIVATE SAMS_REPO_ROOT_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(sams_simulator_tests
   PROPERTIES LABELS reference
   DISCOVERY_TIMEOUT 60)
-sams_trace_gtest(sams_simulator_tests LABELS reference SOURCES tests/simulator_test.cpp)
+sams_trace_gtest(sams_simulator_tests LABELS reference SOURCES tests/simulator_test.cpp tests/bm_star_test.cpp)
 # Boost.Geometry 1.74's envelope and rescale code trips gcc 12's -Wmaybe-uninitialized (in Boost).
 set_source_files_properties(availability.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 

@@ -59,7 +59,22 @@ struct Motion {
 
 double sign_of(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }
 
+/// The mass distribution as the motion needs it: J about C0's origin per unit mass, and the mass
+/// centre's y (the parallel-axis theorem gives J about any centre (0, R) from these).
+struct Moments {
+  double j0_per_mass = 0;
+  double gy = 0;
+};
+
+Moments moments_of(const SimVehicle& vehicle, const Footprint& fp) {
+  if (vehicle.explicit_moments) {
+    return {vehicle.inertia / vehicle.mass, vehicle.cy};
+  }
+  return {fp.mean_xx + fp.mean_yy, fp.cy};
+}
+
 Motion motion_of(const SimVehicle& vehicle, const Footprint& fp, double v, double w) {
+  const Moments mo = moments_of(vehicle, fp);
   Motion m;
   m.sign_v = sign_of(v);
   m.sign_w = sign_of(w);
@@ -80,8 +95,8 @@ Motion motion_of(const SimVehicle& vehicle, const Footprint& fp, double v, doubl
     const double r = m.cy;
     m.path = true;
     m.z0 = std::fabs(v);
-    // J_c / R^2 = m mean |p - c|^2 / R^2 with c = (0, R), written without R^2 (no overflow).
-    const double mean = fp.mean_xx / (r * r) + fp.mean_yy / (r * r) - 2.0 * fp.cy / r + 1.0;
+    // J_c / R^2 = (J_0 / m - 2 y_g R + R^2) / R^2 about c = (0, R), written without R^2 (no overflow).
+    const double mean = mo.j0_per_mass / (r * r) - 2.0 * mo.gy / r + 1.0;
     m.inertia = vehicle.mass * mean;
     m.inertia_physical = std::isfinite(r * r) ? vehicle.mass * mean * r * r : kInf;
     for (std::size_t i = 0; i < vehicle.brakes.size(); ++i) {
@@ -96,7 +111,7 @@ Motion motion_of(const SimVehicle& vehicle, const Footprint& fp, double v, doubl
   }
   m.path = false;
   m.z0 = std::fabs(w);
-  m.inertia = fp.inertia_about(vehicle.mass, 0.0, m.cy);
+  m.inertia = vehicle.mass * (mo.j0_per_mass - 2.0 * mo.gy * m.cy + m.cy * m.cy);
   m.inertia_physical = m.inertia;
   for (std::size_t i = 0; i < vehicle.brakes.size(); ++i) {
     m.lever[i] = std::hypot(vehicle.brakes[i].x, vehicle.brakes[i].y - m.cy);
@@ -174,19 +189,8 @@ struct Integral {
   std::int64_t steps = 0;
 };
 
-/// The breakpoints of the pieces in y: 0, the power brakes' creep kinks, 1.
-std::vector<double> pieces(const SimVehicle& vehicle, const Motion& m) {
-  std::vector<double> y = {0.0, 1.0};
-  for (std::size_t i = 0; i < vehicle.brakes.size(); ++i) {
-    if (vehicle.brakes[i].kind == BrakeKind::power && m.lever[i] > 0) {
-      const double zk = kPowerCreepSpeed / m.lever[i];  // z at which w_i = creep speed
-      if (zk < m.z0) y.push_back(std::sqrt(zk / m.z0));
-    }
-  }
-  std::sort(y.begin(), y.end());
-  y.erase(std::unique(y.begin(), y.end()), y.end());
-  return y;
-}
+/// The breakpoints of the pieces in y: the force laws are smooth for w > 0, so one piece.
+std::vector<double> pieces() { return {0.0, 1.0}; }
 
 Integral integrate(const Integrand& f, const std::vector<double>& y, double tolerance_q,
                    const SimOptions& options) {
@@ -291,7 +295,7 @@ double brake_force(const Brake& brake, double w) {
   switch (brake.kind) {
     case BrakeKind::coulomb: return brake.c;
     case BrakeKind::proportional: return brake.c * w;
-    case BrakeKind::power: return brake.c / std::max(w, kPowerCreepSpeed);
+    case BrakeKind::power: return w > 0 ? brake.c / w : 0.0;  // standing still, it does no work
     case BrakeKind::viscous: return brake.c * w * w;
   }
   return 0;
@@ -348,7 +352,7 @@ StopResult simulate_stop(const SimVehicle& vehicle, double v, double w, const Si
     r.status = SimStatus::never_stops;
     return r;
   }
-  const std::vector<double> y = pieces(vehicle, m);
+  const std::vector<double> y = pieces();
   const double tolerance_q = options.halving_tolerance / m.lever_bound;
   const Integral q = integrate(Integrand{&vehicle, &m, false}, y, tolerance_q, options);
   StopResult r = result_of(m, q.value);
@@ -382,7 +386,20 @@ StopResult simulate_stop_in_time(const SimVehicle& vehicle, double v, double w, 
   // Time to standstill from the speed-domain integral, only to size the steps.
   const StopResult ref = simulate_stop(vehicle, v, w);
   const double dt = ref.time / static_cast<double>(steps);
-  auto accel = [&](double z) { return -resisting(vehicle, m, std::max(z, 0.0)) / m.inertia; };
+  // F = c / w diverges at standstill, where RK4's stages would meet it: here (only) power brakes
+  // are capped at c / kPowerCreepSpeed, which moves a stop by at most m w_c^3 / (6 c).
+  auto accel = [&](double z) {
+    const double zz = std::max(z, 0.0);
+    double g = 0;
+    for (std::size_t i = 0; i < vehicle.brakes.size(); ++i) {
+      const double r = m.lever[i];
+      if (r > 0) {
+        const Brake& b = vehicle.brakes[i];
+        g += (b.kind == BrakeKind::power ? b.c / std::max(zz * r, kPowerCreepSpeed) : brake_force(b, zz * r)) * r;
+      }
+    }
+    return -g / m.inertia;
+  };
   struct State {
     double z, q;
   };
@@ -462,13 +479,61 @@ MeasuredTable measure_table(const SimVehicle& vehicle, std::span<const double> s
   return t;
 }
 
-CoreBm core_braking_model(const SimVehicle& vehicle, std::span<const BrakingMeasurement> table, float v, float w) {
+SimVehicle float_vehicle(const SimVehicle& vehicle) {
+  SimVehicle f = vehicle;
+  f.mass = static_cast<float>(vehicle.mass);
+  for (Brake& b : f.brakes) {
+    b.x = static_cast<float>(b.x);
+    b.y = static_cast<float>(b.y);
+    b.c = static_cast<float>(b.c);
+  }
+  if (!vehicle.explicit_moments) {
+    const Footprint fp = footprint_of(vehicle.shape);
+    f.explicit_moments = true;
+    f.inertia = fp.inertia_about(vehicle.mass, 0.0, 0.0);
+    f.cx = fp.cx;
+    f.cy = fp.cy;
+  }
+  f.inertia = round_up_float(f.inertia);
+  f.cx = static_cast<float>(f.cx);
+  f.cy = static_cast<float>(f.cy);
+  return f;
+}
+
+CorePhysics core_physics(const SimVehicle& vehicle) {
+  CorePhysics p;
+  const SimVehicle f = float_vehicle(vehicle);
+  for (const Brake& b : f.brakes) {
+    p.brakes.push_back(sams::Brake{{static_cast<float>(b.x), static_cast<float>(b.y)}, b.kind, static_cast<float>(b.c)});
+  }
+  p.mass = static_cast<float>(f.mass);
+  p.inertia = static_cast<float>(f.inertia);
+  p.centroid = {static_cast<float>(f.cx), static_cast<float>(f.cy)};
+  return p;
+}
+
+PhysicsConfig CorePhysics::config() const {
+  PhysicsConfig c;
+  c.mass = mass;
+  c.brakes = brakes;
+  c.inertia = inertia;
+  c.centroid = centroid;
+  return c;
+}
+
+CoreBm core_braking_model(const SimVehicle& vehicle, std::span<const BrakingMeasurement> table, float v, float w,
+                          Model model) {
   CoreBm out;
   VehicleConfig config;
   config.shape = vehicle.shape;
   config.braking = table;
   config.latency = 0.0f;
   config.arc_segments = kDefaultArcSegments;
+  const CorePhysics physics = core_physics(vehicle);
+  if (model == Model::star) {
+    config.has_physics = true;
+    config.physics = physics.config();
+  }
   const auto prepared = std::make_unique<Vehicle>();
   out.status = prepare_vehicle(config, prepared.get(), &out.diagnostic);
   if (out.status != Status::safe) return out;
@@ -493,11 +558,11 @@ bool same_sign_or_zero(double x, double sign) { return x == 0 || sign_of(x) == s
 }  // namespace
 
 Bm3Check check_bm3(const SimVehicle& vehicle, std::span<const BrakingMeasurement> table, float v, float w,
-                   const SimOptions& options) {
+                   const SimOptions& options, Model model) {
   Bm3Check c;
-  c.bm = core_braking_model(vehicle, table, v, w);
+  c.bm = core_braking_model(vehicle, table, v, w, model);
   c.core_status = c.bm.status;
-  c.stop = simulate_stop(vehicle, v, w, options);
+  c.stop = simulate_stop(model == Model::star ? float_vehicle(vehicle) : vehicle, v, w, options);
   c.sim_status = c.stop.status;
   if (c.core_status != Status::safe || c.sim_status != SimStatus::ok) {
     c.holds = false;

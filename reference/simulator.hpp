@@ -7,12 +7,13 @@
 // (straight translation for w = 0, rotation about the origin for v = 0). Each brake sits at a point
 // b_i of the robot frame and pulls against that point's velocity with a force F_i(w_i) that depends
 // only on the point's speed w_i:
-//   coulomb F = c, proportional F = c w, power F = c / max(w, kPowerCreepSpeed) (c in W),
-//   viscous F = c w^2.
+//   coulomb F = c, proportional F = c w, power F = c / w (c in W; a power brake that stands
+//   still, at the centre of rotation, does no work), viscous F = c w^2.
 // On the circle the state is one number, the angular speed W >= 0 about c; every brake point moves
 // at w_i = W r_i with lever r_i = |b_i - c|, and (paper eq. 72, generalised to speed-dependent forces)
 //   J_c dW/dt = -G(W),  G(W) = sum_i F_i(W r_i) r_i,  dalpha/dt = sign(w) W,  s = alpha v / w,
-// with J_c = m * mean over the footprint of |p - c|^2 (exact polygon area moments, paper eq. 71).
+// with J_c = m * mean over the footprint of |p - c|^2 (exact polygon area moments, paper eq. 71), or
+// from the vehicle's own J about the origin and mass centre (`explicit_moments`, parallel axes).
 // Straight braking is the same equation with levers 1 and J = m (the coordinate is s).
 //
 // Integration. The forces depend on the speed only (A3d), so W decreases strictly while the vehicle
@@ -21,18 +22,18 @@
 // The standstill is then the end of the integration interval, located exactly (no event search),
 // also for proportional brakes, whose time to standstill is infinite while their distance is
 // finite. The variable is W = W0 y^2 (y in [0, 1]; it grades the steps towards the standstill,
-// where a small Coulomb part under large viscous forces puts the integrand's peak), the interval
-// is split at the power brakes' creep-speed kinks, and each piece is integrated with RK4 steps
+// where a small Coulomb part under large viscous forces puts the integrand's peak), and the interval
+// is integrated with RK4 steps
 // (for a right-hand side free of q, RK4 is Simpson's rule) of equal size. The number of steps is
 // doubled until halving the step changes the stop displacement of every footprint point by less
 // than `SimOptions::halving_tolerance` (1e-10 m by default; BM-3 asks for 1e-6 m); the result is the
 // finer one, and `StopResult::halving_change` is that last change. A time-domain RK4 integration
 // with an event-located final step (`simulate_stop_in_time`) cross-checks the change of variables.
 //
-// Power brakes: F = c / w diverges as w -> 0. The force is capped at c / kPowerCreepSpeed, i.e. a
-// power-limited drive becomes force-limited below 1 cm/s (a motor's torque limit). Both parts are
-// kinds that A3b-c allow (constant power above, constant force below), so the capped brake still
-// obeys A3; the cap changes a stop by m w_c^3 / (6 c) (8e-9 m for 80 kg, 200 W).
+// Power brakes: F = c / w diverges as w -> 0, but its power c does not, and the speed-domain
+// integrand (J W / G(W) with G ~ c / W) is smooth: no cap is needed. Only the time-domain
+// cross-check caps the force at c / kPowerCreepSpeed (its RK4 stages evaluate G at W = 0), which
+// moves a stop by m w_c^3 / (6 c) (8e-9 m for 80 kg, 200 W).
 //
 // Viscous brakes alone never stop the vehicle: G ~ W^2 makes the distance diverge logarithmically.
 // The simulator reports `never_stops` for them (and whenever no brake of another kind has a
@@ -56,7 +57,7 @@ using BrakeKind = sams::BrakeKind;
 
 [[nodiscard]] const char* brake_kind_name(BrakeKind kind);
 
-/// Below this speed (m/s) a power brake's force c / w is capped at c / kPowerCreepSpeed.
+/// The time-domain cross-check caps a power brake's force c / w at c / kPowerCreepSpeed.
 inline constexpr double kPowerCreepSpeed = 0.01;
 
 struct Brake {
@@ -173,8 +174,25 @@ struct CoreBm {
   BrakingBox box{};
 };
 
+/// Which step 1 the core runs: the paper's BM, or BM* from the vehicle's physics.
+enum class Model : std::uint8_t { paper, star };
+
+/// The vehicle with every number the core takes as float32 rounded to it (the inertia upwards)
+/// and its moments explicit: the core and the simulator then see the same vehicle.
+[[nodiscard]] SimVehicle float_vehicle(const SimVehicle& vehicle);
+
+/// The core's physics of `vehicle` (of float_vehicle(vehicle)); config() points into it.
+struct CorePhysics {
+  std::vector<sams::Brake> brakes;
+  float mass = 0;
+  float inertia = 0;
+  Vec2 centroid{};
+  [[nodiscard]] PhysicsConfig config() const;
+};
+[[nodiscard]] CorePhysics core_physics(const SimVehicle& vehicle);
+
 [[nodiscard]] CoreBm core_braking_model(const SimVehicle& vehicle, std::span<const BrakingMeasurement> table,
-                                        float v, float w);
+                                        float v, float w, Model model = Model::paper);
 
 /// One BM-3 comparison: the simulated stop against the core's enclosure of BM.
 struct Bm3Check {
@@ -194,8 +212,10 @@ struct Bm3Check {
 };
 
 /// Simulates (v, w) and compares with BM of `table` (measured beforehand in the same simulator).
+/// With Model::star the simulated vehicle is float_vehicle(vehicle) and the table should be
+/// measured on it too.
 [[nodiscard]] Bm3Check check_bm3(const SimVehicle& vehicle, std::span<const BrakingMeasurement> table, float v,
-                                 float w, const SimOptions& options = {});
+                                 float w, const SimOptions& options = {}, Model model = Model::paper);
 
 /// A rejected vehicle file: a status name (the JSON `status` of `sams simulate`) and one sentence.
 struct FileError {

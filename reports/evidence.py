@@ -29,6 +29,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from export_plot import export_html, step_export
+from physics_section import physics_html
 from markdown_table import markdown_table, section as markdown_section
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -419,11 +420,27 @@ def build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed, matrix)
         if rid == "OVF-1" and fuzz:
             entry["cases"] += sum(t.get("execs", 0) for t in fuzz.get("targets", {}).values()) if isinstance(
                 fuzz.get("targets"), dict) else 0
+        bm3_gap = None
         if rid == "BM-3" and sim:
-            parts.append("pass" if sim.get("holds") else "fail")
+            vehicle = sim.get("vehicle") or {}
             entry["cases"] += sim.get("cases", 0)
             entry["worst"] = sim.get("worst_ratio")
             entry["bound"] = 1.0
+            survey_ok = (sim.get("survey") or {}).get("bm_star_violations", 1) == 0
+            parts.append("pass" if survey_ok else "fail")
+            if vehicle.get("verdict") == "not judged":
+                # Judged for the configured vehicle or not at all: a stated gap, never a pass.
+                bm3_gap = vehicle.get("reason", "the configuration has no physics")
+                entry["note"] = f"not judged for this vehicle: {bm3_gap}"
+            elif vehicle:
+                parts.append("pass" if vehicle.get("verdict") == "pass" else "fail")
+                entry["worst_where"] = (f"{vehicle.get('model')} of {Path(vehicle.get('config', '')).name}, "
+                                        f"(v, w) = {vehicle.get('worst_at')}")
+                entry["note"] = (f"simulated stop / {vehicle.get('model')} over the vehicle's velocity domain "
+                                 f"({vehicle.get('cases')} motions: grid, random, directed search); "
+                                 "survey of random layouts in the physics section")
+            if "error" in sim:
+                parts.append("fail")
         if rid == "AV-1" and avail:
             holds = avail.get("holds")
             if holds is not None:
@@ -437,6 +454,8 @@ def build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed, matrix)
                              f"{paper:.0%}" if isinstance(paper, (int, float)) else "worst overestimation (1 measurement)"
                              ) + "; every figure in the availability table"
         entry["verdict"] = verdict(*parts)
+        if bm3_gap and entry["verdict"] != "fail":
+            entry["verdict"] = "not-judged"
         reqs.append(entry)
     return reqs
 
@@ -644,6 +663,7 @@ def write_page(out: Path, ev: dict) -> None:
                  f"v {z['v']}, w {z['w']} → {z.get('status')}, s {z.get('s')}, α {z.get('alpha')}, "
                  f"q {z.get('buffer_radius')}</figcaption></figure>")
     p.append(export_html(ev.get("export")))
+    p.append(physics_html(ev.get("physics")))
     p.append("<h3>Availability, buffer radius, cycle time, numerical error</h3>")
     p.extend(ev["plots"].values())
     av = ev.get("availability") or {}
@@ -817,7 +837,8 @@ def main() -> int:
     ct = step_ctest(build, out) if "ctest" not in skip else ctest_inventory(build)
     props = step_properties(build, a.tier, seed) if "properties" not in skip else {}
     survey = step_survey(build, a.tier, seed, a.quick) if "survey" not in skip else None
-    sim = step_json_tool(build, "sams_physics_check", ["--tier", a.tier], "physics check (BM-3)")
+    sim = step_json_tool(build, "sams_physics_check", ["--config", a.config, "--tier", a.tier, "--seed", str(seed)],
+                         "physics check (BM-3): the vehicle's BM* over its velocity domain, and the layout survey")
     avail = step_availability(build)
     bench = step_bench(build, "callgrind" not in skip) if "bench" not in skip else {"rows": [], "instructions_per_cycle_n8": None}
     fuzz_file = ROOT / "reports" / "fuzz" / "latest.json"

@@ -29,6 +29,7 @@
 
 #include "reference/availability.hpp"
 #include "reference/simulator.hpp"
+#include "reference/tests/bm3_grid.hpp"
 
 namespace {
 
@@ -36,55 +37,12 @@ using sams::BrakingMeasurement;
 using sams::Status;
 using sams::Vec2;
 using namespace sams::sim;
+using sams::sim::testing::GridReport;
+using sams::sim::testing::scan;
+using sams::sim::testing::describe;
+using namespace sams::sim::testing;
 
 constexpr double kPi = 3.14159265358979323846;
-
-std::vector<Vec2> demo_shape() { return {{0.45f, 0.3f}, {-0.25f, 0.3f}, {-0.25f, -0.3f}, {0.45f, -0.3f}}; }
-
-struct BrakeSpec {
-  double x, y, weight;
-};
-
-/// The SPEC §5 demo footprint (0.7 x 0.6 m, reference point 0.25 m from the back), 80 kg,
-/// v_max 2.5, brakes of one kind sharing `total` by weight.
-SimVehicle vehicle_with(BrakeKind kind, const std::vector<BrakeSpec>& layout, double total,
-                        std::vector<Vec2> shape = demo_shape(), double mass = 80.0) {
-  SimVehicle v;
-  v.shape = std::move(shape);
-  v.mass = mass;
-  v.v_max = 2.5;
-  double sum = 0;
-  for (const auto& b : layout) sum += b.weight;
-  for (const auto& b : layout) v.brakes.push_back({b.x, b.y, kind, total * b.weight / sum});
-  return v;
-}
-
-const std::vector<BrakeSpec> kAxle = {{0, 0.25, 1}, {0, -0.25, 1}};
-const std::vector<BrakeSpec> kAxle3to1 = {{0, 0.25, 3}, {0, -0.25, 1}};
-const std::vector<BrakeSpec> kAxle60to40 = {{0, 0.25, 0.6}, {0, -0.25, 0.4}};
-const std::vector<BrakeSpec> kFrontBack = {{0.3, 0, 1}, {-0.2, 0, 1}};
-const std::vector<BrakeSpec> kCorners = {{0.4, 0.25, 1}, {0.4, -0.25, 1}, {-0.2, 0.25, 1}, {-0.2, -0.25, 1}};
-const std::vector<BrakeSpec> kWideAxle = {{0, 0.3, 1}, {0, -0.3, 1}};
-const std::vector<BrakeSpec> kFrontAxle = {{0.35, 0.25, 1}, {0.35, -0.25, 1}};
-
-double total_for(BrakeKind k) {
-  // About 3 m/s^2 at v_max for 80 kg: 240 N, 96 N s/m (proportional), 600 W (power).
-  switch (k) {
-    case BrakeKind::coulomb: return 240;
-    case BrakeKind::proportional: return 96;
-    case BrakeKind::power: return 600;
-    case BrakeKind::viscous: return 38.4;
-  }
-  return 0;
-}
-
-std::vector<Vec2> round_shape() {
-  std::vector<Vec2> s;
-  for (int k = 0; k < 16; ++k) {
-    s.push_back({static_cast<float>(0.3 * std::cos(k * kPi / 8)), static_cast<float>(0.3 * std::sin(k * kPi / 8))});
-  }
-  return s;
-}
 
 // ---------------------------------------------------------------------------------------------
 
@@ -160,27 +118,22 @@ TEST(SimulatorAnalytic, ProportionalBrakingMatchesTheClosedForm) {
 }
 
 // REQ: BM-3
-TEST(SimulatorAnalytic, PowerBrakingMatchesTheClosedFormWithItsCreepCap) {
-  // Above the creep speed w_c the power is constant, below the force: from v >= w_c,
-  // s = m (v^3 - w_c^3) / (3 P) + m w_c^2 / (2 P / w_c) = m v^3 / (3 P) + m w_c^3 / (6 P).
+TEST(SimulatorAnalytic, PowerBrakingMatchesTheClosedForm) {
+  // Constant power P: the energy falls linearly, E = m v^2 / 2 - P t, and s = m v^3 / (3 P).
   const SimVehicle veh = vehicle_with(BrakeKind::power, kAxle, 600);
-  const double wc = kPowerCreepSpeed;
-  for (const double v : {0.05, 1.0, 2.5}) {
+  for (const double v : {0.005, 0.05, 1.0, 2.5}) {
     const StopResult r = simulate_stop(veh, v, 0);
-    EXPECT_NEAR(r.s, 80 * v * v * v / (3 * 600) + 80 * wc * wc * wc / (6 * 600), 1e-11) << v;
+    EXPECT_NEAR(r.s, 80 * v * v * v / (3 * 600), 1e-11) << v;
   }
-  // Below w_c it is a Coulomb brake with F = P / w_c.
-  EXPECT_NEAR(simulate_stop(veh, 0.005, 0).s, 80 * 0.005 * 0.005 / (2 * 600 / wc), 1e-14);
-  // Spin: the torque sum P_i / W does not depend on the levers (while w_i >= w_c).
+  // Spin: the torque sum P_i / W does not depend on the levers: alpha = J w^3 / (3 P).
   const Footprint fp = footprint_of(veh.shape);
   const double w = 2.0;
   const StopResult spin = simulate_stop(veh, 0, w);
-  const double wc_spin = wc / 0.25;  // W at which the brakes reach the creep speed
   const double j = fp.inertia_about(80, 0, 0);
-  // above: torque 600 / W; below: each brake force-limited, torque 600 * 0.25 / w_c.
-  const double expected = j * (w * w * w - wc_spin * wc_spin * wc_spin) / (3 * 600) +
-                          j * wc_spin * wc_spin / (2 * 600 * 0.25 / wc);
-  EXPECT_NEAR(spin.alpha, expected, 1e-11);
+  EXPECT_NEAR(spin.alpha, j * w * w * w / (3 * 600), 1e-11);
+  // A pivot about one brake: it stands still and does no work; the other brakes alone.
+  const StopResult pivot = simulate_stop(veh, 0.25 * w, w);
+  EXPECT_NEAR(pivot.alpha, fp.inertia_about(80, 0, 0.25) * w * w * w / (3 * 300), 1e-11);
 }
 
 // REQ: BM-3
@@ -442,56 +395,6 @@ TEST(SimulatorFile, MalformedFilesAreRejectedWithTheirStatus) {
 
 // ---------------------------------------------------------------------------------------------
 // BM-3 on a (v, w) grid.
-
-struct GridReport {
-  int checked = 0;
-  int violations = 0;
-  int rejected = 0;  ///< by the core (u beyond 1.5 v_m after rounding): skipped
-  double worst = 0;  ///< max of s_sim / s_BM and alpha_sim / alpha_BM
-  float worst_v = 0, worst_w = 0;
-  bool signs_agree = true;
-  Status table_status = Status::safe;
-};
-
-/// v = 1.5 v_max i / 24 (i = -4 .. 24: reverse, standstill, spin, up to 1.5 v_max) and
-/// w = 0.125 j (j = -36 .. 36), u = sqrt(v^2 + D^2 w^2) <= 1.5 v_max. The steps put exact pivots on
-/// brakes at |y| = 0.25 (v / w = 0.3125 / 1.25) and 0.2, 0.3 on the grid.
-GridReport scan(const SimVehicle& veh, int measurements) {
-  GridReport g;
-  const MeasuredTable t = measure_table(veh, equally_spaced_speeds(veh, measurements));
-  EXPECT_EQ(t.status, SimStatus::ok);
-  const double d = footprint_of(veh.shape).max_radius;
-  g.table_status = core_braking_model(veh, t.core, 0.0f, 0.0f).status;
-  if (g.table_status != Status::safe) return g;
-  for (int i = -4; i <= 24; ++i) {
-    for (int j = -36; j <= 36; ++j) {
-      const float v = static_cast<float>(1.5 * veh.v_max * i / 24), w = static_cast<float>(0.125 * j);
-      if (std::hypot(double{v}, d * w) > 1.5 * veh.v_max * (1 - 1e-6)) continue;
-      const Bm3Check c = check_bm3(veh, t.core, v, w);
-      if (c.core_status != Status::safe) {
-        ++g.rejected;
-        continue;
-      }
-      EXPECT_EQ(c.sim_status, SimStatus::ok);
-      ++g.checked;
-      g.signs_agree = g.signs_agree && c.signs_agree;
-      if (!c.holds) ++g.violations;
-      if (c.worst_ratio() > g.worst) {
-        g.worst = c.worst_ratio();
-        g.worst_v = v;
-        g.worst_w = w;
-      }
-    }
-  }
-  return g;
-}
-
-std::string describe(const GridReport& g) {
-  char b[200];
-  std::snprintf(b, sizeof b, "%d points, %d violations, worst stop/BM %.6f at (v, w) = (%g, %g)%s", g.checked,
-                g.violations, g.worst, g.worst_v, g.worst_w, g.rejected ? " (some rejected by the core)" : "");
-  return b;
-}
 
 void expect_holds(const char* what, const SimVehicle& veh) {
   for (const int m : {1, 2, 9}) {

@@ -186,5 +186,6 @@ using Brake = BrakeT<float>;
 using PhysicsConfig = PhysicsConfigT<float>;
 using VehicleConfig = VehicleConfigT<float>;
 using Vehicle = VehicleT<float>;
+using PreparedPhysics = PreparedPhysicsT<float>;
 
 }  // namespace sams
