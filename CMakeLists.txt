@@ -12,6 +12,12 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 add_compile_options(-ffp-contract=off)
+# GCC 12.2 (Debian 12) drops (double)(float) round trips in basic-block SLP vectorization at -O2
+# (tests/toolchain/slp_float_roundtrip.cpp, corpus/README.md): a rounding the reference and the
+# core rely on must not depend on the optimiser, so that pass is off for every GCC build.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-tree-slp-vectorize)
+endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(SAMS_COVERAGE "Instrument core/ for gcov line and branch coverage" OFF)

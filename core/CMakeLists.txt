@@ -28,6 +28,9 @@ target_link_libraries(sams_core PUBLIC m)
 # A C++ consumer instantiates the headers' inline code itself: without contraction, as the
 # core does, so that its results are the core's bit for bit (DET-1).
 target_compile_options(sams_core INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-ffp-contract=off>)
+# Consumers instantiate the core's templates too: GCC 12's SLP miscompile of (double)(float)
+# round trips (tests/toolchain/slp_float_roundtrip.cpp) must be off for them as well.
+target_compile_options(sams_core INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU>:-fno-tree-slp-vectorize>)
 
 # Install: headers, the static library, the CMake package (find_package(sams 0.2 CONFIG), target
 # sams::core) and a pkg-config file, all in COMPONENT core (cmake --install BUILD --component core).

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "judge/verdict.hpp"
+#include "reference/oracle_braking.hpp"
 #include "sams/types.hpp"
 
 namespace sams::judge {
@@ -24,9 +25,17 @@ inline long double radius_squared(const VehicleConfig& c) {
   return d2;
 }
 
-/// BM from SPEC §2 in long double, written from the formulas, not from core/.
+/// BM from SPEC §2 in long double, written from the formulas, not from core/. A configuration
+/// whose step 1 is BM* (physics) is evaluated by the MPFR oracle (the one BM* outside core/).
 inline void bm_long_double(const VehicleConfig& c, long double v, long double w, long double* s, long double* a) {
   using LD = long double;
+  if (c.has_physics && !c.paper_braking_model) {
+    const oracle::BrakingOracle star(c);
+    const BrakingConfigT<reference::Mp> r = star.bm(reference::Mp(static_cast<double>(v)), reference::Mp(static_cast<double>(w)));
+    *s = static_cast<LD>(static_cast<double>(r.s));
+    *a = static_cast<LD>(static_cast<double>(r.alpha));
+    return;
+  }
   const LD d = std::sqrt(radius_squared(c));
   const LD u = std::sqrt(v * v + d * d * w * w);
   const auto& t = c.braking;

@@ -124,12 +124,18 @@ inline Domain velocity_in_domain(const VehicleConfig& c, const VelocityBox& b) {
   if (b.v_min > b.v_max || b.w_min > b.w_max) return Domain::outside;
   const long double d2 = radius_squared(c);
   const long double limit = 1.5L * c.braking.back().v;
+  // BM*: the energy-equivalent speed u*^2 = v^2 - 2 y_g v w + (J / m) w^2 (docs/braking-model.md (3.1)).
+  const bool star = c.has_physics && !c.paper_braking_model;
+  const long double e_vw = star ? -static_cast<long double>(c.physics.centroid.y) : 0.0L;
+  const long double e_ww = star ? static_cast<long double>(c.physics.inertia) / c.physics.mass : d2;
   Domain verdict = Domain::inside;
   const float vs[2] = {b.v_min, b.v_max};
   const float ws[2] = {b.w_min, b.w_max};
   for (float v : vs) {
     for (float w : ws) {
-      const long double u = std::sqrt(static_cast<long double>(v) * v + d2 * w * w);
+      const long double lv = v;
+      const long double lw = w;
+      const long double u = std::sqrt(lv * lv + 2 * e_vw * lv * lw + e_ww * lw * lw);
       if (u > limit * (1 + 1e-5L)) return Domain::outside;
       if (u > limit * (1 - 1e-5L)) verdict = Domain::borderline;
     }
@@ -232,10 +238,60 @@ inline Domain scanner_in_domain(const VehicleConfig& c) {
   return combine(verdict, point_in_hull(std::vector<Vec2>(c.shape.begin(), c.shape.end()), Vec2{s.x, s.y}));
 }
 
-/// The configuration as a whole: finite, shape, table, latency, L, scanner.
+/// The physics rules (docs/requirements.md §5 `physics`): mass, brakes, coordinates, inertia, and
+/// the largest dissipation ratio rho <= 1000. rho's supremum is sampled over 1440 directions by the
+/// MPFR oracle; the core bounds it per sector (docs/braking-model.md §5), so within a factor 2 of
+/// the limit the rule is borderline, and a kind whose brakes all share one point of the y axis
+/// (rho unbounded at the pivot) is outside.
+inline Domain physics_in_domain(const VehicleConfig& c) {
+  if (!c.has_physics) return Domain::inside;
+  const PhysicsConfig& p = c.physics;
+  if (!std::isfinite(p.mass) || !std::isfinite(p.inertia) || !std::isfinite(p.centroid.x) ||
+      !std::isfinite(p.centroid.y)) {
+    return Domain::outside;
+  }
+  if (!(p.mass > 0) || p.mass > 1e6f) return Domain::outside;
+  if (p.brakes.empty() || p.brakes.size() > 16) return Domain::outside;
+  for (const Brake& b : p.brakes) {
+    if (!std::isfinite(b.at.x) || !std::isfinite(b.at.y) || !std::isfinite(b.c)) return Domain::outside;
+    if (std::fabs(b.at.x) > 100 || std::fabs(b.at.y) > 100) return Domain::outside;
+    if (static_cast<int>(b.kind) > 2) return Domain::outside;  // viscous (A3b) or not a kind
+    if (!(b.c > 0) || b.c > 1e7f) return Domain::outside;
+  }
+  if (std::fabs(p.centroid.x) > 100 || std::fabs(p.centroid.y) > 100) return Domain::outside;
+  const long double g2 = static_cast<long double>(p.centroid.x) * p.centroid.x +
+                         static_cast<long double>(p.centroid.y) * p.centroid.y;
+  const long double about_centroid = p.mass * g2;
+  if (p.inertia < about_centroid * (1 - 1e-12L)) return Domain::outside;
+  Domain verdict = p.inertia <= about_centroid * (1 + 1e-12L) ? Domain::borderline : Domain::inside;
+  for (int kind = 0; kind < 3; ++kind) {
+    int count = 0;
+    bool one_point_on_axis = true;
+    const Brake* first = nullptr;
+    for (const Brake& b : p.brakes) {
+      if (static_cast<int>(b.kind) != kind) continue;
+      ++count;
+      first = first != nullptr ? first : &b;
+      one_point_on_axis = one_point_on_axis && b.at.x == 0 && b.at.x == first->at.x && b.at.y == first->at.y;
+    }
+    if (count > 0 && one_point_on_axis) return Domain::outside;
+  }
+  const oracle::BrakingOracle star(c);
+  long double sup = 0;
+  const long double d = std::sqrt(radius_squared(c));
+  for (int k = 0; k < 1440; ++k) {
+    const double t = 2 * kPiL * k / 1440;
+    const reference::Mp v(std::cos(t));
+    const reference::Mp w(std::sin(t) / static_cast<double>(d));
+    sup = std::fmax(sup, static_cast<long double>(static_cast<double>(star.rho(v, w))));
+  }
+  return combine(verdict, sup > 2000 ? Domain::outside : sup > 500 ? Domain::borderline : Domain::inside);
+}
+
+/// The configuration as a whole: finite, shape, table, latency, L, scanner, physics.
 inline Domain config_in_domain(const VehicleConfig& c) {
   if (!finite_config(c) || !table_and_shape_in_domain(c)) return Domain::outside;
-  return combine(radius_in_domain(c), scanner_in_domain(c));
+  return combine(combine(radius_in_domain(c), scanner_in_domain(c)), physics_in_domain(c));
 }
 
 /// The rules on the braking box (SPEC §3 and the core's extension, both on alpha): |alpha| / L <
@@ -246,6 +302,21 @@ inline Domain config_in_domain(const VehicleConfig& c) {
 /// velocity box that is not outside.
 inline Domain braking_box_in_domain(const VehicleConfig& c, const VelocityBox& b) {
   using LD = long double;
+  if (c.has_physics && !c.paper_braking_model) {
+    // BM*'s box is an enclosure over sub-boxes (docs/braking-model.md §6), up to a few per cent
+    // above BM*'s supremum: judged from a grid of BM*, borderline within 5 %.
+    LD a_lo = 0, a_hi = 0;
+    for (int i = 0; i <= 8; ++i) {
+      for (int j = 0; j <= 8; ++j) {
+        LD s, a;
+        bm_long_double(c, b.v_min + (LD{b.v_max} - b.v_min) * i / 8, b.w_min + (LD{b.w_max} - b.w_min) * j / 8, &s, &a);
+        a_lo = i + j == 0 ? a : std::fmin(a_lo, a);
+        a_hi = i + j == 0 ? a : std::fmax(a_hi, a);
+      }
+    }
+    const LD limit = static_cast<LD>(c.arc_segments) * (kPiL / 2);
+    return combine(at_most(std::fmax(std::fabs(a_lo), std::fabs(a_hi)), limit, 0.05L), at_most(a_hi - a_lo, 2 * kPiL, 0.05L));
+  }
   const auto candidates = [](LD lo, LD hi) {
     std::vector<LD> out{lo, hi};
     if (lo < 0 && hi > 0) out.push_back(0);

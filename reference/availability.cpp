@@ -205,13 +205,17 @@ bool in_swept_set(std::span<const Vec2> shape, double s, double alpha, double x,
 }
 
 ZoneArea zone_area(std::span<const Vec2> shape, std::span<const BrakingMeasurement> table, const VelocityBox& box,
-                   int arc_segments) {
+                   int arc_segments, const PhysicsConfig* physics) {
   ZoneArea out;
   VehicleConfig config;
   config.shape = shape;
   config.braking = table;
   config.latency = 0.0f;
   config.arc_segments = arc_segments;
+  if (physics != nullptr) {
+    config.has_physics = true;
+    config.physics = *physics;
+  }
   const auto vehicle = std::make_unique<Vehicle>();
   out.status = prepare_vehicle(config, vehicle.get(), &out.diagnostic);
   if (out.status != Status::safe) return out;
@@ -428,6 +432,47 @@ std::string availability_json(const SimVehicle& vehicle, AvailabilitySetup setup
                       {"area_growth", growth},
                       {"max_q", qmax},
                       {"max_q_a_plus_q_b", qn_max}};
+  }
+  // What BM* costs (docs/braking-model.md): zone area over the true braking area under BM and
+  // under BM* of the same table, straight, on the paper's aggressive curve (Fig. 18) and
+  // spinning, for every table; and on straight driving with the encoder error, BM*'s zone over BM's.
+  {
+    const CorePhysics physics = core_physics(vehicle);
+    const PhysicsConfig pc = physics.config();
+    json star = json::object();
+    const std::vector<std::pair<std::string, std::pair<float, float>>> motions = {
+        {"straight", {2.0f, 0.0f}}, {"curved", {1.85f, 1.5f}}, {"spin", {0.0f, 1.5f}}};
+    for (std::size_t t = 0; t < tables.size(); ++t) {
+      json rows = json::object();
+      for (const auto& [name, vw] : motions) {
+        const auto [v, w] = vw;
+        const StopResult r = simulate_stop(vehicle, v, w);
+        const double truth = swept_area(vehicle.shape, r.s, r.alpha).estimate;
+        const ZoneArea paper = zone_area(vehicle.shape, tables[t].core, VelocityBox{v, v, w, w}, setup.arc_segments);
+        const ZoneArea bms = zone_area(vehicle.shape, tables[t].core, VelocityBox{v, v, w, w}, setup.arc_segments, &pc);
+        rows[name] = {{"v", v}, {"w", w},
+                      {"bm", paper.status == Status::safe ? json(paper.area / truth) : json(nullptr)},
+                      {"bm_star", bms.status == Status::safe ? json(bms.area / truth) : json(nullptr)}};
+      }
+      star[std::to_string(setup.measurement_counts[t])] = rows;
+    }
+    double growth = 0;
+    double growth_v = 0;
+    for (const double v : setup.v_grid) {
+      if (v <= 0) continue;
+      const VelocityBox box = encoder_box(v, 0.0, setup.encoder_error, setup.track_width);
+      const ZoneArea paper = zone_area(vehicle.shape, tables[two].core, box, setup.arc_segments);
+      const ZoneArea bms = zone_area(vehicle.shape, tables[two].core, box, setup.arc_segments, &pc);
+      if (paper.status != Status::safe || bms.status != Status::safe) continue;
+      if (bms.area / paper.area > growth) {
+        growth = bms.area / paper.area;
+        growth_v = v;
+      }
+    }
+    doc["bm_star"] = {{"motions", star},
+                      {"straight_encoder_growth", {{"max", growth}, {"v", growth_v},
+                                                   {"measurements", setup.measurement_counts[two]},
+                                                   {"error", setup.encoder_error}}}};
   }
   doc["paper"] = {{"straight_overestimation", {{"1", 0.39}, {"2", 0.12}, {"9", 0.01}}},
                   {"worst_overestimation", {{"1", 0.62}, {"2", 0.34}, {"9", 0.27}}},

@@ -60,8 +60,9 @@ struct ZoneArea {
 };
 
 /// The float32 core's zone (latency 0, L = arc_segments, no scanner) for the velocity box.
+/// With `physics`, step 1 is BM* (docs/braking-model.md).
 [[nodiscard]] ZoneArea zone_area(std::span<const Vec2> shape, std::span<const BrakingMeasurement> table,
-                                 const VelocityBox& box, int arc_segments = 8);
+                                 const VelocityBox& box, int arc_segments = 8, const PhysicsConfig* physics = nullptr);
 
 /// The +-error wheel-encoder box of a differential drive with wheels at y = +-track/2: the
 /// bounding box of (v, w) over the four corners of the wheel-speed rectangle

@@ -19,6 +19,43 @@ BrakingOracle::BrakingOracle(const VehicleConfig& config) : latency_(config.late
     largest = std::max(largest, Mp(x * x + y * y));
   }
   d_ = sqrt(largest);
+  star_ = config.has_physics && !config.paper_braking_model;
+  if (star_) {
+    e_vw_ = -Mp(config.physics.centroid.y);
+    e_ww_ = Mp(config.physics.inertia) / Mp(config.physics.mass);
+    for (const Brake& b : config.physics.brakes) {
+      brakes_.push_back({Mp(b.at.x), Mp(b.at.y), Mp(b.c), static_cast<int>(b.kind)});
+    }
+  }
+}
+
+Mp BrakingOracle::rho(const Mp& v, const Mp& w) const {
+  // docs/braking-model.md (4.2), from its formulas: per kind present, straight dissipation at
+  // the same energy over curved dissipation; the largest. A power brake that stands still (at
+  // the centre of rotation) does no work.
+  if (v == 0 && w == 0) {
+    return Mp(1);
+  }
+  const Mp u2 = v * v + 2 * e_vw_ * v * w + e_ww_ * w * w;
+  Mp total[3] = {Mp(0), Mp(0), Mp(0)};
+  Mp curved[3] = {Mp(0), Mp(0), Mp(0)};
+  for (const OracleBrake& b : brakes_) {
+    const Mp zx = v - b.y * w;
+    const Mp zy = b.x * w;
+    const Mp speed2 = zx * zx + zy * zy;
+    total[b.kind] += b.c;
+    if (b.kind == 0) curved[0] += b.c * sqrt(speed2);
+    if (b.kind == 1) curved[1] += b.c * speed2;
+    if (b.kind == 2 && speed2 > 0) curved[2] += b.c;
+  }
+  const Mp straight[3] = {total[0] * sqrt(u2), total[1] * u2, total[2]};
+  Mp r(0);
+  for (int e = 0; e < 3; ++e) {
+    if (total[e] > 0) {
+      r = std::max(r, Mp(straight[e] / curved[e]));
+    }
+  }
+  return r;
 }
 
 Mp BrakingOracle::tau(const Mp& u) const {
@@ -37,6 +74,11 @@ Mp BrakingOracle::tau(const Mp& u) const {
 }
 
 BrakingConfigT<Mp> BrakingOracle::bm(const Mp& v, const Mp& w) const {
+  if (star_) {
+    const Mp u = sqrt(v * v + 2 * e_vw_ * v * w + e_ww_ * w * w);
+    const Mp time = rho(v, w) * tau(u) + latency_;
+    return {time * v, time * w};
+  }
   const Mp u = sqrt(v * v + d_ * d_ * w * w);
   const Mp time = tau(u) + latency_;
   return {time * v, time * w};

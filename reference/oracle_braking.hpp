@@ -10,6 +10,8 @@
 // and |w|. So s = (tau + dt) v is extreme at v in {v_min, v_max} with |w| largest or smallest,
 // i.e. w in {w_min, w_max, the point of [w_min, w_max] nearest 0}, and symmetrically for alpha:
 // the 3 x 3 set {v_min, v_max, nearest 0} x {w_min, w_max, nearest 0} holds every extreme.
+// BM* (physics) has no such candidates (rho is not monotone): its boxes are judged on the grid and
+// the random points, which the callers make dense.
 //
 // Why it shares no code with core: the formula is written here from SPEC §2 (segment search by
 // comparison, slope form of the interpolation, cubic extrapolation s_m u^2 / v_m^3, D from the
@@ -36,15 +38,28 @@ class BrakingOracle {
 
   /// tau(u), u >= 0, SPEC §2.
   [[nodiscard]] Mp tau(const Mp& u) const;
-  /// BM(v, w) = (tau(sqrt(v^2 + D^2 w^2)) + latency) (v, w).
+  /// BM(v, w) = (tau(sqrt(v^2 + D^2 w^2)) + latency) (v, w); with physics (and no
+  /// "braking_model": "paper") BM*(v, w) = (rho tau(u*) + latency) (v, w), docs/braking-model.md.
   [[nodiscard]] BrakingConfigT<Mp> bm(const Mp& v, const Mp& w) const;
   [[nodiscard]] const Mp& max_radius() const { return d_; }
+  /// Step 1 is BM*: BM-2's analytic extremes (below) hold for BM only.
+  [[nodiscard]] bool star() const { return star_; }
+  /// BM*'s dissipation ratio rho(v, w) (docs/braking-model.md (4.2)).
+  [[nodiscard]] Mp rho(const Mp& v, const Mp& w) const;
 
  private:
+  struct OracleBrake {
+    Mp x, y, c;
+    int kind;  ///< 0 coulomb, 1 proportional, 2 power (viscous is refused before any oracle runs)
+  };
   std::vector<Mp> v_;
   std::vector<Mp> s_;
   Mp latency_;
   Mp d_;
+  bool star_ = false;
+  Mp e_vw_{0};
+  Mp e_ww_{0};
+  std::vector<OracleBrake> brakes_;
 };
 
 struct BrakingCoverageReport {

@@ -482,10 +482,9 @@ MeasuredTable measure_table(const SimVehicle& vehicle, std::span<const double> s
 SimVehicle float_vehicle(const SimVehicle& vehicle) {
   SimVehicle f = vehicle;
   f.mass = static_cast<float>(vehicle.mass);
-  for (Brake& b : f.brakes) {
-    b.x = static_cast<float>(b.x);
-    b.y = static_cast<float>(b.y);
-    b.c = static_cast<float>(b.c);
+  f.brakes.clear();
+  for (const Brake& b : vehicle.brakes) {
+    f.brakes.push_back({static_cast<float>(b.x), static_cast<float>(b.y), b.kind, static_cast<float>(b.c)});
   }
   if (!vehicle.explicit_moments) {
     const Footprint fp = footprint_of(vehicle.shape);

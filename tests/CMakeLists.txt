@@ -28,3 +28,10 @@ endforeach()
 
 # One target that builds every unit test: cmake --build <build> --target sams_unit_tests
 add_custom_target(sams_unit_tests DEPENDS ${SAMS_UNIT_TESTS})
+
+# The toolchain finding of corpus/README.md (toolchain-gcc12-slp-float-roundtrip): built with the
+# project's flags, the reproducer must round; it fails if a flag change lets GCC miscompile it.
+add_executable(toolchain_slp_float_roundtrip toolchain/slp_float_roundtrip.cpp)
+target_link_libraries(toolchain_slp_float_roundtrip PRIVATE sams_core)
+add_test(NAME toolchain.slp_float_roundtrip COMMAND toolchain_slp_float_roundtrip)
+set_tests_properties(toolchain.slp_float_roundtrip PROPERTIES LABELS "unit;REQ:NUM-1")

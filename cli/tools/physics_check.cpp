@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     v["table_covers"] = r.table_covers;
     out["vehicle"] = v;
   }
-  const sams::judge::Bm3Survey s = sams::judge::run_bm3_survey(seed, nightly ? 60 : 4, nightly ? 100 : 20);
+  const sams::judge::Bm3Survey s = sams::judge::run_bm3_survey(seed, nightly ? 200 : 12, nightly ? 200 : 40);
   json rows = json::array();
   for (const auto& row : s.rows) {
     rows.push_back({{"kind", row.kind}, {"layout", row.layout}, {"vehicles", row.vehicles}, {"motions", row.motions},

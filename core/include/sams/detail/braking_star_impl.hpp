@@ -58,7 +58,7 @@ void energy_range(const PreparedPhysicsT<S>& p, const WideOf<S> (&v)[2], const W
 /// pseudo-angle t of each corner but the origin, widened by 1e-9 against rounding.
 template <class S>
 void sector_range(const PreparedPhysicsT<S>& p, std::int32_t q, const WideOf<S> (&v)[2], const WideOf<S> (&w)[2],
-                  std::int32_t* first, std::int32_t* last) {
+                  std::int32_t* first, std::int32_t* last, bool* one_direction = nullptr) {
   using W = WideOf<S>;
   using std::abs;
   using std::floor;
@@ -80,6 +80,9 @@ void sector_range(const PreparedPhysicsT<S>& p, std::int32_t q, const WideOf<S> 
   if (t_hi < t_lo) {  // the box is the origin alone: no direction, any sector serves
     t_lo = W(0);
     t_hi = W(0);
+  }
+  if (one_direction != nullptr) {
+    *one_direction = t_lo == t_hi;
   }
   const W slack(1e-9);
   const W lo = floor(t_lo * W(per_quadrant) - slack);
@@ -143,12 +146,20 @@ void star_part(const VehicleT<S>& vehicle, std::int32_t q, const WideOf<S> (&v)[
   const W u_lo = widen_down(sqrt(u2_lo), 2);
   std::int32_t first = 0;
   std::int32_t last = 0;
-  sector_range(p, q, v, w, &first, &last);
+  bool one_direction = false;
+  sector_range(p, q, v, w, &first, &last, &one_direction);
   W rho_lo = static_cast<W>(p.rho_lo[static_cast<std::size_t>(first)]);
   W rho_hi = static_cast<W>(p.rho_hi[static_cast<std::size_t>(first)]);
   for (std::int32_t k = first + 1; k <= last; ++k) {
     rho_lo = min_of(rho_lo, static_cast<W>(p.rho_lo[static_cast<std::size_t>(k)]));
     rho_hi = max_of(rho_hi, static_cast<W>(p.rho_hi[static_cast<std::size_t>(k)]));
+  }
+  if (one_direction) {
+    // Every motion of the box has one direction (a point box, or a box on an axis): rho is that
+    // direction's, evaluated at the corner farthest out (a few dozen roundings, widened by 64).
+    const W at = dissipation_ratio(p, v[v[1] != W(0) ? 1 : 0], w[w[1] != W(0) ? 1 : 0]);
+    rho_lo = widen_down(at, 64);
+    rho_hi = widen_up(at, 64);
   }
   // tau is non-decreasing in u for a convex table through (0, 0) (step 1's own argument).
   const W tau_lo = widen_down(characteristic_time_as(vehicle, u_lo), 4);
