@@ -19,6 +19,13 @@ struct OwnedConfig {
   std::int32_t arc_segments = kDefaultArcSegments;
   bool has_scanner = false;
   ScannerConfig scanner{};
+  /// SPEC §5 `physics` with explicit moments (a file's defaults are filled in by its reader).
+  bool has_physics = false;
+  float mass = 0.0f;
+  std::vector<Brake> brakes;
+  float inertia = 0.0f;
+  Vec2 centroid{};
+  bool paper_braking_model = false;
 
   /// A view whose spans point into this object's vectors: valid while this object lives and its
   /// vectors are not resized.
@@ -30,6 +37,9 @@ struct OwnedConfig {
     c.arc_segments = arc_segments;
     c.has_scanner = has_scanner;
     c.scanner = scanner;
+    c.has_physics = has_physics;
+    c.physics = PhysicsConfig{mass, brakes, inertia, centroid};
+    c.paper_braking_model = paper_braking_model;
     return c;
   }
 
@@ -42,6 +52,12 @@ struct OwnedConfig {
     o.arc_segments = view.arc_segments;
     o.has_scanner = view.has_scanner;
     o.scanner = view.scanner;
+    o.has_physics = view.has_physics;
+    o.mass = view.physics.mass;
+    o.brakes.assign(view.physics.brakes.begin(), view.physics.brakes.end());
+    o.inertia = view.physics.inertia;
+    o.centroid = view.physics.centroid;
+    o.paper_braking_model = view.paper_braking_model;
     return o;
   }
 };
