@@ -2,13 +2,15 @@
 # (nlohmann) are allowed here, but none leaves main.
 find_package(nlohmann_json 3 REQUIRED)
 
-add_library(sams_config STATIC config_json.cpp)
-target_link_libraries(sams_config PUBLIC sams_core nlohmann_json::nlohmann_json)
+# physics_defaults.cpp takes the footprint's moments from the §6.2 simulator (reference/simulator.hpp).
+set(SAMS_CONFIG_SOURCES config_json.cpp config_interval.cpp physics_defaults.cpp)
+add_library(sams_config STATIC ${SAMS_CONFIG_SOURCES})
+target_link_libraries(sams_config PUBLIC sams_core sams_simulator nlohmann_json::nlohmann_json)
 target_include_directories(sams_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})  # reference/owned_config.hpp
 target_compile_options(sams_config PRIVATE -Wall -Wextra)
 # The vehicle-file reader under ASan + UBSan: the code under test of the fuzz target `config_json`.
-add_library(sams_config_sanitized STATIC config_json.cpp)
-target_link_libraries(sams_config_sanitized PUBLIC sams_core_sanitized nlohmann_json::nlohmann_json)
+add_library(sams_config_sanitized STATIC ${SAMS_CONFIG_SOURCES})
+target_link_libraries(sams_config_sanitized PUBLIC sams_core_sanitized sams_simulator_sanitized nlohmann_json::nlohmann_json)
 target_include_directories(sams_config_sanitized PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})  # reference/owned_config.hpp
 target_compile_options(sams_config_sanitized PRIVATE ${SAMS_SANITIZE})
 
@@ -56,13 +58,14 @@ if(Python3_Interpreter_FOUND)
   set(req_demo_zone SZ-2 SC-1)            # q = q_A + q_B + q_num, hull vertices among W, 540 sectors
   set(req_roundtrip NUM-1)                # every printed float reads back as the same float32
   set(req_no_scanner SC-1)                # no scan without a scanner
+  set(req_physics IN-1)                   # a vehicle file with physics is accepted (BM*, or BM when asked)
   set(req_compare_demo NUM-1 NUM-2)
   set(req_replay_property SZ-2)           # a kept SZ-2 case, re-checked
   set(req_replay_property_out_of_domain IN-1)
   set(req_replay_reference_input NUM-1 NUM-2)
   set(req_replay_fuzz_record NUM-1 SZ-2)  # a zone_diff record through every replay check
   set(req_replay_break_hook SZ-2 NUM-1)   # the checks fail on a zone with q halved
-  foreach(check help demo_zone roundtrip no_scanner svg bench bench_zero)
+  foreach(check help demo_zone roundtrip no_scanner svg bench bench_zero physics)
     add_test(NAME cli.${check}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_cli.py $<TARGET_FILE:sams> ${check}
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -115,3 +118,11 @@ target_compile_options(sams_export_tests PRIVATE -Wall -Wextra)
 add_dependencies(sams_export_tests sams)
 gtest_discover_tests(sams_export_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 sams_trace_gtest(sams_export_tests LABELS cli SOURCES tests/export_test.cpp)
+
+# The vehicle file's `physics` (IN-1, label "cli"): the fields, the defaults of inertia and
+# centroid, the reader's refusals.
+add_executable(sams_config_tests tests/config_physics_test.cpp)
+target_link_libraries(sams_config_tests PRIVATE sams_config GTest::gtest GTest::gtest_main)
+target_compile_options(sams_config_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(sams_config_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+sams_trace_gtest(sams_config_tests LABELS cli SOURCES tests/config_physics_test.cpp)

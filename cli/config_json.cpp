@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "config_json.hpp"
+#include "config_schema.hpp"
+#include "physics_defaults.hpp"
 #include "json_numbers.hpp"
 #include "json_text.hpp"
 
@@ -26,95 +28,13 @@ std::string with_prefix(const char* status, const std::string& origin, const std
   return std::string(status) + ": " + origin + ": " + text + ".";
 }
 
-// The schema of SPEC §5 as places in the file. Each node takes one kind of JSON value.
-enum class Node : std::uint8_t {
-  vehicle, shape, point, braking, measurement, latency, arc_segments, scanner, pose, fov, sectors, unit,
-  coordinate,  // a number of a point, a measurement, pose or fov
-  extra,       // an element beyond a tuple's length: only counted, for the sentence
-};
-
-enum class Kind : std::uint8_t { object, array, float32, int32, any };
-
-constexpr Kind kind_of(Node node) {
-  switch (node) {
-    case Node::vehicle:
-    case Node::scanner: return Kind::object;
-    case Node::shape:
-    case Node::point:
-    case Node::braking:
-    case Node::measurement:
-    case Node::pose:
-    case Node::fov: return Kind::array;
-    case Node::arc_segments:
-    case Node::sectors: return Kind::int32;
-    case Node::extra: return Kind::any;
-    default: return Kind::float32;
-  }
-}
-
-struct Field {
-  std::string_view name;
-  Node node;
-  bool required;
-};
-
-// In the order of the messages: a hint names the first nearest field, a missing one the first absent.
-constexpr std::array<Field, 5> kVehicleFields{{{"shape", Node::shape, true},
-                                               {"braking", Node::braking, true},
-                                               {"latency", Node::latency, true},
-                                               {"arc_segments", Node::arc_segments, false},
-                                               {"scanner", Node::scanner, false}}};
-constexpr std::array<Field, 4> kScannerFields{{{"pose", Node::pose, true},
-                                               {"fov", Node::fov, true},
-                                               {"sectors", Node::sectors, true},
-                                               {"unit", Node::unit, true}}};
-constexpr std::size_t kLongestName = 12;  // "arc_segments": the row of edit_distance
-constexpr bool short_names(std::span<const Field> fields) {
-  return std::ranges::all_of(fields, [](const Field& f) { return f.name.size() <= kLongestName; });
-}
-static_assert(short_names(kVehicleFields) && short_names(kScannerFields));
-
-constexpr std::span<const Field> fields_of(Node object) {
-  return object == Node::vehicle ? std::span<const Field>(kVehicleFields)
-                                 : std::span<const Field>(kScannerFields);
-}
-
-struct Tuple {
-  std::size_t size;
-  const char* form;
-  const char* members;  // one letter per element (".x"), or nullptr: elements are indexed ("[0]")
-};
-
-constexpr Tuple tuple_of(Node node) {
-  switch (node) {
-    case Node::point: return {2, "[x, y]", "xy"};
-    case Node::measurement: return {2, "[v, s]", "vs"};
-    case Node::pose: return {3, "[x, y, theta]", nullptr};
-    default: return {2, "[min, max]", nullptr};  // fov
-  }
-}
-
-/// Levenshtein distance of a key to a field name; any value above 2 when the lengths alone differ
-/// by more (so a long key costs nothing), and one row on the stack since names are short.
-std::size_t edit_distance(std::string_view key, std::string_view name) {
-  if (key.size() > name.size() + 2 || name.size() > key.size() + 2) {
-    return 3;
-  }
-  std::array<std::size_t, kLongestName + 1> row{};
-  for (std::size_t j = 0; j <= name.size(); ++j) {
-    row[j] = j;
-  }
-  for (std::size_t i = 1; i <= key.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= name.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (key[i - 1] == name[j - 1] ? 0u : 1u)});
-      diagonal = above;
-    }
-  }
-  return row[name.size()];
-}
+using schema::Field;
+using schema::Kind;
+using schema::Node;
+using schema::fields_of;
+using schema::kind_of;
+using schema::tuple_of;
+using schema::Tuple;
 
 /// Names the value that frames_[0, levels) lead to in a sentence: "shape[3].x", "scanner.pose[2]".
 struct PathOf {
@@ -151,15 +71,21 @@ class VehicleReader {
     if (skip_depth_ > 0) {
       return skipped_element(true);
     }
-    // No field takes a string: no json value is built for one.
-    return begin() && (kind_of(node_) == Kind::any || wrong_type(node_, what_string(v)));
+    if (!begin()) {
+      return false;
+    }
+    switch (kind_of(node_)) {  // no json value is built for a string
+      case Kind::any: return true;
+      case Kind::string: return node_ == Node::brake_kind ? read_brake_kind(v) : read_braking_model(v);
+      default: return wrong_type(node_, what_string(v));
+    }
   }
 
   bool key(string_t& k) {
     if (skip_depth_ > 0) {
       return skipped_element(false);
     }
-    Frame& top = frames_[depth_ - 1];  // every object not skipped is the vehicle or the scanner
+    Frame& top = frames_[depth_ - 1];  // an object of the schema: vehicle, scanner, physics, a brake
     const std::span<const Field> fields = fields_of(top.node);
     for (std::size_t i = 0; i < fields.size(); ++i) {
       if (fields[i].name != k) {
@@ -173,14 +99,7 @@ class VehicleReader {
       top.field = static_cast<std::uint8_t>(i);
       return true;
     }
-    std::string_view nearest;
-    std::size_t best = 3;  // suggest only names within two edits
-    for (const Field& f : fields) {
-      if (const std::size_t d = edit_distance(k, f.name); d < best) {
-        best = d;
-        nearest = f.name;
-      }
-    }
+    const std::string_view nearest = schema::nearest_name(k, fields, [](const Field& f) { return f.name; });
     return fail(status::kFieldUnknown, "field ", json_quoted(k), " in ", PathOf{depth_ - 1}, " is not known",
                 nearest.empty() ? "" : " (did you mean \"", nearest, nearest.empty() ? "" : "\"?)");
   }
@@ -209,7 +128,17 @@ class VehicleReader {
     out->arc_segments = arc_segments_;
     out->has_scanner = has_scanner_;
     out->scanner = scanner_;
+    out->has_physics = has_physics_;
+    out->mass = mass_;
+    out->brakes.assign(brakes_.begin(), brakes_.begin() + static_cast<std::ptrdiff_t>(brake_count_));
+    out->inertia = inertia_;
+    out->centroid = centroid_;
+    out->paper_braking_model = paper_braking_model_;
   }
+
+  /// After result(): which of the physics moments the file gave (the others are defaults).
+  bool has_inertia = false;
+  bool has_centroid = false;
 
  private:
   struct Frame {
@@ -266,12 +195,43 @@ class VehicleReader {
     return false;
   }
 
+  /// physics.brakes[i].kind: one of schema::kBrakeKinds. Viscous is read: the core refuses it (A3b).
+  bool read_brake_kind(std::string_view word) {
+    const auto& kinds = schema::kBrakeKinds;
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+      if (kinds[i] == word) {
+        brakes_[frames_[depth_ - 2].count - 1].kind = static_cast<BrakeKind>(i);
+        return true;
+      }
+    }
+    const std::string_view nearest = schema::nearest_name(word, kinds, [](std::string_view w) { return w; });
+    return fail(status::kBrakeKindUnknown, PathOf{depth_}, " = ", json_quoted(word),
+                " is not a brake kind (\"coulomb\", \"proportional\", \"power\" or \"viscous\")",
+                nearest.empty() ? "" : " (did you mean \"", nearest, nearest.empty() ? "" : "\"?)");
+  }
+
+  /// braking_model: "paper" (the paper's BM although physics is given) or "physics" (BM*).
+  bool read_braking_model(std::string_view word) {
+    if (word == schema::kBrakingModels[0] || word == schema::kBrakingModels[1]) {
+      paper_braking_model_ = word == schema::kBrakingModels[0];
+      asks_for_physics_ = !paper_braking_model_;
+      return true;
+    }
+    const std::string_view nearest =
+        schema::nearest_name(word, schema::kBrakingModels, [](std::string_view w) { return w; });
+    return fail(status::kBrakingModelUnknown, PathOf{depth_}, " = ", json_quoted(word),
+                " is not a braking model (\"paper\" or \"physics\")",
+                nearest.empty() ? "" : " (did you mean \"", nearest, nearest.empty() ? "" : "\"?)");
+  }
+
   bool wrong_type(Node node, const std::string& what) {
     switch (kind_of(node)) {
       case Kind::object:
         return fail(status::kFieldWrongType, PathOf{depth_}, " must be an object, but it is ", what);
       case Kind::array:
         return fail(status::kFieldWrongType, PathOf{depth_}, " must be an array, but it is ", what);
+      case Kind::string:
+        return fail(status::kFieldWrongType, PathOf{depth_}, " must be a string, but it is ", what);
       case Kind::float32: {
         const ReadError e = float32_wrong_type(what, false);
         return fail(e.status, PathOf{depth_}, e.text);
@@ -293,7 +253,9 @@ class VehicleReader {
     Frame& top = frames_[depth_ - 1];
     switch (top.node) {
       case Node::vehicle:
-      case Node::scanner: node_ = fields_of(top.node)[top.field].node; return true;
+      case Node::scanner:
+      case Node::physics:
+      case Node::brake: node_ = fields_of(top.node)[top.field].node; return true;
       case Node::shape:
         if (top.count == static_cast<std::size_t>(kMaxShapePoints)) {
           return fail_core(Status::shape_too_large, "shape", kMaxShapePoints);
@@ -306,19 +268,27 @@ class VehicleReader {
         }
         node_ = Node::measurement;
         break;
+      case Node::brakes:
+        if (top.count == static_cast<std::size_t>(kMaxBrakes)) {
+          return fail_core(Status::physics_brakes_too_many, "physics.brakes", kMaxBrakes);
+        }
+        node_ = Node::brake;
+        break;
       default: node_ = top.count < tuple_of(top.node).size ? Node::coordinate : Node::extra; break;
     }
     ++top.count;
     return true;
   }
 
-  /// Where a number of node_ goes (latency, unit, or a coordinate of the open tuple).
+  /// Where a number of node_ goes (a scalar field, or a coordinate of the open tuple).
   float* float_slot() {
-    if (node_ == Node::latency) {
-      return &latency_;
-    }
-    if (node_ == Node::unit) {
-      return &scanner_.unit;
+    switch (node_) {
+      case Node::latency: return &latency_;
+      case Node::unit: return &scanner_.unit;
+      case Node::mass: return &mass_;
+      case Node::inertia: return &inertia_;
+      case Node::coefficient: return &brakes_[frames_[depth_ - 2].count - 1].c;
+      default: break;
     }
     const Frame& top = frames_[depth_ - 1];
     const std::size_t k = top.count - 1;
@@ -331,6 +301,11 @@ class VehicleReader {
         BrakingMeasurement& m = braking_[frames_[depth_ - 2].count - 1];
         return k == 0 ? &m.v : &m.s;
       }
+      case Node::at: {
+        Vec2& p = brakes_[frames_[depth_ - 3].count - 1].at;
+        return k == 0 ? &p.x : &p.y;
+      }
+      case Node::centroid: return k == 0 ? &centroid_.x : &centroid_.y;
       case Node::pose: return k == 0 ? &scanner_.x : k == 1 ? &scanner_.y : &scanner_.theta;
       default: return k == 0 ? &scanner_.fov_min : &scanner_.fov_max;
     }
@@ -365,7 +340,7 @@ class VehicleReader {
       return false;
     }
     if (kind_of(node_) == kind) {
-      frames_[depth_++] = Frame{node_};  // the schema is three containers deep at most
+      frames_[depth_++] = Frame{node_};  // the schema is five containers deep at most
       return true;
     }
     // A container in the wrong place (or an extra element) is read to its end with a counter, not a
@@ -394,7 +369,9 @@ class VehicleReader {
     const Frame& top = frames_[depth_ - 1];
     switch (top.node) {
       case Node::vehicle:
-      case Node::scanner: {
+      case Node::scanner:
+      case Node::physics:
+      case Node::brake: {
         const std::span<const Field> fields = fields_of(top.node);
         for (std::size_t i = 0; i < fields.size(); ++i) {
           if (fields[i].required && (top.seen & (1u << i)) == 0) {
@@ -402,11 +379,21 @@ class VehicleReader {
                         "\", which is required");
           }
         }
+        if (top.node == Node::vehicle && asks_for_physics_ && !has_physics_) {
+          return fail(status::kFieldMissing, "braking_model = \"physics\" needs the field \"physics\", which ",
+                      PathOf{depth_ - 1}, " does not have");
+        }
         has_scanner_ = has_scanner_ || top.node == Node::scanner;
+        if (top.node == Node::physics) {
+          has_physics_ = true;
+          has_inertia = (top.seen & (1u << schema::kInertiaField)) != 0;
+          has_centroid = (top.seen & (1u << schema::kCentroidField)) != 0;
+        }
         break;
       }
       case Node::shape: shape_count_ = top.count; break;
       case Node::braking: braking_count_ = top.count; break;
+      case Node::brakes: brake_count_ = top.count; break;
       default: {
         const Tuple t = tuple_of(top.node);
         if (top.count != t.size) {
@@ -420,7 +407,9 @@ class VehicleReader {
   }
 
   const std::string& origin_;
-  std::array<Frame, 3> frames_{};  // open containers of the schema: vehicle, then shape and a point, say
+  // Open containers of the schema: vehicle, then shape and a point, say; at most
+  // vehicle, physics, brakes, a brake and its `at`.
+  std::array<Frame, 5> frames_{};
   std::size_t depth_ = 0;
   Node node_ = Node::vehicle;      // the value begun last
   std::size_t skip_depth_ = 0;     // open containers of the value being skipped
@@ -435,39 +424,15 @@ class VehicleReader {
   std::int32_t arc_segments_ = kDefaultArcSegments;
   bool has_scanner_ = false;
   ScannerConfig scanner_{};
+  bool has_physics_ = false;
+  float mass_ = 0.0f;
+  std::array<Brake, kMaxBrakes> brakes_{};
+  std::size_t brake_count_ = 0;
+  float inertia_ = 0.0f;
+  Vec2 centroid_{};
+  bool paper_braking_model_ = false;
+  bool asks_for_physics_ = false;  // braking_model = "physics"
 };
-
-std::optional<Failure> parse_bound(std::string_view text, const std::string& option, const char* end,
-                                   float* out) {
-  const std::string where = option + " " + end;
-  if (text.empty()) {
-    return Failure{status::kArgumentInvalid,
-                   std::string(status::kArgumentInvalid) + ": " + where + " is empty; write LO:HI, e.g. 1.9:2.1."};
-  }
-  if (text.size() > 1 && text[0] == '+' && text[1] != '-') {
-    text.remove_prefix(1);  // from_chars takes no '+'
-  }
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec == std::errc::result_out_of_range) {
-    return Failure{status::kArgumentNotFloat32, std::string(status::kArgumentNotFloat32) + ": " + where +
-                                                    " = " + std::string(text) + " is beyond the float32 range."};
-  }
-  if (ec != std::errc{} || ptr != text.data() + text.size()) {
-    return Failure{status::kArgumentInvalid, std::string(status::kArgumentInvalid) + ": " + where + " = " +
-                                                 json_quoted(text) + " is not a decimal number."};
-  }
-  if (!std::isfinite(v)) {
-    const char* name = status_name(Status::value_not_finite);
-    return Failure{name, std::string(name) + ": " + where + " = " + std::string(text) + " is not a finite number."};
-  }
-  if (std::fabs(v) > kFloatMax) {
-    return Failure{status::kArgumentNotFloat32, std::string(status::kArgumentNotFloat32) + ": " + where +
-                                                    " = " + std::string(text) + " is beyond the float32 range."};
-  }
-  *out = static_cast<float>(v);
-  return std::nullopt;
-}
 
 }  // namespace
 
@@ -513,19 +478,7 @@ std::optional<Failure> parse_vehicle_json(std::string_view text, const std::stri
     return Failure{status::kJsonSyntax, with_prefix(status::kJsonSyntax, origin, "the file is not valid JSON")};
   }
   reader.result(out);
-  return std::nullopt;
-}
-
-std::optional<Failure> parse_interval(std::string_view text, const std::string& option, float* lo, float* hi) {
-  const auto colon = text.find(':');
-  if (colon == std::string_view::npos || text.find(':', colon + 1) != std::string_view::npos) {
-    return Failure{status::kArgumentInvalid, std::string(status::kArgumentInvalid) + ": " + option + " = " +
-                                                 json_quoted(text) + " must be two numbers LO:HI, e.g. 1.9:2.1."};
-  }
-  if (auto f = parse_bound(text.substr(0, colon), option, "lower end", lo)) {
-    return f;
-  }
-  return parse_bound(text.substr(colon + 1), option, "upper end", hi);
+  return fill_physics_defaults(reader.has_inertia, reader.has_centroid, origin, out);
 }
 
 std::optional<Failure> load_case(const std::string& config_path, std::string_view v, std::string_view w,

@@ -28,6 +28,9 @@ inline constexpr const char* kFieldWrongLength = "config_field_wrong_length";
 inline constexpr const char* kValueNotFloat32 = "config_value_not_float32";
 inline constexpr const char* kValueNotInteger = "config_value_not_integer";
 inline constexpr const char* kValueNotInt32 = "config_value_not_int32";
+inline constexpr const char* kBrakeKindUnknown = "config_brake_kind_unknown";
+inline constexpr const char* kBrakingModelUnknown = "config_braking_model_unknown";
+inline constexpr const char* kPhysicsMomentsUndefined = "config_physics_moments_undefined";
 inline constexpr const char* kArgumentInvalid = "argument_invalid";
 inline constexpr const char* kArgumentNotFloat32 = "argument_not_float32";
 }  // namespace status

@@ -2,7 +2,7 @@
 # Builds the fuzz targets with clang + libFuzzer + ASan + UBSan into ${OUT:-build-fuzz/bin}.
 # Usage: fuzz/build-libfuzzer.sh [target ...]   (default: every target of fuzz/targets.txt)
 #
-# What is instrumented (coverage + sanitizers): core/, cli/config_json.cpp (the code under test)
+# What is instrumented (coverage + sanitizers): core/, cli/config_json.cpp and its parts (the code under test)
 # and each target's own file. reference/ (the double/MPFR reference and the oracles) and judge/
 # (every requirement's check) are compiled -O2 with the same strict FP flags but
 # without sanitizers or coverage: they are the judge, not the subject; their coverage would only
@@ -124,8 +124,14 @@ if ((needs_reference)); then
   done
 fi
 if ((needs_config)); then
-  o="$obj/cli_config_json.o"
-  compile "$root/cli/config_json.cpp" "$o" "${instrumented[@]}"
+  for name in config_json config_interval physics_defaults; do
+    o="$obj/cli_$name.o"
+    compile "$root/cli/$name.cpp" "$o" "${instrumented[@]}"
+    config_objs+=("$o")
+  done
+  # The footprint's moments behind the physics defaults (cli/physics_defaults.cpp).
+  o="$obj/reference_simulator.o"
+  compile "$root/reference/simulator.cpp" "$o" "${plain[@]}"
   config_objs+=("$o")
 fi
 for t in "${targets[@]}"; do

@@ -57,6 +57,12 @@ target_include_directories(sams_simulator PUBLIC ${SAMS_REPO_ROOT})
 target_link_libraries(sams_simulator PUBLIC sams_core Boost::headers PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(sams_simulator PRIVATE -Wall -Wextra)
 target_link_libraries(sams_reference PUBLIC sams_simulator)
+# The simulator over the sanitized core, for the vehicle-file reader under the fuzz replays
+# (cli/physics_defaults.cpp takes the footprint's moments from it).
+add_library(sams_simulator_sanitized STATIC simulator.cpp)
+target_include_directories(sams_simulator_sanitized PUBLIC ${SAMS_REPO_ROOT})
+target_link_libraries(sams_simulator_sanitized PUBLIC sams_core_sanitized Boost::headers PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(sams_simulator_sanitized PRIVATE -Wall -Wextra ${SAMS_SANITIZE})
 
 # AV-1: the availability study (paper Fig. 17-19, 23, 24) as JSON.
 add_executable(sams_availability tools/availability_main.cpp)

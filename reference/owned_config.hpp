@@ -5,7 +5,12 @@
 // types alone, so the unit tests, which link only sams_core, use it too.
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "sams/types.hpp"
@@ -61,5 +66,40 @@ struct OwnedConfig {
     return o;
   }
 };
+
+/// The words of SPEC §5 `physics.brakes[i].kind`, in the order of BrakeKind's values.
+inline constexpr std::array<std::string_view, 4> kBrakeKindNames{"coulomb", "proportional", "power", "viscous"};
+
+/// A float as the case files write it: 9 significant digits (reads back bit for bit), and the
+/// strings "NaN", "inf", "-inf" that `sams replay` reads for the non-finite ones.
+inline std::string case_float(float f) {
+  if (!std::isfinite(f)) return std::isnan(f) ? "\"NaN\"" : (f > 0 ? "\"inf\"" : "\"-inf\"");
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(f));
+  return buf;
+}
+
+/// The members `, "physics": {...}` (with explicit inertia and centroid: what the core got) and
+/// `, "braking_model": "paper"` of a SPEC §5 vehicle file, or "" where the configuration has none;
+/// the JSON case writers append them after the vehicle's other fields.
+inline std::string physics_members_json(const OwnedConfig& c) {
+  std::string out;
+  if (c.has_physics) {
+    out += ", \"physics\": {\"mass\": " + case_float(c.mass) + ", \"brakes\": [";
+    for (std::size_t i = 0; i < c.brakes.size(); ++i) {
+      const Brake& b = c.brakes[i];
+      const auto kind = static_cast<std::size_t>(b.kind);
+      out += std::string(i ? ", " : "") + "{\"at\": [" + case_float(b.at.x) + ", " + case_float(b.at.y) +
+             "], \"kind\": " + (kind < kBrakeKindNames.size() ? "\"" + std::string(kBrakeKindNames[kind]) + "\"" : std::to_string(kind)) +
+             ", \"c\": " + case_float(b.c) + "}";
+    }
+    out += "], \"inertia\": " + case_float(c.inertia) + ", \"centroid\": [" + case_float(c.centroid.x) + ", " +
+           case_float(c.centroid.y) + "]}";
+  }
+  if (c.paper_braking_model) {
+    out += ", \"braking_model\": \"paper\"";
+  }
+  return out;
+}
 
 }  // namespace sams::reference

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Positive checks of `sams`: `check_cli.py SAMS CHECK`, run from the repository root.
-Checks: help, demo_zone, roundtrip, no_scanner, svg, bench, bench_zero."""
+Checks: help, demo_zone, roundtrip, no_scanner, svg, bench, bench_zero, physics."""
 import json
 import math
 import os
@@ -109,6 +109,33 @@ def check_bench():
 def check_bench_zero():
     doc = json.loads(run(["bench", "--cycles", "0"]))
     assert doc["n"] == 8 and doc["cycles"] == 0 and doc["median_us"] is None
+
+
+def check_physics():
+    """A vehicle file with `physics` (the demo footprint, the demo AGV's brakes) is accepted and used:
+    its zone is BM*'s, unlike the same file without physics; with "braking_model": "paper" it is
+    exactly the paper's BM, byte for byte."""
+    boxes = [("1.9:2.1", "-0.1:0.1"), ("0:0", "1:1.2"), ("1:1", "0:0")]
+    with open("cli/testdata/physics_demo.json") as f:
+        cfg = json.load(f)
+    plain = dict(cfg)
+    del plain["physics"]
+    with tempfile.TemporaryDirectory() as d:
+        plain_path = os.path.join(d, "plain.json")
+        with open(plain_path, "w") as f:
+            json.dump(plain, f)
+        differs = False
+        for v, w in boxes:
+            box = ["--v", v, "--w", w]
+            physics, _, physics_out = zone(["zone", "--config", "cli/testdata/physics_demo.json", *box],
+                                           "cli/testdata/physics_demo.json")
+            _, _, paper_out = zone(["zone", "--config", "cli/testdata/physics_paper.json", *box],
+                                   "cli/testdata/physics_paper.json")
+            _, _, plain_out = zone(["zone", "--config", plain_path, *box], plain_path)
+            assert paper_out == plain_out, f"braking_model paper is not BM at {box}"
+            differs = differs or physics_out != plain_out
+            zone(["zone", "--config", "cli/testdata/physics_explicit.json", *box], "cli/testdata/physics_explicit.json")
+        assert differs, "the physics changed no zone: BM* was not used"
 
 
 if __name__ == "__main__":
