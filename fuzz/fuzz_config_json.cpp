@@ -25,7 +25,8 @@ bool known_cli_status(const std::string& s) {
   namespace st = sams::cli::status;
   for (const char* name : {st::kFileUnreadable, st::kFileTooLarge, st::kJsonSyntax, st::kFieldMissing, st::kFieldUnknown,
                            st::kFieldDuplicate, st::kFieldWrongType, st::kFieldWrongLength, st::kValueNotFloat32,
-                           st::kValueNotInteger, st::kValueNotInt32}) {
+                           st::kValueNotInteger, st::kValueNotInt32, st::kBrakeKindUnknown, st::kBrakingModelUnknown,
+                           st::kPhysicsMomentsUndefined}) {
     if (s == name) return true;
   }
   for (int i = 0; i < sams::kStatusCount; ++i) {  // the reader refuses oversized arrays with core statuses
@@ -59,14 +60,30 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     judge::FpTrap trap;
     st = prepare_vehicle(config, vehicle.get(), &diagnostic);
   }
+  // judge/domain.hpp restates SPEC §3 without `physics`, so it is compared with the core's verdict
+  // on the configuration without it (the physics rules come last: the first rule broken there is
+  // the first one here); a rejection by the physics alone must name a physics field.
+  Status domain_status = st;
+  if (config.has_physics) {
+    VehicleConfig without = config;
+    without.has_physics = false;
+    judge::FpTrap trap;
+    domain_status = validate_vehicle(without);
+  }
   const judge::Domain domain = judge::config_in_domain(config);
+  if (domain_status == Status::safe && domain == judge::Domain::outside) {
+    fuzz::report_finding("IN-1", "a configuration outside SPEC §3 was accepted");
+  }
+  if (domain_status != Status::safe && domain == judge::Domain::inside) {
+    std::fprintf(stderr, "prepare_vehicle: %s\n", status_name(domain_status));
+    fuzz::report_finding("IN-1", "a configuration inside SPEC §3 was rejected");
+  }
   if (st == Status::safe) {
-    if (domain == judge::Domain::outside) fuzz::report_finding("IN-1", "a configuration outside SPEC §3 was accepted");
     return 0;
   }
-  if (domain == judge::Domain::inside) {
-    std::fprintf(stderr, "prepare_vehicle: %s\n", status_name(st));
-    fuzz::report_finding("IN-1", "a configuration inside SPEC §3 was rejected");
+  if (domain_status == Status::safe && (diagnostic.field == nullptr || std::strncmp(diagnostic.field, "physics", 7) != 0)) {
+    std::fprintf(stderr, "prepare_vehicle: %s, field %s\n", status_name(st), diagnostic.field ? diagnostic.field : "-");
+    fuzz::report_finding("IN-1", "a rejection by the physics alone that names no physics field");
   }
   const cli::Failure f = cli::core_failure(diagnostic);
   if (f.status != status_name(st) || f.message.empty()) {

@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
     }
   }
   // config_json: the demo file and variants (no scanner, arc_segments omitted, exponents, the
-  // largest table, a scanner on a corner, a minimal vehicle, and two rejected files).
+  // largest table, a scanner on a corner, a minimal vehicle, two rejected files, and physics).
   {
     const char* demo_json =
         "{\n  \"shape\": [[0.45, 0.3], [-0.25, 0.3], [-0.25, -0.3], [0.45, -0.3]],\n"
@@ -160,6 +160,9 @@ int main(int argc, char** argv) {
         {"minimal.json", R"({"shape": [[0, 0]], "braking": [[30, 1000]], "latency": 0, "scanner": {"pose": [0, 0, -3.14159265], "fov": [-1e-3, 1e-3], "sectors": 1, "unit": 1}})"},
         {"rejected_concave.json", R"({"shape": [[1, 0]], "braking": [[1, 1], [2, 1.5]], "latency": 0.1})"},
         {"rejected_scanner_outside.json", R"({"shape": [[1, 1], [-1, 1], [-1, -1]], "braking": [[1, 1]], "latency": 0.1, "scanner": {"pose": [1, -1, 0], "fov": [-1, 1], "sectors": 10, "unit": 0.01}})"},
+        // physics: the demo AGV with default moments; every kind, explicit moments and the paper's BM.
+        {"physics_demo.json", R"({"shape": [[0.45, 0.3], [-0.25, 0.3], [-0.25, -0.3], [0.45, -0.3]], "braking": [[1.25, 0.30], [2.5, 1.05]], "latency": 0.1, "physics": {"mass": 80.0, "brakes": [{"at": [0.0, 0.25], "kind": "coulomb", "c": 120.0}, {"at": [0.0, -0.25], "kind": "coulomb", "c": 120.0}]}})"},
+        {"physics_kinds.json", R"({"shape": [[0.45, 0.3], [-0.25, 0.3], [-0.25, -0.3], [0.45, -0.3]], "braking": [[1.25, 0.30], [2.5, 1.05]], "latency": 0.1, "braking_model": "paper", "physics": {"mass": 80.0, "inertia": 12.5, "centroid": [0.05, -0.02], "brakes": [{"at": [0.1, 0.25], "kind": "proportional", "c": 40}, {"at": [0.0, -0.25], "kind": "power", "c": 200}, {"at": [-0.2, 0], "kind": "viscous", "c": 3}]}})"},
     };
     for (const auto& [name, text] : files) {
       write(root / "config_json", name, std::vector<std::uint8_t>(text.begin(), text.end()));
