@@ -120,9 +120,11 @@ gtest_discover_tests(sams_export_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 6
 sams_trace_gtest(sams_export_tests LABELS cli SOURCES tests/export_test.cpp)
 
 # The vehicle file's `physics` (IN-1, label "cli"): the fields, the defaults of inertia and
-# centroid, the reader's refusals.
-add_executable(sams_config_tests tests/config_physics_test.cpp)
-target_link_libraries(sams_config_tests PRIVATE sams_config GTest::gtest GTest::gtest_main)
+# centroid, the reader's refusals; and its round trip through the JSON case codec of `sams replay`
+# (replay_case.cpp, whose zone records decode with judge/).
+set(config_test_sources tests/config_physics_test.cpp tests/replay_physics_test.cpp)
+add_executable(sams_config_tests ${config_test_sources} replay_case.cpp)
+target_link_libraries(sams_config_tests PRIVATE sams_config sams_judge GTest::gtest GTest::gtest_main)
 target_compile_options(sams_config_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(sams_config_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
-sams_trace_gtest(sams_config_tests LABELS cli SOURCES tests/config_physics_test.cpp)
+sams_trace_gtest(sams_config_tests LABELS cli SOURCES ${config_test_sources})

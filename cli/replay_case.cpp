@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "replay_case.hpp"
+#include "config_schema.hpp"
 #include "json_numbers.hpp"
 #include "json_text.hpp"
 
@@ -146,6 +147,9 @@ class Reader {
     if (j.contains("arc_segments") && !int32(j["arc_segments"], prefix + "arc_segments", &out->arc_segments)) {
       return false;
     }
+    if (!physics(j, prefix, out)) {
+      return false;
+    }
     if (!j.contains("scanner")) {
       return true;
     }
@@ -159,10 +163,71 @@ class Reader {
            int32(sc["sectors"], p + ".sectors", &c.sectors) && number(sc["unit"], p + ".unit", &c.unit);
   }
 
+  /// `physics` as the core takes it (explicit inertia and centroid: a case records what the core
+  /// got), and `braking_model`. A brake kind is one of the four names, or an integer kind value
+  /// (a case may hold one that is none of them: the core refuses it).
+  bool physics(const json& j, const std::string& prefix, ReplayCase* out) {
+    if (j.contains("braking_model")) {
+      const json& m = j["braking_model"];
+      if (!m.is_string() || (m != "paper" && m != "physics")) {
+        return fail(m.is_string() ? status::kBrakingModelUnknown : status::kFieldWrongType,
+                    prefix + "braking_model must be \"paper\" or \"physics\", but it is " + what_is(m));
+      }
+      out->paper_braking_model = m == "paper";
+    }
+    if (!j.contains("physics")) {
+      return true;
+    }
+    const json& ph = j["physics"];
+    const std::string p = prefix + "physics";
+    out->has_physics = true;
+    if (!object(ph, p, {"mass", "brakes", "inertia", "centroid"}, {}) || !number(ph["mass"], p + ".mass", &out->mass) ||
+        !number(ph["inertia"], p + ".inertia", &out->inertia) ||
+        !tuple(ph["centroid"], p + ".centroid", 2, "[x, y]") ||
+        !number(ph["centroid"][0], p + ".centroid[0]", &out->centroid.x) ||
+        !number(ph["centroid"][1], p + ".centroid[1]", &out->centroid.y)) {
+      return false;
+    }
+    const json& brakes = ph["brakes"];
+    if (!brakes.is_array()) {
+      return fail(status::kFieldWrongType, p + ".brakes must be an array, but it is " + what_is(brakes));
+    }
+    for (std::size_t i = 0; i < brakes.size(); ++i) {
+      const std::string at = p + ".brakes[" + std::to_string(i) + "]";
+      const json& b = brakes[i];
+      Brake brake;
+      if (!object(b, at, {"at", "kind", "c"}, {}) || !tuple(b["at"], at + ".at", 2, "[x, y]") ||
+          !number(b["at"][0], at + ".at.x", &brake.at.x) || !number(b["at"][1], at + ".at.y", &brake.at.y) ||
+          !brake_kind(b["kind"], at + ".kind", &brake.kind) || !number(b["c"], at + ".c", &brake.c)) {
+        return false;
+      }
+      out->brakes.push_back(brake);
+    }
+    return true;
+  }
+
+  bool brake_kind(const json& j, const std::string& path, BrakeKind* out) {
+    const auto& kNames = schema::kBrakeKinds;
+    if (j.is_string()) {
+      for (std::size_t k = 0; k < kNames.size(); ++k) {
+        if (j.get_ref<const std::string&>() == kNames[k]) {
+          *out = static_cast<BrakeKind>(k);
+          return true;
+        }
+      }
+      return fail(status::kBrakeKindUnknown, path + " = " + what_is(j) + " is not a brake kind");
+    }
+    if (j.is_number_integer() && j.get<std::int64_t>() >= 0 && j.get<std::int64_t>() <= 255) {
+      *out = static_cast<BrakeKind>(j.get<std::int64_t>());
+      return true;
+    }
+    return fail(status::kFieldWrongType, path + " must be a brake kind (a name or 0-255), but it is " + what_is(j));
+  }
+
   bool property_case(const json& j, ReplayCase* out) {
     out->format = "property";
     if (!object(j, "the property case", {"shape", "braking", "latency", "velocity"},
-                {"arc_segments", "scanner", "property"})) {
+                {"arc_segments", "scanner", "physics", "braking_model", "property"})) {
       return false;
     }
     if (j.contains("property")) {
@@ -188,7 +253,8 @@ class Reader {
       }
       out->name = j["name"].get<std::string>();
     }
-    return object(j["config"], "config", {"shape", "braking", "latency"}, {"arc_segments", "scanner"}) &&
+    return object(j["config"], "config", {"shape", "braking", "latency"},
+                  {"arc_segments", "scanner", "physics", "braking_model"}) &&
            vehicle(j["config"], "config.", out) && pair(j["v"], "v", &out->box.v_min, &out->box.v_max) &&
            pair(j["w"], "w", &out->box.w_min, &out->box.w_max);
   }

@@ -41,6 +41,7 @@ std::string Input::to_json() const {
          "], \"fov\": " + pair(scanner.fov_min, scanner.fov_max) +
          ", \"sectors\": " + std::to_string(scanner.sectors) + ", \"unit\": " + num(scanner.unit) + "}";
   }
+  s += physics_members_json(*this);
   s += "}, \"v\": " + pair(velocity.v_min, velocity.v_max) + ", \"w\": " + pair(velocity.w_min, velocity.w_max) +
        "}";
   return s;
@@ -69,6 +70,27 @@ Input Input::from_json(const std::string& text) {
                                  sc.at("fov").at(1).get<float>(), sc.at("sectors").get<std::int32_t>(),
                                  sc.at("unit").get<float>()};
     }
+    if (c.contains("physics")) {  // explicit moments: to_json writes what the core got
+      const json& ph = c.at("physics");
+      in.has_physics = true;
+      in.mass = ph.at("mass").get<float>();
+      for (const auto& b : ph.at("brakes")) {
+        const json& kind = b.at("kind");
+        std::size_t k = 0;
+        while (kind.is_string() && k < kBrakeKindNames.size() && kBrakeKindNames[k] != kind.get<std::string>()) {
+          ++k;
+        }
+        if (kind.is_string() && k == kBrakeKindNames.size()) {
+          throw std::runtime_error("Input::from_json: unknown brake kind " + kind.dump());
+        }
+        in.brakes.push_back(Brake{{b.at("at").at(0).get<float>(), b.at("at").at(1).get<float>()},
+                                  static_cast<BrakeKind>(kind.is_string() ? k : kind.get<std::size_t>()),
+                                  b.at("c").get<float>()});
+      }
+      in.inertia = ph.at("inertia").get<float>();
+      in.centroid = Vec2{ph.at("centroid").at(0).get<float>(), ph.at("centroid").at(1).get<float>()};
+    }
+    in.paper_braking_model = c.value("braking_model", std::string()) == "paper";
     in.velocity = VelocityBox{j.at("v").at(0).get<float>(), j.at("v").at(1).get<float>(),
                               j.at("w").at(0).get<float>(), j.at("w").at(1).get<float>()};
     return in;

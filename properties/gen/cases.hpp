@@ -31,12 +31,7 @@ struct Case : reference::OwnedConfig {
 };
 
 /// 9 significant digits: the float reads back bit for bit.
-inline std::string json_float(float f) {
-  if (!std::isfinite(f)) return std::isnan(f) ? "\"NaN\"" : (f > 0 ? "\"inf\"" : "\"-inf\"");
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(f));
-  return buf;
-}
+inline std::string json_float(float f) { return reference::case_float(f); }
 
 inline std::string to_json(const Case& c, const std::string& property) {
   std::string out = "{\"property\": \"" + property + "\", \"shape\": [";
@@ -54,6 +49,7 @@ inline std::string to_json(const Case& c, const std::string& property) {
            "], \"fov\": [" + json_float(s.fov_min) + ", " + json_float(s.fov_max) +
            "], \"sectors\": " + std::to_string(s.sectors) + ", \"unit\": " + json_float(s.unit) + "}";
   }
+  out += reference::physics_members_json(c);
   out += ", \"velocity\": {\"v\": [" + json_float(c.box.v_min) + ", " + json_float(c.box.v_max) + "], \"w\": [" +
          json_float(c.box.w_min) + ", " + json_float(c.box.w_max) + "]}}";
   return out;
