@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// `sams simulate`: the paper's §6.2 braking simulator on a simulator vehicle file (SPEC §5):
-// the simulated stop from (V, W) without latency, the straight braking table the simulator
-// measures, and BM(V, W) of the float32 core from that table with latency 0.
+// `sams simulate`: the paper's §6.2 braking simulator on a simulator vehicle file, or on a zone
+// vehicle file with `physics` (SPEC §5): the simulated stop from (V, W) without latency, the
+// straight braking table the simulator measures, and BM(V, W) of the float32 core from that table
+// with latency 0.
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -13,13 +14,17 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "config_json.hpp"
+#include "reference/sim_from_config.hpp"
 #include "reference/simulator.hpp"
+#include "sams/vehicle.hpp"
+
+#include <nlohmann/json.hpp>
 
 namespace sams::cli {
 namespace {
 
 constexpr std::array kOptions{
-    OptionSpec{"vehicle", "FILE", "simulator vehicle file (JSON, SPEC §5), e.g. scenes/sim_demo.json", true},
+    OptionSpec{"vehicle", "FILE", "simulator vehicle file (JSON, SPEC §5), e.g. scenes/sim_demo.json, or a zone vehicle file with physics", true},
     OptionSpec{"v", "V", "speed in m/s at which braking starts, e.g. 2.0", true},
     OptionSpec{"w", "W", "turn rate in rad/s at which braking starts, e.g. 0.5", true},
     OptionSpec{"table", "V1,V2,...", "speeds of the measured straight braking table (default v_max/2,v_max)", false},
@@ -61,6 +66,46 @@ Failure sim_failure(sim::SimStatus st, const std::string& what) {
   return Failure{name, name + ": sams simulate: " + what + ": " + why + "."};
 }
 
+/// A zone vehicle file: it has "braking" or "physics", which a simulator file never has (a
+/// simulator file with a stray zone field such as "latency" stays one, refused for that field). A
+/// file that is no JSON object is left to the simulator's reader, which names the problem.
+bool is_zone_file(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    return false;
+  }
+  std::string text;
+  char chunk[65536];
+  std::size_t got = 0;
+  while ((got = std::fread(chunk, 1, sizeof chunk, f)) > 0 && text.size() <= kMaxFileBytes) {
+    text.append(chunk, got);
+  }
+  std::fclose(f);
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  return j.is_object() && (j.contains("braking") || j.contains("physics"));
+}
+
+/// The simulator's vehicle of a zone vehicle file: read and judged as `sams zone` reads and judges
+/// it (the core's domain, physics included), then mapped by sim::sim_vehicle_of.
+std::optional<Failure> load_zone_vehicle(const std::string& path, sim::SimVehicle* out) {
+  VehicleFile file;
+  if (auto f = load_vehicle_file(path, &file)) {
+    return f;
+  }
+  if (!file.has_physics) {
+    const char* st = status::kFieldMissing;
+    return Failure{st, std::string(st) + ": " + json_string(path) +
+                           ": the vehicle configuration has no field \"physics\", which sams simulate needs for a zone "
+                           "vehicle file (the mass and the brakes)."};
+  }
+  Diagnostic why;
+  if (validate_vehicle(file.view(), &why) != Status::safe) {
+    return core_failure(why);
+  }
+  *out = sim::sim_vehicle_of(file.view());
+  return std::nullopt;
+}
+
 constexpr std::string_view kSummary =
     "Brakes the simulator vehicle (paper §6.2: curvature kept, A2; torques about the instantaneous\n"
     "centre (0, V/W); brakes coulomb F = c, proportional F = c w, power F = c / max(w, 0.01 m/s),\n"
@@ -69,7 +114,9 @@ constexpr std::string_view kSummary =
     "latency (double, 17 digits), the straight braking table measured in the simulator at the --table\n"
     "speeds (float32 as given to the core: s rounded up), and BM(V, W) of the float32 core\n"
     "(sams::braking_model) from that table with latency 0 (9 digits). V and W are rounded to float32\n"
-    "for both. Exit 0 on success, 2 on bad input (also when the core rejects the table or (V, W)).";
+    "for both. A zone vehicle file with physics is braked with its mass, brakes, inertia and centroid\n"
+    "(v_max = its table's last speed), after the checks of `sams zone`.\n"
+    "Exit 0 on success, 2 on bad input (also when the core rejects the table or (V, W)).";
 
 }  // namespace
 
@@ -82,7 +129,10 @@ int run_simulate(std::span<const std::string_view> args) {
   if (auto f = parse_float(*opt.get("v"), "--v", &v)) return report(*f);
   if (auto f = parse_float(*opt.get("w"), "--w", &w)) return report(*f);
   sim::SimVehicle vehicle;
-  if (auto e = sim::load_vehicle_file(*opt.get("vehicle"), &vehicle)) {
+  const std::string& path = *opt.get("vehicle");
+  if (is_zone_file(path)) {
+    if (auto f = load_zone_vehicle(path, &vehicle)) return report(*f);
+  } else if (auto e = sim::load_vehicle_file(path, &vehicle)) {
     return report(Failure{e->status, e->message});
   }
   std::vector<double> speeds = sim::default_table_speeds(vehicle);

@@ -51,7 +51,7 @@ sams_trace_gtest(sams_reference_tests LABELS reference SOURCES ${reference_test_
 # The paper's §6.2 braking simulator (BM-3 ground truth, `sams simulate`) and the availability
 # study (AV-1). Its own library, linked into sams_reference's interface so that every reference
 # consumer (properties, cli) sees it.
-add_library(sams_simulator simulator.cpp availability.cpp)
+add_library(sams_simulator simulator.cpp availability.cpp sim_from_config.cpp)
 add_library(sams::simulator ALIAS sams_simulator)
 target_include_directories(sams_simulator PUBLIC ${SAMS_REPO_ROOT})
 target_link_libraries(sams_simulator PUBLIC sams_core Boost::headers PRIVATE nlohmann_json::nlohmann_json)
@@ -84,7 +84,7 @@ set_source_files_properties(availability.cpp PROPERTIES COMPILE_OPTIONS -Wno-may
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND AND TARGET sams)
   # The §6.2 simulator is BM-3's ground truth; --help checks the interface only.
-  foreach(check simulate_demo simulate_table simulate_errors simulate_help)
+  foreach(check simulate_demo simulate_table simulate_errors simulate_help simulate_zone_physics)
     add_test(NAME cli.${check}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_simulate.py $<TARGET_FILE:sams> ${check}
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "config_json.hpp"
+#include "reference/sim_from_config.hpp"
 #include "reference/simulator.hpp"
 #include "sams/vehicle.hpp"
 
@@ -172,6 +173,30 @@ TEST(ConfigPhysics, ShapeWithoutAreaNeedsExplicitMoments) {
   const Failure empty = refused(R"({"shape": [], "braking": [[1.25, 0.3]], "latency": 0.1, "physics": {"mass": 80.0, )" +
                                 kDemoBrakes + "}}");
   EXPECT_EQ(empty.status, status_name(Status::shape_empty));
+}
+
+// The simulator brakes the vehicle the file describes: its brakes and moments copied exactly.
+TEST(ConfigPhysics, SimulatorVehicleOfAZoneFile) {
+  const VehicleFile file = parsed(with_physics(
+      R"("mass": 80.1, "centroid": [0.1, -0.0123], "brakes": [{"at": [0.1, 0.25], "kind": "power", "c": 200.3},
+          {"at": [0.0, -0.25], "kind": "proportional", "c": 7.7}])"));
+  const sim::SimVehicle v = sim::sim_vehicle_of(file.view());
+  EXPECT_EQ(v.shape.size(), 4u);
+  EXPECT_EQ(v.shape[3].x, 0.45f);
+  EXPECT_EQ(v.mass, double{80.1f});
+  EXPECT_EQ(v.v_max, 2.5);  // the table's last speed
+  ASSERT_EQ(v.brakes.size(), 2u);
+  EXPECT_EQ(v.brakes[0].x, double{0.1f});
+  EXPECT_EQ(v.brakes[0].y, 0.25);
+  EXPECT_EQ(v.brakes[0].kind, BrakeKind::power);
+  EXPECT_EQ(v.brakes[0].c, double{200.3f});
+  EXPECT_EQ(v.brakes[1].kind, BrakeKind::proportional);
+  EXPECT_EQ(v.brakes[1].c, double{7.7f});
+  EXPECT_TRUE(v.explicit_moments);
+  EXPECT_EQ(v.inertia, double{file.inertia});
+  EXPECT_EQ(v.cx, double{0.1f});
+  EXPECT_EQ(v.cy, double{-0.0123f});
+  EXPECT_FALSE(sim::sim_vehicle_of(parsed(kHead + "}").view()).explicit_moments);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """`sams simulate` (SPEC §5): check_simulate.py SAMS CHECK, run from the repository root.
-Checks: demo (fields, closed form, BM inside the zone's braking box), table, errors, help."""
+Checks: demo (fields, closed form, BM inside the zone's braking box), table, errors, help,
+zone_physics (a zone vehicle file with physics)."""
 import json
 import math
 import os
@@ -116,6 +117,26 @@ def check_errors():
           '{' + shape + ', "mass": 80, "v_max": 2.5, "brakes": [{"at": [0, 0.25], "kind": "disc", "c": 20}]}')
 
 
+def check_zone_physics():
+    """A zone vehicle file with physics (the demo footprint and table, the demo AGV's brakes) brakes as
+    the simulator file of the same vehicle: v_max is the table's last speed (2.5, as sim_demo.json),
+    the same measured table and BM; the stops agree to the rounding of the default inertia and
+    centroid to float32 (the zone file's explicit moments)."""
+    zone_file = "cli/testdata/physics_demo.json"
+    for v, w in ((2.0, 0), (1.0, 0.5), (0, 1.0), (-1.5, -0.3)):
+        args = ["--v", str(v), "--w", str(w)]
+        a = json.loads(run(["simulate", "--vehicle", zone_file, *args]).stdout)
+        b = json.loads(run(["simulate", "--vehicle", DEMO, *args]).stdout)
+        assert a["table"] == b["table"] and a["bm"] == b["bm"], (a, b)
+        for x, y in zip(a["stop"], b["stop"]):
+            assert math.isclose(x, y, rel_tol=1e-6, abs_tol=1e-12), (v, w, a, b)
+        if w == 0:
+            assert a["stop"] == b["stop"], (a, b)  # straight braking: J plays no part
+    error(["--vehicle", "scenes/demo.json", "--v", "1", "--w", "0"], "config_field_missing")
+    error(["--vehicle", "cli/testdata/physics_viscous.json", "--v", "1", "--w", "0"], "physics_brake_viscous")
+    error(["--vehicle", "cli/testdata/physics_kind_unknown.json", "--v", "1", "--w", "0"], "config_brake_kind_unknown")
+
+
 def check_help():
     out = run(["simulate", "--help"]).stdout
     assert out.startswith("usage: sams simulate --vehicle FILE --v V --w W [--table V1,V2,...]"), out
@@ -123,7 +144,7 @@ def check_help():
 
 
 CHECKS = {"simulate_demo": check_demo, "simulate_table": check_table, "simulate_errors": check_errors,
-          "simulate_help": check_help}
+          "simulate_help": check_help, "simulate_zone_physics": check_zone_physics}
 
 if __name__ == "__main__":
     CHECKS[sys.argv[2]]()
