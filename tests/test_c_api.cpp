@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,15 @@ constexpr CStatus kCStatuses[] = {
     SAMS_C_STATUS(SAMS_BUFFER_RADIUS_NEGATIVE),
     SAMS_C_STATUS(SAMS_SHAPE_TOO_SMALL),
     SAMS_C_STATUS(SAMS_BRAKING_SPEED_TOO_LOW),
+    SAMS_C_STATUS(SAMS_PHYSICS_MASS_OUT_OF_RANGE),
+    SAMS_C_STATUS(SAMS_PHYSICS_BRAKES_EMPTY),
+    SAMS_C_STATUS(SAMS_PHYSICS_BRAKES_TOO_MANY),
+    SAMS_C_STATUS(SAMS_PHYSICS_BRAKE_KIND_INVALID),
+    SAMS_C_STATUS(SAMS_PHYSICS_BRAKE_VISCOUS),
+    SAMS_C_STATUS(SAMS_PHYSICS_BRAKE_COEFFICIENT_OUT_OF_RANGE),
+    SAMS_C_STATUS(SAMS_PHYSICS_COORDINATE_OUT_OF_RANGE),
+    SAMS_C_STATUS(SAMS_PHYSICS_INERTIA_OUT_OF_RANGE),
+    SAMS_C_STATUS(SAMS_PHYSICS_DISSIPATION_RATIO_TOO_LARGE),
 };
 #undef SAMS_C_STATUS
 
@@ -364,6 +374,83 @@ TEST(CApiVehicle, stepThreeWithoutAScannerIsRefused) {
   EXPECT_EQ(sams_sampling(vehicle.get(), hull, 4, 0.1f, work, 4, scan, 4, &why), SAMS_SCANNER_SECTORS_OUT_OF_RANGE);
   EXPECT_STREQ(why.field, "scanner");
   EXPECT_STREQ(why.member, "sectors");
+}
+
+// The demo AGV's physics (80 kg, Coulomb 120 N at (0, +/-0.25), the footprint's moments) on the
+// demo vehicle, given through the C struct and through the C++ one.
+struct CPhysicsDemo : CDemo {
+  sams_brake brakes[SAMS_MAX_BRAKES + 1]{};
+  VehicleSpec spec;
+
+  CPhysicsDemo() {
+    for (sams_brake& b : brakes) {
+      b = sams_brake{{0.0f, 0.25f}, SAMS_BRAKE_COULOMB, 120.0f};
+    }
+    brakes[1].at.y = -0.25f;
+    config.has_physics = 1;
+    config.mass = 80.0f;
+    config.brakes = brakes;
+    config.brake_count = 2;
+    config.inertia = 6.46666718f;
+    config.centroid = {0.1f, 0.0f};
+    spec = VehicleSpec::from(demo.config());
+    spec.has_physics = true;
+    spec.mass = 80.0f;
+    spec.brakes = {Brake{{0.0f, 0.25f}, BrakeKind::coulomb, 120.0f}, Brake{{0.0f, -0.25f}, BrakeKind::coulomb, 120.0f}};
+    spec.inertia = 6.46666718f;
+    spec.centroid = {0.1f, 0.0f};
+  }
+};
+
+TEST(CApiVehicle, physicsGivesTheCppBrakingModelBitForBit) {
+  for (const bool paper : {false, true}) {
+    CPhysicsDemo c;
+    c.config.paper_braking_model = paper ? 1 : 0;
+    c.spec.paper_braking_model = paper;
+    const auto cpp_vehicle = std::make_unique<Vehicle>();
+    const auto c_vehicle = std::make_unique<sams_vehicle>();
+    const auto plain_vehicle = std::make_unique<Vehicle>();
+    ASSERT_EQ(prepare_vehicle(c.spec.config(), cpp_vehicle.get()), Status::safe);
+    ASSERT_EQ(sams_prepare_vehicle(&c.config, c_vehicle.get(), nullptr), SAMS_SAFE);
+    ASSERT_EQ(prepare_vehicle(c.demo.config(), plain_vehicle.get()), Status::safe);
+    bool differs_from_bm = false;
+    for (const auto& [v, w] : {std::pair{2.0f, 0.0f}, {2.0f, 0.5f}, {0.0f, 1.0f}, {-1.0f, -0.3f}}) {
+      BrakingConfig bm, plain;
+      sams_braking_config c_bm;
+      ASSERT_EQ(braking_model(*cpp_vehicle, v, w, &bm), Status::safe);
+      ASSERT_EQ(braking_model(*plain_vehicle, v, w, &plain), Status::safe);
+      ASSERT_EQ(sams_braking_model(c_vehicle.get(), v, w, &c_bm, nullptr), SAMS_SAFE);
+      EXPECT_EQ(bits(c_bm.s), bits(bm.s)) << v << ", " << w;
+      EXPECT_EQ(bits(c_bm.alpha), bits(bm.alpha)) << v << ", " << w;
+      differs_from_bm = differs_from_bm || bits(bm.s) != bits(plain.s) || bits(bm.alpha) != bits(plain.alpha);
+    }
+    // The physics reaches the core: BM* unless the paper's BM is asked for.
+    EXPECT_EQ(differs_from_bm, !paper);
+  }
+}
+
+TEST(CApiVehicle, physicsIsCheckedAsInCpp) {
+  const struct {
+    const char* what;
+    void (*change)(CPhysicsDemo*);
+    sams_status status;
+  } cases[] = {
+      {"viscous", [](CPhysicsDemo* c) { c->brakes[1].kind = SAMS_BRAKE_VISCOUS; }, SAMS_PHYSICS_BRAKE_VISCOUS},
+      {"kind 9", [](CPhysicsDemo* c) { c->brakes[1].kind = 9; }, SAMS_PHYSICS_BRAKE_KIND_INVALID},
+      {"17 brakes", [](CPhysicsDemo* c) { c->config.brake_count = SAMS_MAX_BRAKES + 1; }, SAMS_PHYSICS_BRAKES_TOO_MANY},
+      {"negative count", [](CPhysicsDemo* c) { c->config.brake_count = -1; }, SAMS_PHYSICS_BRAKES_EMPTY},
+      {"mass 0", [](CPhysicsDemo* c) { c->config.mass = 0.0f; }, SAMS_PHYSICS_MASS_OUT_OF_RANGE},
+      {"small J", [](CPhysicsDemo* c) { c->config.inertia = 0.5f; }, SAMS_PHYSICS_INERTIA_OUT_OF_RANGE},
+  };
+  for (const auto& k : cases) {
+    CPhysicsDemo c;
+    k.change(&c);
+    sams_diagnostic why;
+    EXPECT_EQ(sams_validate_vehicle(&c.config, &why), k.status) << k.what;
+    EXPECT_EQ(std::strncmp(why.field, "physics.", 8), 0) << k.what << ": " << why.field;
+    c.config.has_physics = 0;  // the same fields without has_physics are not read
+    EXPECT_EQ(sams_validate_vehicle(&c.config, nullptr), SAMS_SAFE) << k.what;
+  }
 }
 
 TEST(CApiDescribe, theSentenceIsTheCppOne) {

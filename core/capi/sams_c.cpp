@@ -28,6 +28,14 @@ static_assert(kSameLayout<sams_vec2, sams::Vec2> && offsetof(sams_vec2, x) == of
 static_assert(kSameLayout<sams_braking_measurement, sams::BrakingMeasurement> &&
               offsetof(sams_braking_measurement, v) == offsetof(sams::BrakingMeasurement, v) &&
               offsetof(sams_braking_measurement, s) == offsetof(sams::BrakingMeasurement, s));
+static_assert(kSameLayout<sams_brake, sams::Brake> && offsetof(sams_brake, at) == offsetof(sams::Brake, at) &&
+              offsetof(sams_brake, kind) == offsetof(sams::Brake, kind) &&
+              offsetof(sams_brake, c) == offsetof(sams::Brake, c) &&
+              sizeof(sams_brake::kind) == sizeof(sams::BrakeKind));
+static_assert(SAMS_BRAKE_COULOMB == static_cast<int>(sams::BrakeKind::coulomb) &&
+              SAMS_BRAKE_PROPORTIONAL == static_cast<int>(sams::BrakeKind::proportional) &&
+              SAMS_BRAKE_POWER == static_cast<int>(sams::BrakeKind::power) &&
+              SAMS_BRAKE_VISCOUS == static_cast<int>(sams::BrakeKind::viscous));
 // The work space of step 3* is opaque to C: only its size and alignment matter.
 static_assert(kSameLayout<sams_sampling_vertex, sams::SamplingVertexOf<float>>);
 // A prepared vehicle lives in the opaque storage (placement new in sams_prepare_vehicle).
@@ -39,7 +47,8 @@ static_assert(std::is_trivially_destructible_v<sams::Vehicle>);
 // The limits of sams.h are the core's.
 static_assert(SAMS_MAX_SHAPE_POINTS == sams::kMaxShapePoints && SAMS_MAX_MEASUREMENTS == sams::kMaxMeasurements &&
               SAMS_MIN_ARC_SEGMENTS == sams::kMinArcSegments && SAMS_MAX_ARC_SEGMENTS == sams::kMaxArcSegments &&
-              SAMS_DEFAULT_ARC_SEGMENTS == sams::kDefaultArcSegments && SAMS_MAX_SECTORS == sams::kMaxSectors);
+              SAMS_DEFAULT_ARC_SEGMENTS == sams::kDefaultArcSegments && SAMS_MAX_SECTORS == sams::kMaxSectors &&
+              SAMS_MAX_BRAKES == sams::kMaxBrakes);
 static_assert(SAMS_MAX_ZONE_POINTS == sams::kMaxZonePoints &&
               SAMS_ZONE_POINT_COUNT(3, 7) == sams::zone_point_count(3, 7) &&
               SAMS_HULL_CAPACITY(17) == sams::hull_capacity(17));
@@ -88,6 +97,10 @@ sams::VehicleConfig to_cpp(const sams_vehicle_config& c) {
   out.has_scanner = c.has_scanner != 0;
   const sams_scanner_config& s = c.scanner;
   out.scanner = sams::ScannerConfig{s.x, s.y, s.theta, s.fov_min, s.fov_max, s.sectors, s.unit};
+  out.has_physics = c.has_physics != 0;
+  out.physics = sams::PhysicsConfig{c.mass, view<const sams::Brake>(c.brakes, c.brake_count), c.inertia,
+                                    sams::Vec2{c.centroid.x, c.centroid.y}};
+  out.paper_braking_model = c.paper_braking_model != 0;
   return out;
 }
 

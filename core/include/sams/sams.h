@@ -46,6 +46,7 @@ extern "C" {
 #define SAMS_MAX_ARC_SEGMENTS 64
 #define SAMS_DEFAULT_ARC_SEGMENTS 8
 #define SAMS_MAX_SECTORS 4096      /* scanner sectors N */
+#define SAMS_MAX_BRAKES 16         /* brakes of the physics */
 
 /* Buffer sizes, in elements: K zone points of a vehicle with n footprint points and L arc
    segments, and the hull buffer for K points. Usable in array declarations. */
@@ -182,6 +183,20 @@ typedef struct sams_scanner_config {
   float unit;
 } sams_scanner_config;
 
+/* Brake kinds (sams_brake.kind; the values of sams::BrakeKind): the force at the brake's point as a
+   function of that point's speed w. */
+#define SAMS_BRAKE_COULOMB 0      /* F = c (N) */
+#define SAMS_BRAKE_PROPORTIONAL 1 /* F = c w (N s/m) */
+#define SAMS_BRAKE_POWER 2        /* F = c / w (c is the power, W) */
+#define SAMS_BRAKE_VISCOUS 3      /* F = c w^2: excluded by A3b, refused */
+
+/* One brake of the physics (SPEC §5 `physics.brakes`). */
+typedef struct sams_brake {
+  sams_vec2 at;  /* its point in C0 (m) */
+  uint8_t kind;  /* SAMS_BRAKE_* */
+  float c;       /* N, N s/m or W by kind */
+} sams_brake;
+
 /* A vehicle configuration as the caller gives it (SPEC §3, §5). The arrays are read only by
    sams_prepare_vehicle / sams_validate_vehicle, which copy what they keep. */
 typedef struct sams_vehicle_config {
@@ -193,6 +208,16 @@ typedef struct sams_vehicle_config {
   int32_t arc_segments;                    /* L; SAMS_DEFAULT_ARC_SEGMENTS is the usual choice */
   int32_t has_scanner;                     /* nonzero: `scanner` is used, and step 3* runs */
   sams_scanner_config scanner;
+  /* The physics (SPEC §5 `physics`), used when has_physics is nonzero: step 1 is then BM*, unless
+     paper_braking_model is nonzero (the paper's BM). No defaults here: inertia and centroid are
+     explicit (a file reader fills in the uniform-density ones). Zero-initialised: no physics. */
+  float mass;                              /* kg */
+  const sams_brake* brakes;
+  int32_t brake_count;                     /* 1 .. SAMS_MAX_BRAKES */
+  float inertia;                           /* J about C0's origin (kg m^2) */
+  sams_vec2 centroid;                      /* the mass centre in C0 (m) */
+  int32_t has_physics;
+  int32_t paper_braking_model;
 } sams_vehicle_config;
 
 /* A prepared vehicle: the validated configuration and its derived constants. Opaque: only
@@ -248,7 +273,8 @@ typedef struct sams_zone {
    latency (SAMS_VALUE_NOT_FINITE, SAMS_LATENCY_OUT_OF_RANGE), SAMS_ARC_SEGMENTS_OUT_OF_RANGE, and
    with has_scanner the scanner (SAMS_VALUE_NOT_FINITE, SAMS_SCANNER_UNIT_OUT_OF_RANGE,
    SAMS_SCANNER_SECTORS_OUT_OF_RANGE, SAMS_SCANNER_FOV_OUT_OF_RANGE, SAMS_SCANNER_FOV_REVERSED,
-   SAMS_SCANNER_OUTSIDE_SHAPE). Returns the first rule broken, or SAMS_SAFE. Writes only `why`. */
+   SAMS_SCANNER_OUTSIDE_SHAPE), and with has_physics the physics (SAMS_PHYSICS_*, SAMS_VALUE_NOT_FINITE).
+   Returns the first rule broken, or SAMS_SAFE. Writes only `why`. */
 sams_status sams_validate_vehicle(const sams_vehicle_config* config, sams_diagnostic* why);
 
 /* sams_validate_vehicle, then copies the configuration into `vehicle` with its derived constants
