@@ -62,6 +62,7 @@ if(Python3_Interpreter_FOUND)
   set(req_compare_demo NUM-1 NUM-2)
   set(req_replay_property SZ-2)           # a kept SZ-2 case, re-checked
   set(req_replay_property_out_of_domain IN-1)
+  set(req_replay_property_physics SZ-2 IN-1)  # a kept case with physics, re-checked on BM*
   set(req_replay_reference_input NUM-1 NUM-2)
   set(req_replay_fuzz_record NUM-1 SZ-2)  # a zone_diff record through every replay check
   set(req_replay_break_hook SZ-2 NUM-1)   # the checks fail on a zone with q halved
@@ -72,7 +73,7 @@ if(Python3_Interpreter_FOUND)
     list(APPEND cli_checks ${check})
   endforeach()
   # compare and replay: tests/check_replay.py.
-  foreach(check compare_demo compare_help replay_help replay_property replay_property_out_of_domain
+  foreach(check compare_demo compare_help replay_help replay_property replay_property_out_of_domain replay_property_physics
                 replay_reference_input replay_fuzz_record replay_break_hook replay_hook_unknown)
     add_test(NAME cli.${check}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_replay.py $<TARGET_FILE:sams> ${check}

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Positive checks of `sams compare` and `sams replay`: `check_replay.py SAMS CHECK [FILE]`, run
 from the repository root. Checks: compare_demo, compare_help, replay_help, replay_property,
-replay_property_out_of_domain, replay_reference_input, replay_fuzz_record, replay_break_hook,
+replay_property_out_of_domain, replay_property_physics, replay_reference_input, replay_fuzz_record, replay_break_hook,
 replay_hook_unknown, replay_file (FILE: a kept counterexample, must pass every check)."""
 import json
 import os
@@ -73,6 +73,18 @@ def check_replay_property():
     assert doc["format"] == "property" and doc["requirement"] == "SZ-2" and doc["requirement_rechecked"]
     assert doc["status"] == "safe" and doc["domain"]["verdict"] == "inside"
     assert all(v == "pass" for v in verdicts(doc).values()), verdicts(doc)
+
+
+def check_replay_property_physics():
+    """A kept case of a vehicle with physics (the demo AGV's) replays: every check passes on BM*."""
+    doc = replay(f"{DATA}/property_sz2_demo_physics.json")
+    assert doc["format"] == "property" and doc["status"] == "safe", doc
+    assert all(v == "pass" for v in verdicts(doc).values()), verdicts(doc)
+    # The same vehicle and box without physics (property_sz2_demo_curve.json) is judged on another
+    # braking box: the physics was read, not dropped.
+    plain = replay(f"{DATA}/property_sz2_demo_curve.json")
+    worst = lambda d: {c["id"]: c.get("worst") for c in d["checks"]}
+    assert worst(doc)["SZ-2"] != worst(plain)["SZ-2"] and worst(doc)["BM-1"] != worst(plain)["BM-1"], worst(doc)
 
 
 def check_replay_property_out_of_domain():

@@ -22,6 +22,7 @@ template <class T>
 struct ConvertedConfig {
   std::vector<Vec2T<T>> shape;
   std::vector<BrakingMeasurementT<T>> braking;
+  std::vector<BrakeT<T>> brakes;
   VehicleConfigT<T> config;
 
   explicit ConvertedConfig(const VehicleConfig& c) {
@@ -41,6 +42,14 @@ struct ConvertedConfig {
     const ScannerConfig& s = c.scanner;
     config.scanner = ScannerConfigT<T>{T(s.x),       T(s.y), T(s.theta), T(s.fov_min),
                                        T(s.fov_max), s.sectors, T(s.unit)};
+    const PhysicsConfig& p = c.physics;
+    brakes.reserve(p.brakes.size());
+    for (const Brake& b : p.brakes) {
+      brakes.push_back({{T(b.at.x), T(b.at.y)}, b.kind, T(b.c)});
+    }
+    config.has_physics = c.has_physics;
+    config.physics = PhysicsConfigT<T>{T(p.mass), brakes, T(p.inertia), {T(p.centroid.x), T(p.centroid.y)}};
+    config.paper_braking_model = c.paper_braking_model;
   }
   ConvertedConfig(const ConvertedConfig&) = delete;
   ConvertedConfig& operator=(const ConvertedConfig&) = delete;
