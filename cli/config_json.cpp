@@ -5,15 +5,12 @@
 #include "json_numbers.hpp"
 #include "json_text.hpp"
 
-#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <charconv>
-#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <initializer_list>
 #include <memory>
 #include <span>
 
@@ -42,7 +39,7 @@ struct PathOf {
 };
 
 /// Fills a vehicle file straight from nlohmann's SAX events, without a DOM: reading allocates
-/// nothing but the sentence of a failure (the two vectors are filled once, at the end), and the
+/// nothing but the sentence of a failure (the vectors are filled once, at the end), and the
 /// parse stops at the first problem. So the problem reported is the first one met in byte order:
 /// an unknown or duplicate field at its key, a missing one at its object's closing brace, a wrong
 /// type where the value starts (a container in a scalar's place at its end, once its elements are
