@@ -2,13 +2,15 @@
 # (nlohmann) are allowed here, but none leaves main.
 find_package(nlohmann_json 3 REQUIRED)
 
-add_library(sams_config STATIC config_json.cpp)
-target_link_libraries(sams_config PUBLIC sams_core nlohmann_json::nlohmann_json)
+# physics_defaults.cpp takes the footprint's moments from the §6.2 simulator (reference/simulator.hpp).
+set(SAMS_CONFIG_SOURCES config_json.cpp config_interval.cpp physics_defaults.cpp)
+add_library(sams_config STATIC ${SAMS_CONFIG_SOURCES})
+target_link_libraries(sams_config PUBLIC sams_core sams_simulator nlohmann_json::nlohmann_json)
 target_include_directories(sams_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})  # reference/owned_config.hpp
 target_compile_options(sams_config PRIVATE -Wall -Wextra)
 # The vehicle-file reader under ASan + UBSan: the code under test of the fuzz target `config_json`.
-add_library(sams_config_sanitized STATIC config_json.cpp)
-target_link_libraries(sams_config_sanitized PUBLIC sams_core_sanitized nlohmann_json::nlohmann_json)
+add_library(sams_config_sanitized STATIC ${SAMS_CONFIG_SOURCES})
+target_link_libraries(sams_config_sanitized PUBLIC sams_core_sanitized sams_simulator_sanitized nlohmann_json::nlohmann_json)
 target_include_directories(sams_config_sanitized PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})  # reference/owned_config.hpp
 target_compile_options(sams_config_sanitized PRIVATE ${SAMS_SANITIZE})
 
@@ -56,20 +58,22 @@ if(Python3_Interpreter_FOUND)
   set(req_demo_zone SZ-2 SC-1)            # q = q_A + q_B + q_num, hull vertices among W, 540 sectors
   set(req_roundtrip NUM-1)                # every printed float reads back as the same float32
   set(req_no_scanner SC-1)                # no scan without a scanner
+  set(req_physics IN-1)                   # a vehicle file with physics is accepted (BM*, or BM when asked)
   set(req_compare_demo NUM-1 NUM-2)
   set(req_replay_property SZ-2)           # a kept SZ-2 case, re-checked
   set(req_replay_property_out_of_domain IN-1)
+  set(req_replay_property_physics SZ-2 IN-1)  # a kept case with physics, re-checked on BM*
   set(req_replay_reference_input NUM-1 NUM-2)
   set(req_replay_fuzz_record NUM-1 SZ-2)  # a zone_diff record through every replay check
   set(req_replay_break_hook SZ-2 NUM-1)   # the checks fail on a zone with q halved
-  foreach(check help demo_zone roundtrip no_scanner svg bench bench_zero)
+  foreach(check help demo_zone roundtrip no_scanner svg bench bench_zero physics)
     add_test(NAME cli.${check}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_cli.py $<TARGET_FILE:sams> ${check}
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     list(APPEND cli_checks ${check})
   endforeach()
   # compare and replay: tests/check_replay.py.
-  foreach(check compare_demo compare_help replay_help replay_property replay_property_out_of_domain
+  foreach(check compare_demo compare_help replay_help replay_property replay_property_out_of_domain replay_property_physics
                 replay_reference_input replay_fuzz_record replay_break_hook replay_hook_unknown)
     add_test(NAME cli.${check}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_replay.py $<TARGET_FILE:sams> ${check}
@@ -120,3 +124,13 @@ sams_trace_gtest(sams_export_tests LABELS cli SOURCES tests/export_test.cpp)
 add_executable(sams_physics_check tools/physics_check.cpp)
 target_link_libraries(sams_physics_check PRIVATE sams_config sams_judge nlohmann_json::nlohmann_json)
 target_compile_options(sams_physics_check PRIVATE -Wall -Wextra)
+
+# The vehicle file's `physics` (IN-1, label "cli"): the fields, the defaults of inertia and
+# centroid, the reader's refusals; and its round trip through the JSON case codec of `sams replay`
+# (replay_case.cpp, whose zone records decode with judge/).
+set(config_test_sources tests/config_physics_test.cpp tests/replay_physics_test.cpp)
+add_executable(sams_config_tests ${config_test_sources} replay_case.cpp)
+target_link_libraries(sams_config_tests PRIVATE sams_config sams_judge GTest::gtest GTest::gtest_main)
+target_compile_options(sams_config_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(sams_config_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+sams_trace_gtest(sams_config_tests LABELS cli SOURCES ${config_test_sources})
