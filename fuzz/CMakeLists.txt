@@ -28,3 +28,8 @@ endforeach()
 add_executable(make_seeds make_seeds.cpp)
 target_include_directories(make_seeds PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(make_seeds PRIVATE sams_judge sams_demo_vehicle)
+
+# The shard plan of fuzz/nightly (--shard I/N) and the merge of shard summaries; no fuzzing, seconds.
+add_test(NAME fuzz_shard_plan COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_shards.py)
+# REQ:none: it checks how the fuzzing is scheduled, not a requirement of the core.
+set_tests_properties(fuzz_shard_plan PROPERTIES LABELS "fuzz;REQ:none" TIMEOUT 120)
