@@ -52,4 +52,9 @@ add_subdirectory(docs)
 add_subdirectory(fuzz)
 add_subdirectory(properties)
 add_subdirectory(reports)
+# The GitHub workflows pass the offline linter action-validator (scripts/deps.sh installs it);
+# skipped without it, failed without it when CI=true.
+add_test(NAME workflows_lint COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/.ci/check_workflows.py)
+# REQ:none: it checks the CI configuration, not a requirement of the core.
+set_tests_properties(workflows_lint PROPERTIES LABELS "ci;REQ:none" SKIP_RETURN_CODE 77 TIMEOUT 300)
 sams_trace_check()

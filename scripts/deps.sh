@@ -16,9 +16,17 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# npm for the workflow linter; Debian's package unless an npm is there already (e.g. NodeSource's,
+# which conflicts with it).
+command -v npm >/dev/null || missing+=(npm)
 if ((${#missing[@]})); then
   echo "deps: installing ${missing[*]}" >&2
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+# The offline linter of .github/workflows/ (ctest workflows_lint, label ci).
+if ! command -v action-validator >/dev/null; then
+  echo "deps: npm install -g @action-validator/cli" >&2
+  npm install -g --no-fund --no-audit @action-validator/cli >/dev/null
 fi
