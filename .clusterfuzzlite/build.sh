@@ -20,12 +20,18 @@ mkdir -p "$OUT"
 work="${WORK:-/tmp}/sams-fuzz-obj"
 mkdir -p "$work"
 mapfile -t targets < <(grep -v '^\s*#' "$root/fuzz/targets.txt" | awk 'NF {print $1}')
+# A subset, for one ClusterFuzzLite job per target (.github/workflows/nightly.yml writes the file;
+# the builder passes no environment of ours into its container): names, one a line.
+if [[ -s "$root/.clusterfuzzlite/only-targets" ]]; then
+  mapfile -t targets < <(awk 'NF {print $1}' "$root/.clusterfuzzlite/only-targets")
+fi
 # The engine's flags replace the local defaults: no extra -O (CXXFLAGS carries its own), the
 # sanitizer of this build (address, undefined, memory or coverage) from CXXFLAGS.
 CXX_FUZZ="$CXX" FUZZ_CXXFLAGS="${CXXFLAGS:-}" FUZZ_ENGINE="$LIB_FUZZING_ENGINE" FUZZ_OPT="" \
   OUT="$OUT" OBJ="$work" JOBS="${JOBS:-2}" "$root/fuzz/build-libfuzzer.sh" "${targets[@]}"
 while read -r name tier max_len _; do
   [[ -z "$name" || "$name" == \#* ]] && continue
+  [[ " ${targets[*]} " == *" $name "* ]] || continue
   if [[ -d "$root/corpus/$name" ]] && compgen -G "$root/corpus/$name/*" >/dev/null; then
     rm -f "$OUT/${name}_seed_corpus.zip"
     (cd "$root/corpus/$name" && zip -q -j "$OUT/${name}_seed_corpus.zip" ./*)

@@ -33,3 +33,10 @@ target_link_libraries(make_seeds PRIVATE sams_judge sams_demo_vehicle)
 add_test(NAME fuzz_shard_plan COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_shards.py)
 # REQ:none: it checks how the fuzzing is scheduled, not a requirement of the core.
 set_tests_properties(fuzz_shard_plan PROPERTIES LABELS "fuzz;REQ:none" TIMEOUT 120)
+
+# .clusterfuzzlite/build.sh with the ClusterFuzzLite builder's variables (address sanitizer,
+# libFuzzer) and clang-19, no Docker: every target of fuzz/targets.txt lands in $OUT and starts.
+# A cold build of all targets (the MPFR reference included) took 559 s on 2 busy cores: nightly.
+add_test(NAME clusterfuzzlite_build COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_clusterfuzzlite_build.sh)
+# REQ:none: it checks the fuzzing build of the CI engine, not a requirement of the core.
+set_tests_properties(clusterfuzzlite_build PROPERTIES LABELS "nightly;fuzz;REQ:none" TIMEOUT 3600)

@@ -9,7 +9,7 @@ packages=(
   libboost-dev libmpfr-dev libgmp-dev libeigen3-dev
   librapidcheck-dev
   clang-19 libclang-rt-19-dev
-  gcovr
+  gcovr zip
   chromium
 )
 missing=()
