@@ -61,7 +61,9 @@ std::uint64_t block_seed(std::uint64_t seed, long long block) {
   return mix(seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(block + 1));
 }
 
-long long block_cases(const RunPlan& p, long long b) { return p.cases * (b + 1) / p.blocks - p.cases * b / p.blocks; }
+long long block_cases(const RunPlan& p, long long b) {
+  return p.cases * (b + 1) / p.blocks - p.cases * b / p.blocks;
+}
 
 std::string json_string(const std::string& s) {
   std::string out = "\"";
@@ -86,7 +88,8 @@ std::set<std::string> split_names(const std::string& s) {
   std::set<std::string> names;
   std::stringstream in(s);
   for (std::string name; std::getline(in, name, ':');) {
-    if (!name.empty()) names.insert(name);
+    if (!name.empty())
+      names.insert(name);
   }
   return names;
 }
@@ -94,9 +97,12 @@ std::set<std::string> split_names(const std::string& s) {
 /// The value of --name V or --name=V at argv[i] (advancing i), else nullptr.
 const char* flag_value(int argc, char** argv, int& i, const char* name) {
   const std::size_t n = std::strlen(name);
-  if (std::strncmp(argv[i], name, n) != 0) return nullptr;
-  if (argv[i][n] == '=') return argv[i] + n + 1;
-  if (argv[i][n] == '\0' && i + 1 < argc) return argv[++i];
+  if (std::strncmp(argv[i], name, n) != 0)
+    return nullptr;
+  if (argv[i][n] == '=')
+    return argv[i] + n + 1;
+  if (argv[i][n] == '\0' && i + 1 < argc)
+    return argv[++i];
   return nullptr;
 }
 
@@ -109,7 +115,8 @@ bool parse_shard(const std::string& text, RunPlan& p) {
   int i = 0;
   int n = 0;
   char extra = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &i, &n, &extra) != 2 || i < 1 || i > n) return false;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &i, &n, &extra) != 2 || i < 1 || i > n)
+    return false;
   p.shard = i;
   p.shards = n;
   return true;
@@ -129,18 +136,21 @@ class BlockRecorder : public testing::EmptyTestEventListener {
   BlockRecorder(std::string path, long long cases) : path_(std::move(path)), cases_(cases) {}
   void OnTestStart(const testing::TestInfo&) override { message_.clear(); }
   void OnTestPartResult(const testing::TestPartResult& r) override {
-    if (r.failed()) message_ += r.message();
+    if (r.failed())
+      message_ += r.message();
   }
   void OnTestEnd(const testing::TestInfo& info) override {
     std::ofstream out(path_, std::ios::app);
     long long cases = cases_;
     for (const char* key : {"Falsifiable after ", "Gave up after "}) {
       const auto at = message_.find(key);
-      if (at != std::string::npos) cases = std::atoll(message_.c_str() + at + std::strlen(key));
+      if (at != std::string::npos)
+        cases = std::atoll(message_.c_str() + at + std::strlen(key));
     }
     std::string msg = message_.substr(0, 600);
     for (char& ch : msg) {
-      if (ch == '\n' || ch == '\t') ch = ' ';
+      if (ch == '\n' || ch == '\t')
+        ch = ' ';
     }
     out << info.test_suite_name() << '.' << info.name() << '\t' << (info.result()->Passed() ? 1 : 0) << '\t'
         << cases << '\t' << msg << '\n';
@@ -158,7 +168,8 @@ std::string rc_params_for(std::uint64_t seed, long long cases) {
   if (const char* env = std::getenv("RC_PARAMS")) {
     std::stringstream in(env);
     for (std::string tok; in >> tok;) {
-      if (tok.rfind("seed=", 0) == 0 || tok.rfind("max_success=", 0) == 0 || tok.rfind("reproduce=", 0) == 0) continue;
+      if (tok.rfind("seed=", 0) == 0 || tok.rfind("max_success=", 0) == 0 || tok.rfind("reproduce=", 0) == 0)
+        continue;
       kept += tok + " ";
     }
   }
@@ -171,7 +182,8 @@ struct BlockResult {
   std::string error;      // the child died or wrote nothing
 };
 
-BlockResult run_block(const RunPlan& p, long long b, const std::string& base_filter, const std::set<std::string>& plain) {
+BlockResult run_block(const RunPlan& p, long long b, const std::string& base_filter,
+                      const std::set<std::string>& plain) {
   const std::string tag = std::filesystem::path(p.summary_dir) /
                           (".properties-" SAMS_PROPERTY_GROUP "-block-" + std::to_string(b));
   const std::string record = tag + ".tsv";
@@ -188,7 +200,8 @@ BlockResult run_block(const RunPlan& p, long long b, const std::string& base_fil
   const pid_t pid = fork();
   if (pid == 0) {
     std::FILE* f = std::freopen(log.c_str(), "w", stdout);
-    if (f == nullptr || dup2(fileno(stdout), 2) < 0) std::_Exit(3);
+    if (f == nullptr || dup2(fileno(stdout), 2) < 0)
+      std::_Exit(3);
     setenv("RC_PARAMS", rc_params_for(block_seed(p.seed, b), block_cases(p, b)).c_str(), 1);
     GTEST_FLAG_SET(filter, filter);
     testing::UnitTest::GetInstance()->listeners().Append(new BlockRecorder(record, block_cases(p, b)));
@@ -205,7 +218,8 @@ BlockResult run_block(const RunPlan& p, long long b, const std::string& base_fil
   std::ifstream logf(log);
   for (std::string line; std::getline(logf, line);) {
     std::cout << line << '\n';  // the block's output, in the shard's log
-    if (line.find("RC_PARAMS=\"reproduce=") != std::string::npos) result.reproduce = line;
+    if (line.find("RC_PARAMS=\"reproduce=") != std::string::npos)
+      result.reproduce = line;
   }
   std::ifstream rec(record);
   for (std::string line; std::getline(rec, line);) {
@@ -221,7 +235,8 @@ BlockResult run_block(const RunPlan& p, long long b, const std::string& base_fil
     o.cases = std::atoll(cases.c_str());
     result.outcomes.push_back(o);
   }
-  if (!WIFEXITED(status) || (WEXITSTATUS(status) != 0 && WEXITSTATUS(status) != 1) || result.outcomes.empty()) {
+  if (!WIFEXITED(status) || (WEXITSTATUS(status) != 0 && WEXITSTATUS(status) != 1) ||
+      result.outcomes.empty()) {
     result.error = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
                                        : "exit " + std::to_string(WEXITSTATUS(status)) +
                                              (result.outcomes.empty() ? ", no test ran" : "");
@@ -247,17 +262,19 @@ int run_shard(const RunPlan& p, char* exe) {
     const auto* suite = unit->GetTestSuite(i);
     for (int j = 0; j < suite->total_test_count(); ++j) {
       const std::string name = std::string(suite->name()) + "." + suite->GetTestInfo(j)->name();
-      if (!props.count(name)) plain.insert(name);
+      if (!props.count(name))
+        plain.insert(name);
     }
   }
   const std::string base_filter = GTEST_FLAG_GET(filter) == "*" ? "" : GTEST_FLAG_GET(filter);
   const std::string shard = std::to_string(p.shard) + "/" + std::to_string(p.shards);
   const std::string self = std::string("properties_") + SAMS_PROPERTY_GROUP;
-  const std::string shard_replay = std::string(exe) + " --shard " + shard + " --seed " + std::to_string(p.seed) +
-                                   " --cases " + std::to_string(p.cases) + " --blocks " + std::to_string(p.blocks) +
+  const std::string shard_replay = std::string(exe) + " --shard " + shard + " --seed " +
+                                   std::to_string(p.seed) + " --cases " + std::to_string(p.cases) +
+                                   " --blocks " + std::to_string(p.blocks) +
                                    (base_filter.empty() ? "" : " --gtest_filter='" + base_filter + "'");
-  std::cout << self << ": shard " << shard << " of a run of " << p.cases << " cases per property in " << p.blocks
-            << " blocks, seed " << p.seed << "\n";
+  std::cout << self << ": shard " << shard << " of a run of " << p.cases << " cases per property in "
+            << p.blocks << " blocks, seed " << p.seed << "\n";
   std::map<std::string, PropertyTotal> totals;
   std::map<std::string, std::string> tests;  // plain tests: name -> verdict object
   std::string seeds;
@@ -269,14 +286,15 @@ int run_shard(const RunPlan& p, char* exe) {
     const long long n = block_cases(p, b);
     std::cout << self << ": block " << b << " (seed " << s << ", " << n << " cases)" << std::endl;
     const BlockResult r = run_block(p, b, base_filter, plain);
-    seeds += std::string(seeds.empty() ? "" : ", ") + "{\"block\": " + std::to_string(b) + ", \"seed\": " +
-             std::to_string(s) + ", \"cases\": " + std::to_string(n) + "}";
+    seeds += std::string(seeds.empty() ? "" : ", ") + "{\"block\": " + std::to_string(b) +
+             ", \"seed\": " + std::to_string(s) + ", \"cases\": " + std::to_string(n) + "}";
     if (!r.error.empty()) {
       ++failures;
-      errors += std::string(errors.empty() ? "" : ", ") + "{\"block\": " + std::to_string(b) + ", \"error\": " +
-                json_string(r.error) + "}";
-      std::cout << self << ": block " << b << " did not finish (" << r.error << "); replay it alone: RC_PARAMS=\"seed="
-                << s << " max_success=" << n << "\" " << exe << "\n";
+      errors += std::string(errors.empty() ? "" : ", ") + "{\"block\": " + std::to_string(b) +
+                ", \"error\": " + json_string(r.error) + "}";
+      std::cout << self << ": block " << b << " did not finish (" << r.error
+                << "); replay it alone: RC_PARAMS=\"seed=" << s << " max_success=" << n << "\" " << exe
+                << "\n";
     }
     for (const Outcome& o : r.outcomes) {
       if (!props.count(o.name)) {
@@ -288,29 +306,34 @@ int run_shard(const RunPlan& p, char* exe) {
       PropertyTotal& t = totals[o.name];
       t.cases += o.cases;
       cases += o.cases;
-      if (o.passed) continue;
+      if (o.passed)
+        continue;
       ++t.failures;
       ++failures;
-      const std::string replay = "RC_PARAMS=\"seed=" + std::to_string(s) + " max_success=" + std::to_string(n) + "\" " +
-                                 exe + " --gtest_filter=" + o.name;
+      const std::string replay = "RC_PARAMS=\"seed=" + std::to_string(s) +
+                                 " max_success=" + std::to_string(n) + "\" " + exe +
+                                 " --gtest_filter=" + o.name;
       t.failed_json += std::string(t.failed_json.empty() ? "" : ", ") + "{\"block\": " + std::to_string(b) +
                        ", \"seed\": " + std::to_string(s) + ", \"cases\": " + std::to_string(o.cases) +
-                       ", \"message\": " + json_string(o.message) + ", \"reproduce\": " + json_string(r.reproduce) +
+                       ", \"message\": " + json_string(o.message) +
+                       ", \"reproduce\": " + json_string(r.reproduce) +
                        ", \"replay\": " + json_string(replay) + "}";
-      std::cout << self << ": FAILED " << o.name << " in block " << b << " of shard " << shard << " after " << o.cases
-                << " cases.\n  replay the block alone: " << replay << "\n  replay the shard: " << shard_replay << "\n";
+      std::cout << self << ": FAILED " << o.name << " in block " << b << " of shard " << shard << " after "
+                << o.cases << " cases.\n  replay the block alone: " << replay
+                << "\n  replay the shard: " << shard_replay << "\n";
     }
   }
-  const std::string file = std::filesystem::path(p.summary_dir) / ("properties-" SAMS_PROPERTY_GROUP "-shard-" +
-                                                                   std::to_string(p.shard) + "-of-" +
-                                                                   std::to_string(p.shards) + ".json");
+  const std::string file = std::filesystem::path(p.summary_dir) /
+                           ("properties-" SAMS_PROPERTY_GROUP "-shard-" + std::to_string(p.shard) + "-of-" +
+                            std::to_string(p.shards) + ".json");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ofstream out(file);
   out << "{\n  \"format\": \"sams-property-shard/1\",\n  \"group\": \"" SAMS_PROPERTY_GROUP "\",\n"
-      << "  \"base_seed\": " << p.seed << ",\n  \"total_cases\": " << p.cases << ",\n  \"blocks\": " << p.blocks
-      << ",\n  \"filter\": " << json_string(base_filter) << ",\n  \"shard\": \"" << shard
-      << "\",\n  \"shard_count\": " << p.shards << ",\n  \"cases\": " << cases << ",\n  \"failures\": " << failures
-      << ",\n  \"seeds\": [" << seeds << "],\n  \"errors\": [" << errors << "],\n  \"properties\": {";
+      << "  \"base_seed\": " << p.seed << ",\n  \"total_cases\": " << p.cases
+      << ",\n  \"blocks\": " << p.blocks << ",\n  \"filter\": " << json_string(base_filter)
+      << ",\n  \"shard\": \"" << shard << "\",\n  \"shard_count\": " << p.shards
+      << ",\n  \"cases\": " << cases << ",\n  \"failures\": " << failures << ",\n  \"seeds\": [" << seeds
+      << "],\n  \"errors\": [" << errors << "],\n  \"properties\": {";
   bool first = true;
   for (const auto& [name, t] : totals) {
     out << (first ? "\n" : ",\n") << "    " << json_string(name) << ": {\"cases\": " << t.cases
@@ -324,8 +347,8 @@ int run_shard(const RunPlan& p, char* exe) {
     first = false;
   }
   out << "\n  },\n  \"seconds\": " << seconds << "\n}\n";
-  std::cout << self << ": shard " << shard << ": " << cases << " cases, " << failures << " failure(s), summary " << file
-            << "\n";
+  std::cout << self << ": shard " << shard << ": " << cases << " cases, " << failures
+            << " failure(s), summary " << file << "\n";
   return failures == 0 ? 0 : 1;
 }
 
@@ -337,9 +360,12 @@ int main(int argc, char** argv) {
   bool sharded = false;
   bool have_seed = false;
   std::string shard_text = std::getenv("SAMS_SHARD") ? std::getenv("SAMS_SHARD") : "";
-  if (const char* e = std::getenv("SAMS_PROPERTY_CASES")) plan.cases = std::atoll(e);
-  if (const char* e = std::getenv("SAMS_PROPERTY_BLOCKS")) plan.blocks = std::atoll(e);
-  if (const char* e = std::getenv("SAMS_PROPERTY_SUMMARY_DIR")) plan.summary_dir = e;
+  if (const char* e = std::getenv("SAMS_PROPERTY_CASES"))
+    plan.cases = std::atoll(e);
+  if (const char* e = std::getenv("SAMS_PROPERTY_BLOCKS"))
+    plan.blocks = std::atoll(e);
+  if (const char* e = std::getenv("SAMS_PROPERTY_SUMMARY_DIR"))
+    plan.summary_dir = e;
   if (const char* e = std::getenv("SAMS_PROPERTY_SEED")) {
     plan.seed = std::strtoull(e, nullptr, 10);
     have_seed = true;
@@ -363,11 +389,17 @@ int main(int argc, char** argv) {
     sharded = true;
   }
   // SAMS_SHARD alone does not switch the fast tier (RC_PARAMS, no flags) into blocks.
-  if (!sharded) return RUN_ALL_TESTS();
-  if (!shard_text.empty() && !parse_shard(shard_text, plan)) usage_error("shard '" + shard_text + "': expected I/N, e.g. 2/4");
-  if (!have_seed) usage_error("a sharded run needs --seed S (or SAMS_PROPERTY_SEED): every shard must use the same");
-  if (plan.cases < 1) usage_error("--cases must be at least 1");
-  if (plan.blocks < 1) usage_error("--blocks must be at least 1");
-  if (plan.blocks > plan.cases) plan.blocks = plan.cases;  // no empty block
+  if (!sharded)
+    return RUN_ALL_TESTS();
+  if (!shard_text.empty() && !parse_shard(shard_text, plan))
+    usage_error("shard '" + shard_text + "': expected I/N, e.g. 2/4");
+  if (!have_seed)
+    usage_error("a sharded run needs --seed S (or SAMS_PROPERTY_SEED): every shard must use the same");
+  if (plan.cases < 1)
+    usage_error("--cases must be at least 1");
+  if (plan.blocks < 1)
+    usage_error("--blocks must be at least 1");
+  if (plan.blocks > plan.cases)
+    plan.blocks = plan.cases;  // no empty block
   return run_shard(plan, argv[0]);
 }
