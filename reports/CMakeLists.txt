@@ -19,3 +19,10 @@ set_tests_properties(evidence_markdown_table PROPERTIES LABELS "evidence;REQ:non
 # Mutation testing of core/ (issue 7): ctest mutation_catalogue, label "nightly" only (the fast
 # tier, scripts/test.sh, runs ctest -LE nightly).
 add_subdirectory(mutation)
+
+# A sharded night renders like a single-machine one: `evidence.py --from DIR` on 4 shards' results
+# and on 1 shard's give the same evidence.json but for the night's record (label "evidence").
+add_test(NAME evidence_from_shards
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_evidence_from_shards.py ${PROJECT_BINARY_DIR})
+# REQ:none: it checks how the bundle is assembled, not a requirement of the core.
+set_tests_properties(evidence_from_shards PROPERTIES LABELS "evidence;REQ:none" TIMEOUT 900)

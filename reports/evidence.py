@@ -30,6 +30,7 @@ from pathlib import Path
 
 from export_plot import export_html, step_export
 from markdown_table import markdown_table, section as markdown_section
+import shard_results  # sams evidence --from DIR: a sharded night's merged results
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "cmake"))
@@ -672,6 +673,7 @@ def write_page(out: Path, ev: dict) -> None:
     p.append(f"<p>callgrind: {cell(b.get('instructions_per_cycle_n8'))} instructions per cycle (n = 8, "
              f"L = {cell(b.get('arc_segments'))}, {cell(b.get('sectors'))} sectors; difference of {cycles[1]} and "
              f"{cycles[0]} cycles).</p>")
+    p.append(shard_results.night_html(ev.get("night")))
     p.append("<h2 id='fuzzing'>Fuzzing</h2>")
     fz = ev.get("fuzz")
     if fz and isinstance(fz.get("targets"), list):
@@ -803,6 +805,8 @@ def main() -> int:
     ap.add_argument("--skip", default="", help="comma-separated steps to skip: ctest,properties,survey,coverage,bench")
     ap.add_argument("--quick", action="store_true",
                     help="a seconds-long page for the render test: no ctest, properties, coverage or callgrind, a 20-input survey")
+    ap.add_argument("--from", dest="from_dir", default=None,
+                    help="a sharded night's results (merged or shard files): properties, fuzz and mutation from DIR")
     a = ap.parse_args()
     build = Path(a.build)
     skip = set(filter(None, a.skip.split(",")))
@@ -815,7 +819,8 @@ def main() -> int:
     t0 = time.time()
     log(f"bundle {out} (tier {a.tier}, seed {seed})")
     ct = step_ctest(build, out) if "ctest" not in skip else ctest_inventory(build)
-    props = step_properties(build, a.tier, seed) if "properties" not in skip else {}
+    night = shard_results.load(Path(a.from_dir)) if a.from_dir else None
+    props = night["properties"] if night else step_properties(build, a.tier, seed) if "properties" not in skip else {}
     survey = step_survey(build, a.tier, seed, a.quick) if "survey" not in skip else None
     sim = step_json_tool(build, "sams_physics_check", ["--tier", a.tier], "physics check (BM-3)")
     avail = step_availability(build)
@@ -826,6 +831,8 @@ def main() -> int:
     mutation = json.loads(mutation_file.read_text()) if mutation_file.exists() else None
     if mutation:
         mutation.pop("mutants", None)  # the per-mutant list stays in report.json
+    if night:
+        fuzz, mutation = night["fuzz"] or fuzz, night["mutation"] or mutation
     ttf_file = ROOT / "reports" / "fuzz" / "time_to_find.json"
     time_to_find = json.loads(ttf_file.read_text()) if ttf_file.exists() else None
     coverage = step_coverage(out) if "coverage" not in skip else None
@@ -854,6 +861,7 @@ def main() -> int:
           "ctest": ct, "properties": props, "survey": survey, "physics": sim, "availability": avail,
           "bench": bench, "fuzz": fuzz, "time_to_find": time_to_find, "mutation": mutation, "coverage": coverage, "zones": zones, "export": export, "cases": cases,
           "environment": environment(build), "elapsed_s": None}
+    ev["night"] = night["night"] if night else None  # shard counts and seeds of a sharded night
     ev["elapsed_s"] = round(time.time() - t0, 1)
     ev["plots"] = plots
     write_page(out, ev)
