@@ -14,6 +14,8 @@ jobs:
     env:
       CI: "true"  # the workflow linter test fails instead of skipping when action-validator is missing
     steps:
+      - name: git, so that the checkout is a repository (the tests read the commit)
+        run: apt-get update -qq && apt-get install -y -qq --no-install-recommends git ca-certificates
       - uses: actions/checkout@v4
       - name: bash scripts/test.sh
         run: bash scripts/test.sh

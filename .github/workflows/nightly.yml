@@ -39,6 +39,8 @@ jobs:
     env:
       SAMS_SHARD: ${{ matrix.shard }}/4
     steps:
+      - name: git (the tools record the commit)
+        run: apt-get update -qq && apt-get install -y -qq --no-install-recommends git ca-certificates
       - uses: actions/checkout@v4
       - name: Dependencies and build
         run: bash scripts/deps.sh && bash scripts/build.sh
@@ -61,6 +63,8 @@ jobs:
       matrix:
         shard: [1, 2, 3, 4]
     steps:
+      - name: git (the tools record the commit)
+        run: apt-get update -qq && apt-get install -y -qq --no-install-recommends git ca-certificates
       - uses: actions/checkout@v4
       - name: Dependencies and build
         run: |
@@ -88,6 +92,8 @@ jobs:
       matrix:
         shard: [1, 2, 3, 4]
     steps:
+      - name: git (the tools record the commit)
+        run: apt-get update -qq && apt-get install -y -qq --no-install-recommends git ca-certificates
       - uses: actions/checkout@v4
       - name: Dependencies
         run: bash scripts/deps.sh
@@ -149,6 +155,8 @@ jobs:
     container: debian:12
     timeout-minutes: 240
     steps:
+      - name: git (the tools record the commit)
+        run: apt-get update -qq && apt-get install -y -qq --no-install-recommends git ca-certificates
       - uses: actions/checkout@v4
       - name: Dependencies and build
         run: bash scripts/deps.sh && bash scripts/build.sh
@@ -156,13 +164,21 @@ jobs:
         uses: actions/download-artifact@v4
         with:
           path: night
-      - name: Merge the shards
+      # Each merge exits 2 when its shards are not one whole run (a shard missing or of another
+      # night): the job then fails, and the bundle is still built from what did merge.
+      - name: Merge the property shards
+        if: ${{ !cancelled() }}
+        run: python3 properties/merge_shards.py night --out night/merged/properties || test $? -eq 1
+      - name: Merge the mutant shards
+        if: ${{ !cancelled() }}
+        run: python3 reports/mutation/mutate.py report --merge night/mutants-shard-* --out night/merged/mutation
+      - name: Merge the fuzz shards
+        if: ${{ !cancelled() }}
         run: |
-          mkdir -p night/merged/properties night/merged/mutation night/merged/fuzz
-          python3 properties/merge_shards.py night --out night/merged/properties || test $? -eq 1
-          python3 reports/mutation/mutate.py report --merge night/mutants-shard-* --out night/merged/mutation
+          mkdir -p night/merged/fuzz
           python3 fuzz/nightly --merge night --report night/merged/fuzz/latest.json || test $? -eq 1
       - name: Evidence bundle from the merged shards
+        if: ${{ !cancelled() }}
         # Exit 1 while a requirement fails (README): the bundle is written either way.
         run: build/bin/sams evidence --tier nightly --from night/merged --out bundle || test $? -eq 1
       - name: Upload the bundle
