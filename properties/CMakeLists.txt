@@ -21,8 +21,17 @@ foreach(group IN LISTS SAMS_PROPERTY_GROUPS SAMS_REFERENCE_PROPERTY_GROUPS)
   foreach(line IN LISTS prop_lines)
     string(REGEX REPLACE "^RC_GTEST_PROP\\(([A-Za-z0-9_]+), *([A-Za-z0-9_]+),.*" "\\1.\\2" name "${line}")
     string(REGEX REPLACE "^RC_GTEST_FIXTURE_PROP\\(([A-Za-z0-9_]+), *([A-Za-z0-9_]+),.*" "\\1_RapidCheck.\\2" name "${name}")
+    if(name MATCHES "^RC_GTEST")  # a declaration the patterns do not read: it would run as a plain test
+      message(FATAL_ERROR "${group}_props.cpp: cannot read the property name of: ${line}")
+    endif()
     list(APPEND prop_names ${name})
   endforeach()
+  file(STRINGS ${group}_props.cpp any_prop_lines REGEX "^[^/]*RC_GTEST_(FIXTURE_)?PROP\\(")
+  list(LENGTH prop_lines n_read)
+  list(LENGTH any_prop_lines n_all)
+  if(NOT n_read EQUAL n_all)
+    message(FATAL_ERROR "${group}_props.cpp: ${n_all} RC_GTEST_PROP lines, ${n_read} at a line start")
+  endif()
   string(REPLACE ";" ":" prop_names "${prop_names}")
   target_compile_definitions(properties_${group} PRIVATE
     SAMS_PROPERTY_REGRESSIONS="${PROJECT_SOURCE_DIR}/corpus/regressions/properties"
