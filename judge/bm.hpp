@@ -30,7 +30,7 @@ inline void bm_long_double(const VehicleConfig& c, long double v, long double w,
   const LD d = std::sqrt(radius_squared(c));
   const LD u = std::sqrt(v * v + d * d * w * w);
   const auto& t = c.braking;
-  LD tau;
+  LD tau = 0;  // every branch below sets it
   if (u <= t[0].v) {
     tau = static_cast<LD>(t[0].s) / t[0].v;
   } else if (u > t.back().v) {

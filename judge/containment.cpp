@@ -41,6 +41,7 @@ T segment_distance_fast(Pt x, Pt a, Pt b) {
 }
 
 struct D2 {
+  // cppcheck-suppress unusedStructMember ; read by segment_distance_fast<double>, a template cppcheck does not follow
   double x, y;
 };
 
@@ -76,7 +77,7 @@ Real FastZone::excess(P2 x) const {
     // is double's (the sign is certain); everything within 1e-9 of the scale of the zone's
     // boundary is decided in long double.
     const double xd = static_cast<double>(x.x), yd = static_cast<double>(x.y);
-    double worst = -INFINITY;
+    double worst = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < h; ++i) worst = std::max(worst, nx_[i] * (xd - hx_[i]) + ny_[i] * (yd - hy_[i]));
     if (worst < -margin_) return -q_ - tolerance;      // inside conv(W)
     if (worst <= margin_) return distance(x) - q_ - tolerance;  // on its boundary
@@ -141,7 +142,7 @@ std::vector<P2> boundary_samples(std::span<const P2> hull, Real r) {
   std::vector<P2> out;
   const std::size_t h = hull.size();
   if (h == 0) return out;
-  const auto arc = [&](P2 centre, P2 start, Real sweep) {
+  const auto arc = [&](const P2& centre, const P2& start, Real sweep) {
     const int steps = std::max(1, static_cast<int>(std::ceil(sweep / kArcStep)));
     const Real c = std::cos(sweep / steps), s = std::sin(sweep / steps);
     P2 u = start;

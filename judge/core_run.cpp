@@ -56,7 +56,7 @@ void written_past(Verdict* v, std::size_t i, const char* what) {
 template <class F>
 void watched(bool trap, int* flags, F&& f) {
   if (trap) {
-    FpTrap t;
+    const FpTrap t;
     f();
     return;
   }

@@ -23,6 +23,8 @@ class FpTrap {
   ~FpTrap();
   FpTrap(const FpTrap&) = delete;
   FpTrap& operator=(const FpTrap&) = delete;
+  FpTrap(FpTrap&&) = delete;
+  FpTrap& operator=(FpTrap&&) = delete;
 };
 
 /// Buffer sizing of one run: exact (every buffer exactly as large as required), or one buffer

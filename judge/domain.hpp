@@ -127,8 +127,8 @@ inline Domain velocity_in_domain(const VehicleConfig& c, const VelocityBox& b) {
   Domain verdict = Domain::inside;
   const float vs[2] = {b.v_min, b.v_max};
   const float ws[2] = {b.w_min, b.w_max};
-  for (float v : vs) {
-    for (float w : ws) {
+  for (const float v : vs) {
+    for (const float w : ws) {
       const long double u = std::sqrt(static_cast<long double>(v) * v + d2 * w * w);
       if (u > limit * (1 + 1e-5L)) return Domain::outside;
       if (u > limit * (1 - 1e-5L)) verdict = Domain::borderline;
@@ -192,7 +192,7 @@ inline Domain point_in_hull(std::vector<Vec2> pts, const Vec2& p) {
   }
   std::vector<Vec2> h = oracle::monotone_chain(pts, orientation_sign_exact);
   if (h.size() < 2) h = {pts.front(), pts.back()};
-  LD band;
+  LD band = 0;  // set on every path below
   LD nearest = std::numeric_limits<LD>::infinity();  // distance to the boundary
   bool outside = false, exactly_on_edge = false;
   const std::size_t edges = h.size() == 2 ? 1 : h.size();
@@ -255,7 +255,7 @@ inline Domain braking_box_in_domain(const VehicleConfig& c, const VelocityBox& b
   bool first = true;
   for (const LD v : candidates(b.v_min, b.v_max)) {
     for (const LD w : candidates(b.w_min, b.w_max)) {
-      LD s, a;
+      LD s = 0, a = 0;
       bm_long_double(c, v, w, &s, &a);
       a_lo = first ? a : std::fmin(a_lo, a);
       a_hi = first ? a : std::fmax(a_hi, a);
@@ -263,7 +263,7 @@ inline Domain braking_box_in_domain(const VehicleConfig& c, const VelocityBox& b
     }
   }
   const LD limit = static_cast<LD>(c.arc_segments) * (kPiL / 2);
-  Domain verdict = at_most(std::fmax(std::fabs(a_lo), std::fabs(a_hi)), limit, 1e-5L);
+  const Domain verdict = at_most(std::fmax(std::fabs(a_lo), std::fabs(a_hi)), limit, 1e-5L);
   // The core compares |alpha| with L * float(pi/2) in float, itself within 1e-7 of L pi/2.
   return combine(verdict, at_most(a_hi - a_lo, 2 * kPiL, 1e-5L));
 }

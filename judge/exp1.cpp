@@ -68,7 +68,7 @@ Verdict judge_exp1(std::span<const P2> w, Real q, std::span<const P2> polygon, R
   if (w.empty() || !(q >= 0)) {
     return not_judged("EXP-1", "no zone: W is empty or q is not a non-negative number");
   }
-  if (std::string bad = convexity_failure(polygon); !bad.empty()) {
+  if (const std::string bad = convexity_failure(polygon); !bad.empty()) {
     return exp1_verdict(Outcome::fail, 0, 0, bad);
   }
   const std::vector<P2> hull = oracle::exact_hull(w);

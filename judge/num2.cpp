@@ -63,6 +63,8 @@ Num2Report judge_num2(const FastZone& outer, std::span<const P2> inner, Real inn
   v.worst = static_cast<double>(best);
   v.outcome = best > 0 || std::isnan(best) ? Outcome::fail : Outcome::pass;
   char text[200];
+  // Every %Lg argument is a Real (long double; std::fabs(long double) is long double).
+  // cppcheck-suppress invalidPrintfArgType_float ; cppcheck takes std::fabs(best) for the double overload
   std::snprintf(text, sizeof text, "point (%.12Lg, %.12Lg) of A(W_ref; %.9Lg) is %.6Lg m %s A(W_f32; %.9Lg)",
                 r.worst_point.x, r.worst_point.y, inner_q, std::fabs(best), best > 0 ? "outside" : "inside",
                 outer.q());

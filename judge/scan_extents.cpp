@@ -104,7 +104,7 @@ ScanGeometry scan_geometry_of_hull(std::span<const P2> hull_c0, Real q, const Sc
     } else {
       for (long j = guess - 2; j <= guess + 2; ++j) test(j);
       // A full circle's ends are the same direction: the first and last sectors by wrapping.
-      for (long j : {0L, 1L, static_cast<long>(n) - 2, static_cast<long>(n) - 1}) {
+      for (const long j : {0L, 1L, static_cast<long>(n) - 2, static_cast<long>(n) - 1}) {
         if (j < guess - 2 || j > guess + 2) test(j);
       }
     }

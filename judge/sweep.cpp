@@ -79,6 +79,7 @@ namespace {
 std::vector<Real> lambda_grid(const SweepPlan& plan, std::mt19937_64& rng) {
   std::vector<Real> lambdas;
   const int nl = std::max(plan.lambdas, 2);
+  lambdas.reserve(static_cast<std::size_t>(nl) + static_cast<std::size_t>(std::max(plan.random_lambdas, 0)));
   for (int k = 0; k < nl; ++k) lambdas.push_back(Real(k) / (nl - 1));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int k = 0; k < plan.random_lambdas; ++k) lambdas.push_back(unit(rng));
@@ -132,6 +133,7 @@ std::vector<Verdict> judge_sweeps(const VehicleConfig& config, const VelocityBox
     }
     footprint = std::move(chosen);
   }
+  // NOLINTNEXTLINE(cert-msc32-c,cert-msc51-cpp): a fixed seed, so that a verdict and its worst case reproduce
   std::mt19937_64 rng(1);
   const std::vector<Real> lambdas = lambda_grid(plan, rng);
   // SZ-2: (s, alpha) over the float braking box.
@@ -145,7 +147,7 @@ std::vector<Verdict> judge_sweeps(const VehicleConfig& config, const VelocityBox
   const std::span<const Real> grid_lambdas(lambdas.data(), static_cast<std::size_t>(std::max(plan.lambdas, 2)));
   for (int i = 0; i < gv; ++i) {
     for (int j = 0; j < gv; ++j) {
-      LD s, al;
+      LD s = 0, al = 0;
       bm_long_double(config, grid_point(velocity.v_min, velocity.v_max, i, gv), grid_point(velocity.w_min, velocity.w_max, j, gv),
                      &s, &al);
       sweep(footprint, s, al, a, grid_lambdas, &sz3);
@@ -158,6 +160,7 @@ std::vector<Verdict> judge_sweeps(const VehicleConfig& config, const VelocityBox
 Verdict judge_box_sweep(const VehicleConfig& config, const FastZone& zone, const BrakingBoxT<Real>& box,
                         const SweepPlan& plan, const char* requirement) {
   const std::vector<P2> footprint = oracle::footprint_samples(config.shape, plan.per_edge);
+  // NOLINTNEXTLINE(cert-msc32-c,cert-msc51-cpp): a fixed seed, so that a verdict and its worst case reproduce
   std::mt19937_64 rng(1);
   const std::vector<Real> lambdas = lambda_grid(plan, rng);
   const SweepWorst w = sweep_box(footprint, box, zone, plan, rng, lambdas);
@@ -177,6 +180,7 @@ Verdict judge_sz1_blocks(const VehicleConfig& config, std::span<const P2> w_ref,
   }
   SweepWorst all;
   const std::vector<P2> footprint = oracle::footprint_samples(config.shape, plan.per_edge);
+  // NOLINTNEXTLINE(cert-msc32-c,cert-msc51-cpp): a fixed seed, so that a verdict and its worst case reproduce
   std::mt19937_64 rng(1);
   const std::vector<Real> lambdas = lambda_grid(plan, rng);
   const Real s_corner[2] = {box.s_min, box.s_max};

@@ -9,6 +9,7 @@ packages=(
   libboost-dev libmpfr-dev libgmp-dev libeigen3-dev
   librapidcheck-dev
   clang-19 libclang-rt-19-dev
+  clang-tidy-19 cppcheck llvm-19 poppler-utils
   gcovr
   chromium
 )

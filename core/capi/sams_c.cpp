@@ -53,12 +53,15 @@ std::size_t count_of(std::int32_t n) { return n > 0 ? static_cast<std::size_t>(n
 
 template <class To, class From>
 std::span<To> view(From* data, std::int32_t n) {
+  // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): C and C++ structs of the same layout (static_asserts above)
   return {reinterpret_cast<To*>(data), count_of(n)};
 }
 
 std::span<sams::Vec2> points_view(sams_vec2* data, std::int32_t n) { return view<sams::Vec2>(data, n); }
 
 const sams::Vehicle* vehicle_of(const sams_vehicle* v) {
+  // A prepared vehicle's storage holds the Vehicle that sams_prepare_vehicle placement-new'd.
+  // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): the storage's object, std::launder'd
   return v->prepared == kPreparedMark ? std::launder(reinterpret_cast<const sams::Vehicle*>(v->storage))
                                       : nullptr;
 }
@@ -109,6 +112,7 @@ const char* sams_status_name(sams_status status) {
 size_t sams_describe(const sams_diagnostic* diagnostic, char* buffer, size_t capacity) {
   const int value = static_cast<int>(diagnostic->status);
   // A value beyond 8 bits would wrap onto a real status; 255 is none (describe says "invalid").
+  // NOLINTNEXTLINE(clang-analyzer-optin.core.EnumCastOutOfRange): 255 is the C API's "no status", described as invalid
   const sams::Diagnostic d{static_cast<sams::Status>(value >= 0 && value <= 255 ? value : 255),
                            diagnostic->field, diagnostic->index, diagnostic->member, diagnostic->value,
                            diagnostic->limit};
@@ -131,6 +135,7 @@ sams_status sams_prepare_vehicle(const sams_vehicle_config* config, sams_vehicle
   }
   sams::Diagnostic d;
   const sams::Status st =
+      // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): the Vehicle begun above, std::launder'd
       sams::prepare_vehicle(to_cpp(*config), std::launder(reinterpret_cast<sams::Vehicle*>(vehicle->storage)), &d);
   if (st == sams::Status::safe) {
     vehicle->prepared = kPreparedMark;

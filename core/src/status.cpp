@@ -92,21 +92,30 @@ const char* rule_text(Status status) noexcept {
 std::size_t describe(const Diagnostic& d, char* buffer, std::size_t capacity) noexcept {
   char where[96];
   if (d.index >= 0 && d.member != nullptr) {
+    // The sentence is formatted by snprintf into caller buffers (no heap); -Wformat checks every
+    // argument against its format, and a cut-off `where` only shortens the message.
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-type-vararg,cert-err33-c): see above
     std::snprintf(where, sizeof where, "%s[%d].%s", d.field, static_cast<int>(d.index), d.member);
   } else if (d.index >= 0) {
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-type-vararg,cert-err33-c): as above, -Wformat-checked
     std::snprintf(where, sizeof where, "%s[%d]", d.field != nullptr ? d.field : "input",
                   static_cast<int>(d.index));
   } else if (d.member != nullptr) {
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-type-vararg,cert-err33-c): as above, -Wformat-checked
     std::snprintf(where, sizeof where, "%s.%s", d.field != nullptr ? d.field : "input", d.member);
   } else {
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-type-vararg,cert-err33-c): as above, -Wformat-checked
     std::snprintf(where, sizeof where, "%s", d.field != nullptr ? d.field : "input");
   }
   // Values are printed so that they round-trip as float (9 digits); limits are float constants
   // or values derived from the input, for which 7 digits say enough.
   const int written =
       d.status == Status::scanner_outside_shape
+          // The length is returned (snprintf's contract); -Wformat checks the arguments.
+          // NOLINTNEXTLINE(cppcoreguidelines-pro-type-vararg): the describe() contract is snprintf's
           ? std::snprintf(buffer, capacity, "%s: %s = (%.9g, %.9g) is outside the convex hull of the shape.",
                           status_name(d.status), where, d.value, d.limit)
+          // NOLINTNEXTLINE(cppcoreguidelines-pro-type-vararg): the describe() contract is snprintf's
           : std::snprintf(buffer, capacity, "%s: %s = %.9g %s %.7g.", status_name(d.status), where, d.value,
                           rule_text(d.status), d.limit);
   return written < 0 ? 0 : static_cast<std::size_t>(written);

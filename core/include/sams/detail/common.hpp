@@ -25,13 +25,13 @@ bool is_finite(const S& x) {
 // For float and double the checks read the bits: an ordered comparison or a conversion of a
 // signalling NaN raises FE_INVALID (a trap in the OVF-1 harness), and isfinite may compile to one.
 inline bool is_finite(const float& x) {
-  std::uint32_t bits;
+  std::uint32_t bits = 0;
   std::memcpy(&bits, &x, sizeof bits);
   return (bits & 0x7f800000u) != 0x7f800000u;
 }
 
 inline bool is_finite(const double& x) {
-  std::uint64_t bits;
+  std::uint64_t bits = 0;
   std::memcpy(&bits, &x, sizeof bits);
   return (bits & 0x7ff0000000000000ull) != 0x7ff0000000000000ull;
 }
@@ -42,7 +42,7 @@ inline double to_double(const float& x) {
   if (is_finite(x)) {
     return static_cast<double>(x);
   }
-  std::uint32_t bits;
+  std::uint32_t bits = 0;
   std::memcpy(&bits, &x, sizeof bits);
   if ((bits & 0x007fffffu) != 0) {
     return std::numeric_limits<double>::quiet_NaN();

@@ -52,7 +52,9 @@ inline int orientation_sign_exact(const Vec2& a, const Vec2& b, const Vec2& c) {
     return -1;
   }
   // det = ax by - ax cy - cx by - ay bx + ay cx + cy bx.
-  const double ax = a.x, ay = a.y, bx = b.x, by = b.y, cx = c.x, cy = c.y;
+  const double ax = static_cast<double>(a.x), ay = static_cast<double>(a.y);
+  const double bx = static_cast<double>(b.x), by = static_cast<double>(b.y);
+  const double cx = static_cast<double>(c.x), cy = static_cast<double>(c.y);
   const double terms[6] = {ax * by, -(ax * cy), -(cx * by), -(ay * bx), ay * cx, cy * bx};
   // Grow a nonoverlapping expansion term by term; its sign is that of its largest component.
   double expansion[6];
@@ -60,8 +62,8 @@ inline int orientation_sign_exact(const Vec2& a, const Vec2& b, const Vec2& c) {
   for (const double t : terms) {
     double q = t;
     for (std::int32_t i = 0; i < length; ++i) {
-      double sum;
-      double error;
+      double sum = 0.0;
+      double error = 0.0;
       two_sum(q, expansion[i], sum, error);
       expansion[i] = error;
       q = sum;

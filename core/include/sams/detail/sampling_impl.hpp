@@ -145,7 +145,7 @@ Status sweep_sector_rays(const PreparedScannerT<S>& scanner, std::span<const Sam
   advance_feature_to(v, rays[0].pseudo + offset, walk);
   W previous = feature_extent(v, *walk, rays[0], q);
   for (std::int32_t j = 0; j < scanner.config.sectors; ++j) {
-    const ScanRayT<W>& r1 = rays[static_cast<std::size_t>(j + 1)];
+    const ScanRayT<W>& r1 = rays[static_cast<std::size_t>(j) + 1];
     W best = previous;
     advance_feature_to(v, r1.pseudo + offset, walk);
     W after = feature_extent(v, *walk, r1, q);
@@ -198,6 +198,9 @@ Status raise_sectors_to_vertex_peaks(const PreparedScannerT<S>& scanner,
     if (!(p.norm > W(0))) {
       continue;  // the vertex at the scanner: |P| + q = q, within every sector's extent
     }
+    // The peak's repeats (pseudo-angles have period 4) inside the field of view, whose span is at
+    // most 4: at most two passes, and each step adds 4, so the loop ends whatever the rounding.
+    // NOLINTNEXTLINE(cert-flp30-c,clang-analyzer-security.FloatLoopCounter): bounded as said above
     for (W at = p.peak + W(4) * ceil((first_ray - p.peak) / W(4)); at <= last_ray; at += W(4)) {
       const std::int32_t lo = sector_holding(scanner, offset, at);
       std::int32_t units = 0;
