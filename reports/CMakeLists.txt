@@ -16,6 +16,12 @@ add_test(NAME evidence_markdown_table
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_markdown_table.py)
 set_tests_properties(evidence_markdown_table PROPERTIES LABELS "evidence;REQ:none" TIMEOUT 60)
 
+# The bundle can be checked (issue 18): SHA256SUMS verifies and catches a change, two runs with the
+# same seed differ only in times and durations, report.pdf holds the requirement table.
+add_test(NAME evidence_bundle_checks
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/bundle_test.py ${PROJECT_BINARY_DIR})
+set_tests_properties(evidence_bundle_checks PROPERTIES LABELS "evidence;REQ:none" TIMEOUT 1800)
+
 # Mutation testing of core/ (issue 7): ctest mutation_catalogue, label "nightly" only (the fast
 # tier, scripts/test.sh, runs ctest -LE nightly).
 add_subdirectory(mutation)

@@ -30,6 +30,9 @@ from pathlib import Path
 
 from export_plot import export_html, step_export
 from markdown_table import markdown_table, section as markdown_section
+import bundle_manifest  # SHA256SUMS, the time fields, report.pdf (issue 18)
+from hazards import hazard_evidence, hazard_html
+from static_section import first_screen, mcdc_summary, static_summary
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "cmake"))
@@ -597,15 +600,17 @@ def write_page(out: Path, ev: dict) -> None:
              f"({sum(r['verdict'] == 'pass' for r in reqs)} pass, {sum(r['verdict'] == 'fail' for r in reqs)} fail, "
              f"{sum(r['verdict'] == 'not-judged' for r in reqs)} not judged) — tier {ev['tier']}, commit "
              f"<code>{html.escape(ev['environment']['commit'])}</code>, {ev['stamp']}</div>")
+    p.append(first_screen(ev, hazard_html(ev.get("hazards", []))))
     p.append("<h2 id='scope'>Scope and assumptions</h2>")
     p.append("<p>The float32 implementation in <code>core/</code> of the SAMS algorithm (Täubig et al., Autonomous "
              "Robots 2012): braking model over a velocity box (step 1*), the sphere-swept convex hull of everything "
              f"the vehicle sweeps while braking (step 2*), its laser-scan form (step 3*). Vehicle: "
              f"<code>{html.escape(ev['config_file'])}</code>.</p>")
+    p.append("<details><summary>assumptions A1–A8 and the input domain</summary>")
     p.append("<table id='assumptions'><tr><th>assumption</th><th>statement</th></tr>" +
              "".join(f"<tr><td>{a}</td><td>{html.escape(t)}</td></tr>" for a, t in ASSUMPTIONS) + "</table>")
     p.append("<table id='domain'><tr><th>input</th><th>domain (SPEC §3, with this project's extensions)</th></tr>" +
-             "".join(f"<tr><td>{html.escape(a)}</td><td>{html.escape(b)}</td></tr>" for a, b in DOMAIN) + "</table>")
+             "".join(f"<tr><td>{html.escape(a)}</td><td>{html.escape(b)}</td></tr>" for a, b in DOMAIN) + "</table></details>")
     p.append("<h2 id='requirements-heading'>Requirements</h2>")
     p.append("<table id='requirements'><tr><th>ID</th><th>requirement</th><th>what was checked</th><th>method</th>"
              "<th>cases / execs</th><th>seed</th><th>verdict</th><th>worst observed</th><th>bound</th></tr>")
@@ -720,8 +725,7 @@ def write_page(out: Path, ev: dict) -> None:
     if "line_percent" in cov:
         p.append(f"<p id='coverage-summary'>lines {cov['line_percent']:.1f} % ({cov.get('line_covered')}/{cov.get('line_total')}), "
                  f"branches {cov.get('branch_percent', 0):.1f} % ({cov.get('branch_covered')}/{cov.get('branch_total')}) — "
-                 f"<a href='coverage/index.html'>details</a>. No MC/DC on this toolchain; core/ is written with "
-                 f"single-condition decisions where it matters.</p>")
+                 f"<a href='coverage/index.html'>details</a>; MC/DC and static analysis: the summary at the top.</p>")
     else:
         p.append(f"<p id='coverage-summary'>not available: {html.escape(str(cov.get('error', 'gcovr missing'))[:500])}</p>")
     p.append("<h2 id='environment'>Tools, packages, flags</h2>")
@@ -854,13 +858,18 @@ def main() -> int:
           "ctest": ct, "properties": props, "survey": survey, "physics": sim, "availability": avail,
           "bench": bench, "fuzz": fuzz, "time_to_find": time_to_find, "mutation": mutation, "coverage": coverage, "zones": zones, "export": export, "cases": cases,
           "environment": environment(build), "elapsed_s": None}
+    ev["coverage"] = dict(coverage or {}, mcdc=mcdc_summary())  # COV-1 (issue 18)
+    ev["static_analysis"] = static_summary(build)
+    ev["hazards"] = hazard_evidence(matrix, reqs)
     ev["elapsed_s"] = round(time.time() - t0, 1)
     ev["plots"] = plots
     write_page(out, ev)
     ev.pop("plots")
     for z in ev["zones"]:
         z.pop("svg", None)
+    ev["pdf"] = bundle_manifest.print_pdf(out)  # beside index.html, of the page just written
     (out / "evidence.json").write_text(json.dumps(ev, indent=1, default=str))
+    bundle_manifest.write_manifest(out)  # last: every file of the bundle (sha256sum -c SHA256SUMS)
     latest = ROOT / "reports" / "out" / "latest"
     if not a.out:
         if latest.is_symlink() or latest.exists():
