@@ -19,6 +19,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-fno-tree-slp-vectorize)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# compile_commands.json: the static analysis (scripts/static-analysis.sh) reads each TU's flags from it.
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SAMS_COVERAGE "Instrument core/ for gcov line and branch coverage" OFF)
 if(SAMS_COVERAGE)
@@ -63,4 +65,5 @@ add_subdirectory(reports)
 add_test(NAME workflows_lint COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/.ci/check_workflows.py)
 # REQ:none: it checks the CI configuration, not a requirement of the core.
 set_tests_properties(workflows_lint PROPERTIES LABELS "ci;REQ:none" SKIP_RETURN_CODE 77 TIMEOUT 300)
+include(StaticAnalysis)  # clang-tidy + cppcheck of core/ and judge/ (label static, REQ:COV-1)
 sams_trace_check()
