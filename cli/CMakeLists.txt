@@ -3,12 +3,12 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(sams_config STATIC config_json.cpp)
-target_link_libraries(sams_config PUBLIC sams_core nlohmann_json::nlohmann_json)
+target_link_libraries(sams_config PUBLIC sams_core sams_text nlohmann_json::nlohmann_json)
 target_include_directories(sams_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})  # reference/owned_config.hpp
 target_compile_options(sams_config PRIVATE -Wall -Wextra)
 # The vehicle-file reader under ASan + UBSan: the code under test of the fuzz target `config_json`.
 add_library(sams_config_sanitized STATIC config_json.cpp)
-target_link_libraries(sams_config_sanitized PUBLIC sams_core_sanitized nlohmann_json::nlohmann_json)
+target_link_libraries(sams_config_sanitized PUBLIC sams_core_sanitized sams_text_sanitized nlohmann_json::nlohmann_json)
 target_include_directories(sams_config_sanitized PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})  # reference/owned_config.hpp
 target_compile_options(sams_config_sanitized PRIVATE ${SAMS_SANITIZE})
 

@@ -29,10 +29,19 @@ target_link_libraries(sams_core PUBLIC m)
 # core does, so that its results are the core's bit for bit (DET-1).
 target_compile_options(sams_core INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-ffp-contract=off>)
 
+# The sentences of diagnostics (sams::describe, sams_describe): snprintf, so a library of its own,
+# and sams_core links no stdio and no heap (target/run_target.py checks its undefined symbols).
+add_library(sams_text text/describe.cpp text/describe_c.cpp)
+add_library(sams::text ALIAS sams_text)
+set_target_properties(sams_text PROPERTIES EXPORT_NAME text)
+target_link_libraries(sams_text PUBLIC sams_core)
+target_compile_options(sams_text PRIVATE
+  -Wall -Wextra -Wconversion -Wdouble-promotion -Wswitch-enum -Wshadow -Werror -fno-exceptions -fno-rtti)
+
 # Install: headers, the static library, the CMake package (find_package(sams 0.2 CONFIG), target
 # sams::core) and a pkg-config file, all in COMPONENT core (cmake --install BUILD --component core).
 include(CMakePackageConfigHelpers)
-install(TARGETS sams_core EXPORT samsTargets COMPONENT core
+install(TARGETS sams_core sams_text EXPORT samsTargets COMPONENT core
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/sams ${CMAKE_CURRENT_BINARY_DIR}/include/sams COMPONENT core
@@ -58,6 +67,9 @@ add_library(sams_core_sanitized STATIC ${SAMS_CORE_SOURCES})
 target_include_directories(sams_core_sanitized PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(sams_core_sanitized PUBLIC cxx_std_20)
 target_compile_options(sams_core_sanitized PRIVATE ${SAMS_SANITIZE} -fno-exceptions)
+add_library(sams_text_sanitized STATIC text/describe.cpp)
+target_link_libraries(sams_text_sanitized PUBLIC sams_core_sanitized)
+target_compile_options(sams_text_sanitized PRIVATE ${SAMS_SANITIZE} -fno-exceptions)
 
 # Mutation testing (issue 7, reports/mutation/mutate.py): SAMS_CORE_OVERLAY names a full copy of
 # core/include into which the tool writes one mutant at a time. Every target that compiles

@@ -15,7 +15,7 @@ foreach(group IN LISTS SAMS_PROPERTY_GROUPS SAMS_REFERENCE_PROPERTY_GROUPS)
   target_compile_definitions(properties_${group} PRIVATE
     SAMS_PROPERTY_REGRESSIONS="${PROJECT_SOURCE_DIR}/corpus/regressions/properties"
     SAMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(properties_${group} PRIVATE sams_core rapidcheck rapidcheck_gtest GTest::gtest GTest::gtest_main)
+  target_link_libraries(properties_${group} PRIVATE sams_core sams_text rapidcheck rapidcheck_gtest GTest::gtest GTest::gtest_main)
   if(group STREQUAL "det1")
     target_link_libraries(properties_det1 PRIVATE sams_judge)  # the allocation counter of DET-1
   endif()

@@ -64,7 +64,7 @@ target_link_libraries(sams_availability PRIVATE sams_simulator)
 target_compile_options(sams_availability PRIVATE -Wall -Wextra)
 
 add_executable(sams_simulator_tests tests/simulator_test.cpp)
-target_link_libraries(sams_simulator_tests PRIVATE sams_simulator nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_link_libraries(sams_simulator_tests PRIVATE sams_simulator sams_text nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_options(sams_simulator_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(sams_simulator_tests PRIVATE SAMS_REPO_ROOT_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(sams_simulator_tests

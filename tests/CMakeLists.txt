@@ -16,7 +16,7 @@ foreach(name IN LISTS SAMS_UNIT_TESTS)
   # watchdog.cpp: a case that hangs fails after 10 s, naming itself.
   add_executable(${name} ${name}.cpp watchdog.cpp)
   # sams_demo_vehicle: scenes/demo_vehicle.hpp and its generated header (no library of its own).
-  target_link_libraries(${name} PRIVATE sams_core sams_demo_vehicle GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE sams_core sams_text sams_demo_vehicle GTest::gtest GTest::gtest_main)
   # "scenes/...", "reference/owned_config.hpp" from the root; test_util.hpp from this folder.
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE -Wall -Wextra)

@@ -106,15 +106,6 @@ const char* sams_status_name(sams_status status) {
                                                    : "unknown_status";
 }
 
-size_t sams_describe(const sams_diagnostic* diagnostic, char* buffer, size_t capacity) {
-  const int value = static_cast<int>(diagnostic->status);
-  // A value beyond 8 bits would wrap onto a real status; 255 is none (describe says "invalid").
-  const sams::Diagnostic d{static_cast<sams::Status>(value >= 0 && value <= 255 ? value : 255),
-                           diagnostic->field, diagnostic->index, diagnostic->member, diagnostic->value,
-                           diagnostic->limit};
-  return sams::describe(d, buffer, capacity);
-}
-
 const char* sams_version(void) { return SAMS_VERSION_STRING; }
 
 sams_status sams_validate_vehicle(const sams_vehicle_config* config, sams_diagnostic* why) {

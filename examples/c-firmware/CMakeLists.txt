@@ -11,4 +11,4 @@ set_target_properties(c_firmware PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
   # The core is a C++ archive, but needs nothing of the C++ runtime: link with the C driver.
   LINKER_LANGUAGE C)
 target_compile_options(c_firmware PRIVATE -Wall -Wextra -Wpedantic -Werror)
-target_link_libraries(c_firmware PRIVATE sams::core)
+target_link_libraries(c_firmware PRIVATE sams::core sams::text)  # text: sams_describe

@@ -7,4 +7,4 @@ find_package(sams 0.2 CONFIG REQUIRED)
 
 add_executable(demo_zone main.cpp)
 target_compile_features(demo_zone PRIVATE cxx_std_20)
-target_link_libraries(demo_zone PRIVATE sams::core)
+target_link_libraries(demo_zone PRIVATE sams::core sams::text)  # text: sams::describe

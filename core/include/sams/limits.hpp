@@ -4,10 +4,13 @@
 
 #include <cstdint>
 
+#include "sams/capacity.hpp"
+
 namespace sams {
 
 /// Footprint points; bounds the zone size K = n + 4 n (L + 1) and the stack arrays of the core.
-inline constexpr std::int32_t kMaxShapePoints = 64;
+/// This and the other capacities (measurements, L, N) are the build's (sams/capacity.hpp).
+inline constexpr std::int32_t kMaxShapePoints = SAMS_MAX_SHAPE_POINTS;
 /// |x|, |y| of a footprint point in metres: vehicles, not buildings.
 inline constexpr float kMaxCoordinate = 100.0f;
 /// Smallest vehicle size D = max_i |R_i| in metres (SPEC §3): no vehicle is smaller than a
@@ -18,7 +21,7 @@ inline constexpr float kMaxCoordinate = 100.0f;
 /// conservative side; a point written as 0.001 (read as 0.001f) is accepted.
 inline constexpr float kMinVehicleRadius = 0.001f;
 /// Braking measurements per table.
-inline constexpr std::int32_t kMaxMeasurements = 16;
+inline constexpr std::int32_t kMaxMeasurements = SAMS_MAX_MEASUREMENTS;
 /// Lowest first table speed v_1 in m/s (SPEC §3): a braking measurement below 1 mm/s says
 /// nothing a vehicle brakes from, and near float's subnormal speeds every product in step 1*
 /// rounds in absolute steps. For a float v_1 the test v_1 >= 0.001f is the decimal rule exactly
@@ -37,7 +40,7 @@ inline constexpr float kMaxCharacteristicTime = 1000.0f;
 inline constexpr float kMaxLatency = 10.0f;
 /// Arc segments L: at least 5 (the paper's L > 4); at most 64 to bound K.
 inline constexpr std::int32_t kMinArcSegments = 5;
-inline constexpr std::int32_t kMaxArcSegments = 64;
+inline constexpr std::int32_t kMaxArcSegments = SAMS_MAX_ARC_SEGMENTS;
 inline constexpr std::int32_t kDefaultArcSegments = 8;
 /// |v| in m/s and |w| in rad/s of the velocity box.
 inline constexpr float kMaxSpeed = 30.0f;
@@ -47,7 +50,7 @@ inline constexpr float kMaxExtrapolation = 1.5f;
 /// Scanner: distance unit in metres, and number of sectors.
 inline constexpr float kMinScanUnit = 1e-6f;
 inline constexpr float kMaxScanUnit = 1.0f;
-inline constexpr std::int32_t kMaxSectors = 4096;
+inline constexpr std::int32_t kMaxSectors = SAMS_MAX_SECTORS;
 /// Largest sector distance, and largest |coordinate| of the zone, in scan units (extends SPEC
 /// §3's "fits Int32"): float32's W and q carry ~4e-7 relative error, so beyond ~2.5e6 units d_j
 /// cannot stay within 1 unit of the exact zone (NUM-1). 2^20 keeps a factor 2.4: 1 km at 1 mm,

@@ -111,7 +111,8 @@ typedef struct sams_diagnostic {
 
 /* Writes the sentence of a diagnostic ("braking_table_not_convex: braking[2].s = ...") into
    buffer, NUL-terminated when capacity > 0 and truncated to fit; buffer may be NULL when capacity
-   is 0. Returns the number of characters the whole sentence needs (without the NUL). */
+   is 0. Returns the number of characters the whole sentence needs (without the NUL).
+   In the library sams_text (pkg-config adds it; CMake: sams::text): it formats with snprintf. */
 size_t sams_describe(const sams_diagnostic* diagnostic, char* buffer, size_t capacity);
 
 /* Version of the linked library, "MAJOR.MINOR.PATCH" (compare with SAMS_VERSION_STRING of the

@@ -61,6 +61,7 @@ struct Diagnostic {
   double limit = 0.0;
 };
 
+/// Defined in the library sams_text (sams::text), not in sams_core: it formats with snprintf.
 /// Writes one sentence that names field, index and value into `buffer` (always NUL-terminated
 /// when capacity > 0). Returns the number of characters the full sentence needs.
 std::size_t describe(const Diagnostic& diagnostic, char* buffer, std::size_t capacity) noexcept;
