@@ -56,8 +56,8 @@ function(sams_req_case_labels out name)
 endfunction()
 
 # traceability_complete (fast tier, label "docs"): every test of this build has a REQ label, every
-# mark names a known requirement, and every requirement has a test (TGT-1, COV-1, EXP-1: a stated
-# gap until their issues add tests). It reads the build's tests through ctest --show-only.
+# mark names a known requirement, and every requirement has a test (COV-1: a stated
+# gap until its issue adds tests). It reads the build's tests through ctest --show-only.
 function(sams_trace_check)
   add_test(NAME traceability_complete
            COMMAND ${Python3_EXECUTABLE} ${SAMS_REQ_MARKS} check ${PROJECT_BINARY_DIR})

@@ -31,7 +31,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 # Requirements without any test yet, built by other issues: reported as a stated gap, not a failure.
-NO_TEST_YET = {"TGT-1": "target build under QEMU (issue 17)", "COV-1": "MC/DC coverage of core/ (issue 18)"}
+NO_TEST_YET = {"COV-1": "MC/DC coverage of core/ (issue 18)"}
 NONE = "none"
 ID_RE = re.compile(r"^[A-Z]+-[0-9]+$")
 MARK_RE = re.compile(r"^\s*//\s*REQ(-FILE)?:(.*)$")

@@ -11,6 +11,7 @@ packages=(
   clang-19 libclang-rt-19-dev
   gcovr
   chromium
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
 )
 missing=()
 for p in "${packages[@]}"; do
