@@ -30,12 +30,34 @@ inline void two_sum(double a, double b, double& s, double& e) {
   e = (a - (s - bv)) + (b - bv);
 }
 
+/// orient2d's filter in float (eps = 2^-24) on the two products of a determinant left - right
+/// whose differences and products were rounded in float, (a - c) x (b - c) as Shewchuk writes
+/// it: 1 or -1 when that is certainly the sign, 0 when the filter cannot decide. The error of
+/// left - right is at most (3 + 16 eps) eps (|left| + |right|) when nothing underflows (Shewchuk
+/// 1997, ccwerrboundA). The bound used, 4 eps (|left| + |right|) (exact: a power of two times a
+/// normal float), leaves eps (|left| + |right|) >= 2^-124 for the absolute error of an
+/// underflowing product (at most 2^-150 each), because it decides only when |left| + |right| >=
+/// 2^-100. An overflow makes the bound inf and NaN fails every comparison: both give 0.
+inline int float_filter_sign(float left, float right) {
+  const float det = left - right;
+  const float sum = (left < 0 ? -left : left) + (right < 0 ? -right : right);
+  if (!(sum >= 0x1p-100f)) {
+    return 0;
+  }
+  const float bound = 0x1p-22f * sum;
+  return det > bound ? 1 : (-det > bound ? -1 : 0);
+}
+
 /// The exact sign (-1, 0, 1) of orientation(a, b, c) for float points. Coordinate differences
 /// are exact in double only within an exponent gap of 2^29, and the fuzzer found hulls that
 /// repeat a vertex where points mix 1e-22 m and subnormal coordinates. So this is Shewchuk's
-/// orient2d filter and, when it cannot decide, the determinant expanded into six products of
-/// floats (each exact in double) summed without error.
+/// orient2d filter, in float first (which decides almost every call without double arithmetic,
+/// software on a Cortex-M4F) and then in double, and when neither can decide, the determinant
+/// expanded into six products of floats (each exact in double) summed without error.
 inline int orientation_sign_exact(const Vec2& a, const Vec2& b, const Vec2& c) {
+  if (const int sign = float_filter_sign((a.x - c.x) * (b.y - c.y), (a.y - c.y) * (b.x - c.x)); sign != 0) {
+    return sign;
+  }
   const double left = (static_cast<double>(a.x) - static_cast<double>(c.x)) *
                       (static_cast<double>(b.y) - static_cast<double>(c.y));
   const double right = (static_cast<double>(a.y) - static_cast<double>(c.y)) *
@@ -242,6 +264,39 @@ std::int32_t akl_toussaint_filter(std::span<const Vec2T<S>> points, Vec2T<S>* ou
   const S box_x_hi = min_of(min_of(corner(4).x, corner(5).x), corner(7).x);
   const S box_y_lo = max_of(max_of(corner(1).y, corner(2).y), corner(7).y);
   const S box_y_hi = min_of(min_of(corner(5).y, corner(6).y), corner(3).y);
+  std::int32_t kept = 0;
+  if constexpr (std::is_same_v<S, float>) {
+    // For float points each edge is decided by the exact sign, through the float filter on
+    // the edge's own vector first (orient2d of (b, p, a): (b - a) x (p - a), the same sign):
+    // the Wide band below settles only what the sign would (det > band means sign > 0, det <
+    // -band sign < 0), so the kept points are the same, at float cost.
+    float fex[8];
+    float fey[8];
+    for (std::int32_t i = 0; i < corners; ++i) {
+      const Vec2& b = polygon[i + 1 < corners ? i + 1 : 0];
+      fex[i] = b.x - polygon[i].x;
+      fey[i] = b.y - polygon[i].y;
+    }
+    for (const Vec2T<S>& p : points) {
+      if (p.x > box_x_lo && p.x < box_x_hi && p.y > box_y_lo && p.y < box_y_hi) {
+        continue;
+      }
+      bool inside = true;
+      for (std::int32_t i = 0; inside && i < corners; ++i) {
+        const Vec2& a = polygon[i];
+        int sign = float_filter_sign(fex[i] * (p.y - a.y), fey[i] * (p.x - a.x));
+        if (sign == 0) {
+          sign = orientation_sign(a, polygon[i + 1 < corners ? i + 1 : 0], p);
+        }
+        inside = sign > 0;
+      }
+      if (!inside) {
+        out[kept] = p;
+        ++kept;
+      }
+    }
+    return kept;
+  }
   // Edge tests in Wide: ex (y - ay) - ey (x - ax). Each product carries at most three roundings
   // (the edge vector, the difference, the product), the difference one more, and |x - ax|,
   // |y - ay| <= 2 M (M the largest |coordinate|), so 16 eps M (|ex| + |ey|) bounds the error
@@ -265,7 +320,6 @@ std::int32_t akl_toussaint_filter(std::span<const Vec2T<S>> points, Vec2T<S>* ou
     ey[i] = static_cast<W>(b.y) - ay[i];
     band[i] = error_scale * (abs(ex[i]) + abs(ey[i]));
   }
-  std::int32_t kept = 0;
   for (const Vec2T<S>& p : points) {
     if (p.x > box_x_lo && p.x < box_x_hi && p.y > box_y_lo && p.y < box_y_hi) {
       continue;
