@@ -29,6 +29,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from export_plot import export_html, step_export
+from target_section import step_target, target_html
 from markdown_table import markdown_table, section as markdown_section
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -644,6 +645,7 @@ def write_page(out: Path, ev: dict) -> None:
                  f"v {z['v']}, w {z['w']} → {z.get('status')}, s {z.get('s')}, α {z.get('alpha')}, "
                  f"q {z.get('buffer_radius')}</figcaption></figure>")
     p.append(export_html(ev.get("export")))
+    p.append(target_html(ev.get("target"), (ev.get("bench") or {}).get("instructions_per_cycle_n8")))
     p.append("<h3>Availability, buffer radius, cycle time, numerical error</h3>")
     p.extend(ev["plots"].values())
     av = ev.get("availability") or {}
@@ -854,6 +856,7 @@ def main() -> int:
           "ctest": ct, "properties": props, "survey": survey, "physics": sim, "availability": avail,
           "bench": bench, "fuzz": fuzz, "time_to_find": time_to_find, "mutation": mutation, "coverage": coverage, "zones": zones, "export": export, "cases": cases,
           "environment": environment(build), "elapsed_s": None}
+    ev["target"] = step_target(build)  # TGT-1: build/target/report.json of ctest -L target (reports/target_section.py)
     ev["elapsed_s"] = round(time.time() - t0, 1)
     ev["plots"] = plots
     write_page(out, ev)

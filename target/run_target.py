@@ -102,6 +102,9 @@ def main() -> int:
     ap.add_argument("--skip", default="")
     ap.add_argument("--no-build", action="store_true", help="use the images as they are")
     args = ap.parse_args()
+    report_file = args.out / "report.json"
+    # A report of an earlier run must not stand for this one (the evidence page reads it).
+    report_file.unlink(missing_ok=True)
     if args.skip:
         print(f"target.qemu SKIPPED: {args.skip}")
         return 77
@@ -110,7 +113,8 @@ def main() -> int:
     host_text = subprocess.run([str(args.host)], check=True, capture_output=True, text=True).stdout
     (args.out / "host.txt").write_text(host_text)
     host = outputs(host_text)
-    report: dict = {"host_outputs": len(host), "targets": {}}
+    report: dict = {"generated": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), "host_outputs": len(host),
+                    "targets": {}}
     failures = []
     for cpu, (machine, core) in TARGETS.items():
         build = args.out / cpu
@@ -163,8 +167,8 @@ def main() -> int:
         print(f"{cpu} ({machine}): {len(outputs(text))} outputs, bit_identical={entry['bit_identical']}, "
               f"{entry['instructions_per_cycle']} instructions per demo cycle, RAM {entry['ram_bytes']} B, "
               f"stack bound {entry['stack_bound_bytes']} B (painted {entry['painted_stack_bytes']} B)")
-    (args.out / "report.json").write_text(json.dumps(report, indent=2) + "\n")
-    print(f"wrote {args.out / 'report.json'}")
+    report_file.write_text(json.dumps(report, indent=2) + "\n")
+    print(f"wrote {report_file}")
     for f in failures:
         print("FAIL:", f)
     return 1 if failures else 0
