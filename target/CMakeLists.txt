@@ -24,10 +24,13 @@ target_compile_options(sams_fixed_scenes PRIVATE -Wall -Wextra -Werror)
 
 # The Arm images: only where the cross compiler and QEMU are; otherwise the test says it is
 # skipped (exit 77), it does not pass.
+option(SAMS_TARGET_IMAGES "Build the Arm images of target/ when arm-none-eabi-g++ is installed" ON)
 find_program(SAMS_ARM_CXX arm-none-eabi-g++)
 find_program(SAMS_QEMU_ARM qemu-system-arm)
 set(images "")
-if(SAMS_ARM_CXX)
+if(NOT SAMS_TARGET_IMAGES)
+  set(arm_state --skip "the Arm images are switched off (-DSAMS_TARGET_IMAGES=OFF)")
+elseif(SAMS_ARM_CXX)
   include(ExternalProject)
   foreach(cpu m4f m7)
     ExternalProject_Add(sams_target_${cpu}
