@@ -26,10 +26,11 @@ from pathlib import Path
 NODE_RE = re.compile(r'^node: \{ title: "([^"]*)" label: "([^"]*)"')
 EDGE_RE = re.compile(r'^edge: \{ sourcename: "([^"]*)" targetname: "([^"]*)"')
 FRAME_RE = re.compile(r"\\n(\d+) bytes \(([a-z,]+)\)$")
-# Entry points of the bound: the core's two calls and the target program's measured thunks.
+# Entry points of the bound: the core's two calls (found by their demangled names, float
+# instantiation, so that a changed signature still finds them) and the program's measured thunks.
 DEFAULT_ROOTS = {
-    "prepare_vehicle": "_ZN4sams15prepare_vehicleIfEENS_6StatusERKNS_14VehicleConfigTIT_EEPNS_8VehicleTIS3_EEPNS_10DiagnosticE",
-    "compute_zone": "_ZN4sams12compute_zoneIfEENS_6StatusERKNS_8VehicleTIT_EERKNS_12VelocityBoxTIS3_EERKNS_12ZoneBuffersTIS3_EEPNS_5ZoneTIS3_EEPNS_10DiagnosticE",
+    "prepare_vehicle": re.compile(r"\bsams::prepare_vehicle\(.*\[with S = float\]$"),
+    "compute_zone": re.compile(r"\bsams::compute_zone\(.*\[with S = float\]$"),
     "sams_target_run_prepare": "sams_target_run_prepare",
     "sams_target_run_zone": "sams_target_run_zone",
 }
@@ -49,6 +50,7 @@ class CallGraph:
         self.frames: dict[str, int] = {}      # symbol -> frame bytes (largest over TUs' copies)
         self.callees: dict[str, set[str]] = {}
         self.kind: dict[str, str] = {}        # symbol -> "su" (from the compiler) or "objdump"
+        self.names: dict[str, str] = {}       # symbol -> demangled name (the label's first line)
         files = sorted(build_dir.rglob("*.ci"))
         if not files:
             raise StackError(f"no .ci files under {build_dir} (built without -fcallgraph-info=su?)")
@@ -67,6 +69,7 @@ class CallGraph:
                     sym = bare(title)
                     self.frames[sym] = max(self.frames.get(sym, 0), size)
                     self.kind[sym] = "su"
+                    self.names[sym] = label.split("\\n")[0]
                     self.callees.setdefault(sym, set())
             elif m := EDGE_RE.match(line):
                 self.callees.setdefault(bare(m.group(1)), set()).add(bare(m.group(2)))
@@ -126,7 +129,17 @@ class CallGraph:
                             calls.add(target)
             self.image[start] = (frame, calls, indirect)
 
-    def bound(self, root: str) -> int:
+    def symbol(self, root) -> str:
+        """A root given as a symbol, or as a pattern of the demangled name (exactly one match)."""
+        if isinstance(root, str):
+            return root
+        found = sorted({s for s, n in self.names.items() if root.search(n)})
+        if len(found) != 1:
+            raise StackError(f"{root.pattern}: {len(found)} functions match ({' '.join(found)[:200]})")
+        return found[0]
+
+    def bound(self, root) -> int:
+        root = self.symbol(root)
         @lru_cache(maxsize=None)
         def worst(sym: str, depth: int) -> int:
             if depth > 200:
