@@ -212,6 +212,52 @@ TEST(ConvexHull, TriplesThatDoubleOrientsWronglyAreOrientedExactly) {
 }
 
 // REQ: SZ-2
+TEST(ConvexHull, FloatFilterReturnsOnlyExactSigns) {
+  // orientation_sign_exact decides in float first (detail::float_filter_sign: |det| above
+  // 4 eps (|left| + |right|), eps = 2^-24, and |left| + |right| >= 2^-100). Nearly collinear
+  // triples c = a + t (b - a) nudged by an ulp, at scales from the subnormal range to 2^100, put
+  // the float determinant deep into its rounding, and every third triple is a general one: every
+  // sign the filter returns must be the exact one (cpp_int), and orientation_sign_exact's result
+  // too. The premise: float's own sign is wrong on many of them, with |det| above eps (|left| +
+  // |right|), so a filter with a bound below that would return wrong signs.
+  std::mt19937 rng(20261218);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  std::uniform_int_distribution<int> exponent(-160, 100);
+  int decided = 0;
+  int wrong_in_float = 0;
+  double largest_ratio = 0;
+  for (int i = 0; i < 40000; ++i) {
+    const float s = std::ldexp(1.0f, exponent(rng));
+    const Vec2 a{unit(rng) * s, unit(rng) * s};
+    const Vec2 b{unit(rng) * s, unit(rng) * s};
+    const float t = unit(rng) * 2.0f;
+    Vec2 c{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+    if (i % 3 == 2) c = Vec2{unit(rng) * s, unit(rng) * s};
+    if (i % 2 == 0) c.x = std::nextafter(c.x, i % 4 == 0 ? INFINITY : -INFINITY);
+    if (!std::isfinite(c.x) || !std::isfinite(c.y)) continue;
+    const int exact = exact_orientation(a, b, c);
+    const float left = (a.x - c.x) * (b.y - c.y);
+    const float right = (a.y - c.y) * (b.x - c.x);
+    const int filtered = detail::float_filter_sign(left, right);
+    if (filtered != 0) {
+      ++decided;
+      ASSERT_EQ(filtered, exact) << "case " << i << ": " << a.x << " " << a.y << " " << b.x << " " << b.y << " "
+                                 << c.x << " " << c.y;
+    }
+    const float det = left - right;
+    const double sum = std::abs(static_cast<double>(left)) + std::abs(static_cast<double>(right));
+    if (exact != 0 && (det > 0 ? 1 : (det < 0 ? -1 : 0)) != exact && sum >= 0x1p-100) {
+      ++wrong_in_float;
+      largest_ratio = std::max(largest_ratio, std::abs(static_cast<double>(det)) / (0x1p-24 * sum));
+    }
+    EXPECT_EQ(detail::orientation_sign_exact(a, b, c), exact) << "case " << i;
+  }
+  EXPECT_GT(decided, 5000);
+  EXPECT_GT(wrong_in_float, 1000);
+  EXPECT_GT(largest_ratio, 1.0);
+}
+
+// REQ: SZ-2
 TEST(ConvexHull, NearlyCollinearTripleWhoseOnlyExactPartIsTheSmallestProduct) {
   // (e, 1), (0.5, e), (1, -1) bends left by exactly e^2 (the exact determinant is
   // (0.5 - e)(-2) - (e - 1)(1 - e) = e^2), while double's left - right is (e^2 - 1) - (-1) = 0 for
