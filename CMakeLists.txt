@@ -66,4 +66,5 @@ add_test(NAME workflows_lint COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}
 # REQ:none: it checks the CI configuration, not a requirement of the core.
 set_tests_properties(workflows_lint PROPERTIES LABELS "ci;REQ:none" SKIP_RETURN_CODE 77 TIMEOUT 300)
 include(StaticAnalysis)  # clang-tidy + cppcheck of core/ and judge/ (label static, REQ:COV-1)
+add_subdirectory(target)  # the core on Cortex-M4F/M7 under QEMU (target/README.md)
 sams_trace_check()

@@ -56,7 +56,7 @@ function(sams_req_case_labels out name)
 endfunction()
 
 # traceability_complete (fast tier, label "docs"): every test of this build has a REQ label, every
-# mark names a known requirement, and every requirement has a test (TGT-1: a stated
+# mark names a known requirement, and every requirement has a test (a requirement without one: a stated
 # gap until its issue adds tests). It reads the build's tests through ctest --show-only.
 function(sams_trace_check)
   add_test(NAME traceability_complete

@@ -30,6 +30,7 @@ from pathlib import Path
 
 from export_plot import export_html, step_export
 from physics_section import physics_html
+from target_section import step_target, target_html
 from markdown_table import markdown_table, section as markdown_section
 import shard_results  # sams evidence --from DIR: a sharded night's merged results
 import bundle_manifest  # SHA256SUMS, the time fields, report.pdf (issue 18)
@@ -670,6 +671,7 @@ def write_page(out: Path, ev: dict) -> None:
                  f"q {z.get('buffer_radius')}</figcaption></figure>")
     p.append(export_html(ev.get("export")))
     p.append(physics_html(ev.get("physics")))
+    p.append(target_html(ev.get("target"), (ev.get("bench") or {}).get("instructions_per_cycle_n8")))
     p.append("<h3>Availability, buffer radius, cycle time, numerical error</h3>")
     p.extend(ev["plots"].values())
     av = ev.get("availability") or {}
@@ -890,6 +892,7 @@ def main() -> int:
     ev["coverage"] = dict(coverage or {}, mcdc=mcdc_summary())  # COV-1 (issue 18)
     ev["static_analysis"] = static_summary(build)
     ev["hazards"] = hazard_evidence(matrix, reqs)
+    ev["target"] = step_target(build)  # TGT-1: build/target/report.json of ctest -L target (reports/target_section.py)
     ev["elapsed_s"] = round(time.time() - t0, 1)
     ev["plots"] = plots
     write_page(out, ev)

@@ -12,6 +12,7 @@ packages=(
   clang-tidy-19 cppcheck llvm-19 poppler-utils
   gcovr zip
   chromium
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
 )
 missing=()
 for p in "${packages[@]}"; do
