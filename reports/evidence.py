@@ -663,7 +663,7 @@ def write_page(out: Path, ev: dict) -> None:
                  f"v {z['v']}, w {z['w']} → {z.get('status')}, s {z.get('s')}, α {z.get('alpha')}, "
                  f"q {z.get('buffer_radius')}</figcaption></figure>")
     p.append(export_html(ev.get("export")))
-    p.append(physics_html(ev.get("physics")))
+    p.append(physics_html(ev.get("physics"), ev.get("availability")))
     p.append("<h3>Availability, buffer radius, cycle time, numerical error</h3>")
     p.extend(ev["plots"].values())
     av = ev.get("availability") or {}

@@ -11,7 +11,26 @@ def _num(x, fmt: str = ".4f") -> str:
     return format(x, fmt) if isinstance(x, (int, float)) else "—"
 
 
-def physics_html(ph: dict | None) -> str:
+def cost_html(avail: dict | None) -> str:
+    """AV-1 of BM* next to BM on the availability study's vehicle (reference/availability.cpp)."""
+    star = (avail or {}).get("bm_star")
+    if not star:
+        return ""
+    rows = []
+    for m, motions in sorted(star.get("motions", {}).items(), key=lambda kv: int(kv[0])):
+        for name, r in motions.items():
+            rows.append(f"<tr><td>{m}</td><td>{html.escape(name)} (v {r['v']:.3g}, w {r['w']:.3g})</td>"
+                        f"<td>{_num(r.get('bm'))}</td><td>{_num(r.get('bm_star'))}</td></tr>")
+    g = star.get("straight_encoder_growth", {})
+    return ("<p>What BM* costs (AV-1, zone area over the true braking area of the study's vehicle, "
+            "the same measured table for both models):</p><table id='physics-cost'><tr><th>measurements</th>"
+            "<th>motion</th><th>BM</th><th>BM*</th></tr>" + "".join(rows) + "</table>"
+            f"<p>Straight driving with ±{_num(g.get('error'), '.0%')} encoder error ({g.get('measurements')} "
+            f"measurements): BM*'s zone is at most {_num(g.get('max'), '.5f')} × BM's in area "
+            f"(at v = {_num(g.get('v'), '.3g')} m/s).</p>")
+
+
+def physics_html(ph: dict | None, avail: dict | None = None) -> str:
     if not ph:
         return ("<h3 id='physics'>Physics (BM-3)</h3><p class='fail'>sams_physics_check did not run: BM-3 has no "
                 "per-vehicle evidence.</p>")
@@ -51,4 +70,5 @@ def physics_html(ph: dict | None) -> str:
         out.append("<table id='physics-survey'><tr><th>brakes</th><th>layout</th><th>vehicles</th><th>motions</th>"
                    "<th>worst stop / BM (violations)</th><th>worst stop / BM* (violations)</th><th>refused by BM*</th>"
                    f"</tr>{body}</table>")
+    out.append(cost_html(avail))
     return "".join(out)
