@@ -70,7 +70,7 @@ target_link_libraries(sams_availability PRIVATE sams_simulator)
 target_compile_options(sams_availability PRIVATE -Wall -Wextra)
 
 add_executable(sams_simulator_tests tests/simulator_test.cpp tests/bm_star_test.cpp)
-target_link_libraries(sams_simulator_tests PRIVATE sams_simulator sams_text nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_link_libraries(sams_simulator_tests PRIVATE sams_simulator sams_text sams_demo_vehicle nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_options(sams_simulator_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(sams_simulator_tests PRIVATE SAMS_REPO_ROOT_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(sams_simulator_tests
@@ -95,3 +95,8 @@ if(Python3_Interpreter_FOUND AND TARGET sams)
     set_tests_properties(cli.${check} PROPERTIES LABELS "cli;${req}" TIMEOUT 60)
   endforeach()
 endif()
+
+# BM-3 for the demo vehicle, as the evidence judges it: its physics over its velocity domain and the
+# layout survey (sams_physics_check exits 1 when BM* is exceeded anywhere).
+add_test(NAME physics_check.demo COMMAND sams_physics_check --config ${PROJECT_SOURCE_DIR}/scenes/demo.json --tier fast)
+set_tests_properties(physics_check.demo PROPERTIES LABELS "reference;REQ:BM-3" TIMEOUT 600)

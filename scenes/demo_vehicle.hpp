@@ -25,6 +25,14 @@ struct DemoVehicle : reference::OwnedConfig {
     has_scanner = j::kHasScanner;
     const double* s = j::kScanner;
     scanner = ScannerConfig{f(s[0]), f(s[1]), f(s[2]), f(s[3]), f(s[4]), j::kScannerSectors, f(s[5])};
+    has_physics = j::kHasPhysics;
+    mass = f(j::kMass);
+    for (std::int32_t k = 0; k < j::kBrakeCount; ++k) {
+      const double* b = j::kBrakes[k];
+      brakes.push_back(Brake{{f(b[0]), f(b[1])}, static_cast<BrakeKind>(static_cast<int>(b[2])), f(b[3])});
+    }
+    inertia = f(j::kInertia);
+    centroid = {f(j::kCentroid[0]), f(j::kCentroid[1])};
   }
 };
 

@@ -20,6 +20,7 @@
 #include "reference/tests/bm3_grid.hpp"
 #include "sams/braking_model.hpp"
 #include "sams/vehicle.hpp"
+#include "scenes/demo_vehicle.hpp"
 
 namespace {
 
@@ -258,6 +259,24 @@ TEST(BmStar, ViscousBrakesAndStandStillLayoutsAreRefused) {
   brakes.clear();
   EXPECT_EQ(check(), Status::physics_brakes_empty);
   (void)p;
+}
+
+// REQ: BM-3
+TEST(BmStar, TheDemoVehiclesMomentsAreItsFootprints) {
+  // scenes/demo.json gives inertia and centroid explicitly (its generator cannot integrate the
+  // footprint); they must be the uniform-density moments the file reader would default to: the
+  // centroid to float, the inertia rounded up to float.
+  const sams::scenes::DemoVehicle demo;
+  ASSERT_TRUE(demo.has_physics);
+  const Footprint fp = footprint_of(demo.shape);
+  EXPECT_EQ(demo.centroid.x, static_cast<float>(fp.cx));
+  EXPECT_EQ(demo.centroid.y, static_cast<float>(fp.cy));
+  const double j = fp.inertia_about(demo.mass, 0, 0);
+  EXPECT_GE(double{demo.inertia}, j);
+  EXPECT_LT(double{demo.inertia}, j * (1 + 2e-7));
+  Vehicle v;
+  EXPECT_EQ(prepare_vehicle(demo.config(), &v), Status::safe);
+  EXPECT_TRUE(v.uses_physics);
 }
 
 // ---------------------------------------------------------------------------------------------
