@@ -30,6 +30,16 @@ inline void two_sum(double a, double b, double& s, double& e) {
   e = (a - (s - bv)) + (b - bv);
 }
 
+/// Whether double arithmetic is software on this target (a single-precision FPU, __ARM_FP
+/// without bit 3: Cortex-M4F). Only there do the hull's predicates decide in float first: with a
+/// double FPU (x86-64, Cortex-M7) the float filter is extra work. Either way every sign is exact,
+/// so the hulls are the same bit for bit (target/, ctest -L target, compares both).
+#if defined(__ARM_FP) && !(__ARM_FP & 8)
+inline constexpr bool kSoftDouble = true;
+#else
+inline constexpr bool kSoftDouble = false;
+#endif
+
 /// orient2d's filter in float (eps = 2^-24) on the two products of a determinant left - right
 /// whose differences and products were rounded in float, (a - c) x (b - c) as Shewchuk writes
 /// it: 1 or -1 when that is certainly the sign, 0 when the filter cannot decide. The error of
@@ -51,12 +61,14 @@ inline int float_filter_sign(float left, float right) {
 /// The exact sign (-1, 0, 1) of orientation(a, b, c) for float points. Coordinate differences
 /// are exact in double only within an exponent gap of 2^29, and the fuzzer found hulls that
 /// repeat a vertex where points mix 1e-22 m and subnormal coordinates. So this is Shewchuk's
-/// orient2d filter, in float first (which decides almost every call without double arithmetic,
-/// software on a Cortex-M4F) and then in double, and when neither can decide, the determinant
-/// expanded into six products of floats (each exact in double) summed without error.
+/// orient2d filter (where double is software, in float first: it decides almost every call
+/// without double arithmetic), and when it cannot decide, the determinant expanded into six
+/// products of floats (each exact in double) summed without error.
 inline int orientation_sign_exact(const Vec2& a, const Vec2& b, const Vec2& c) {
-  if (const int sign = float_filter_sign((a.x - c.x) * (b.y - c.y), (a.y - c.y) * (b.x - c.x)); sign != 0) {
-    return sign;
+  if constexpr (kSoftDouble) {
+    if (const int sign = float_filter_sign((a.x - c.x) * (b.y - c.y), (a.y - c.y) * (b.x - c.x)); sign != 0) {
+      return sign;
+    }
   }
   const double left = (static_cast<double>(a.x) - static_cast<double>(c.x)) *
                       (static_cast<double>(b.y) - static_cast<double>(c.y));
@@ -265,7 +277,7 @@ std::int32_t akl_toussaint_filter(std::span<const Vec2T<S>> points, Vec2T<S>* ou
   const S box_y_lo = max_of(max_of(corner(1).y, corner(2).y), corner(7).y);
   const S box_y_hi = min_of(min_of(corner(5).y, corner(6).y), corner(3).y);
   std::int32_t kept = 0;
-  if constexpr (std::is_same_v<S, float>) {
+  if constexpr (std::is_same_v<S, float> && kSoftDouble) {
     // For float points each edge is decided by the exact sign, through the float filter on
     // the edge's own vector first (orient2d of (b, p, a): (b - a) x (p - a), the same sign):
     // the Wide band below settles only what the sign would (det > band means sign > 0, det <
