@@ -12,8 +12,10 @@ fails naming the first output that differs. Writes OUT/report.json, per target:
                           calibrates instructions per tick on a loop of known length)
   ram_bytes               .data + .bss of the image (Vehicle, ZoneStorage, the program's state)
   code_bytes              .text (code and constants) + .ARM.exidx; flash_bytes adds .data's image
-  stack_bound_bytes       static worst case of prepare_vehicle and of compute_zone (the larger),
-                          stack_bound.py over -fstack-usage / -fcallgraph-info=su
+  stack_bound_bytes       static worst case of the calls of prepare_vehicle and compute_zone (the
+                          larger; with the calling thunk's frame, as painted), stack_bound.py over
+                          -fstack-usage / -fcallgraph-info=su; the functions alone in
+                          stack_bound_by_function
   painted_stack_bytes     the larger of the two measured by painting the stack in QEMU
   bit_identical           every non-comment output line equals the host's
 Exit 77 (ctest: skipped) with --skip, when the cross compiler or QEMU is missing.
@@ -148,7 +150,9 @@ def main() -> int:
             "flash_bytes": sizes.get(".text", 0) + sizes.get(".ARM.exidx", 0) + sizes.get(".data", 0),
             "vehicle_bytes": int(sizeof.group(1)) if sizeof else None,
             "zone_storage_bytes": int(sizeof.group(2)) if sizeof else None,
-            "stack_bound_bytes": max(bounds["prepare_vehicle"], bounds["compute_zone"]),
+            # The calls as the program makes them (the thunks: the core function and the 8-byte
+            # frame of the call), the figure the painted measurement is comparable with.
+            "stack_bound_bytes": max(bounds["sams_target_run_prepare"], bounds["sams_target_run_zone"]),
             "stack_bound_by_function": bounds,
             "painted_stack_bytes": max(painted.values()) if painted else None,
             "painted_stack_by_function": painted,
