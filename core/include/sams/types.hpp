@@ -166,7 +166,7 @@ struct VehicleT {
   std::array<BrakingMeasurementT<S>, kMaxMeasurements> braking{};
   std::int32_t braking_count = 0;
   S latency{};
-  std::int32_t arc_segments = kDefaultArcSegments;
+  std::int32_t arc_segments = 0;  // zero-initialised (.bss); prepare_vehicle writes it
   bool has_scanner = false;
   PreparedScannerT<S> scanner{};
   /// Step 1 is BM* (physics given and not overridden by `paper_braking_model`).
