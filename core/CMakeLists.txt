@@ -59,6 +59,21 @@ target_include_directories(sams_core_sanitized PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_compile_features(sams_core_sanitized PUBLIC cxx_std_20)
 target_compile_options(sams_core_sanitized PRIVATE ${SAMS_SANITIZE} -fno-exceptions)
 
+# MC/DC of the core (COV-1, scripts/mcdc.sh, clang 19): only the core's own translation units are
+# instrumented, so that the measure is the production float path and not the reference's or the
+# tests' instantiations of the same templates; their namespace detail is renamed (as in the
+# mutation build below) so that the linker cannot pick an uninstrumented copy of a helper.
+# clang's -Wdouble-promotion is wider than g++'s: a warning here, the g++ build is the gate.
+option(SAMS_MCDC "Instrument core/ for clang source-based coverage with MC/DC" OFF)
+if(SAMS_MCDC)
+  foreach(target sams_core sams_core_sanitized)
+    target_compile_options(${target} PRIVATE -fprofile-instr-generate -fcoverage-mapping -fcoverage-mcdc
+                           -Wno-error=double-promotion)
+    target_compile_definitions(${target} PRIVATE detail=sams_mcdc_detail)
+    target_link_options(${target} INTERFACE -fprofile-instr-generate)
+  endforeach()
+endif()
+
 # Mutation testing (issue 7, reports/mutation/mutate.py): SAMS_CORE_OVERLAY names a full copy of
 # core/include into which the tool writes one mutant at a time. Every target that compiles
 # core/src (sams_core and its sanitized copy, fuzz/sams_core_sanitized) then reads its core

@@ -5,27 +5,28 @@
 # condition shown, justified (core/MCDC-JUSTIFICATIONS.md) or unexplained:
 #   bash scripts/mcdc.sh            -> build-mcdc/mcdc.json, build-mcdc/mcdc.txt (llvm-cov show)
 # Re-measures from scratch each run (old profiles are removed), so moved conditions are re-read.
-# clang warns about -Wdouble-promotion where g++ does not; the build keeps the warnings visible
-# but not fatal (-Wno-error=double-promotion), since the gate for the flags is the g++ build.
+# Only the core's own translation units are instrumented (SAMS_MCDC, core/CMakeLists.txt).
+# -Wno-enum-constexpr-conversion: Boost 1.74's MPL (the reference's Boost.Geometry) is an error
+# under clang 19 otherwise; it is not core code.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${SAMS_MCDC_BUILD:-build-mcdc}"
 llvm=/usr/lib/llvm-19/bin
-flags="-fprofile-instr-generate -fcoverage-mapping -fcoverage-mcdc -Wno-error=double-promotion"
 targets=(sams_unit_tests properties_in1 properties_ovf1 properties_det1 properties_hull replay_braking replay_hull)
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-19 -DCMAKE_C_COMPILER=clang-19 \
-  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS=-fprofile-instr-generate >"$build.configure.log" 2>&1 \
+  -DSAMS_MCDC=ON -DCMAKE_CXX_FLAGS=-Wno-enum-constexpr-conversion -DCMAKE_EXE_LINKER_FLAGS= >"$build.configure.log" 2>&1 \
   || { tail -30 "$build.configure.log"; exit 1; }
 cmake --build "$build" -j2 --target "${targets[@]}" >"$build/build.log" 2>&1 || { tail -40 "$build/build.log"; exit 1; }
 rm -rf "$build/profiles" && mkdir -p "$build/profiles"
-# %m: one file per binary, %p: per process (ctest runs tests in parallel).
-LLVM_PROFILE_FILE="$PWD/$build/profiles/%p-%m.profraw" \
-  ctest --test-dir "$build" -L 'unit|replay' -LE nightly -j2 --output-on-failure >"$build/ctest.log" 2>&1 || {
+# %m: one file per binary, %p: per process (ctest runs tests in parallel). The unit tests, the
+# corpus replays of the core's fuzz targets, and the core-only property groups at the fast tier's
+# seed and case count (ctest's own settings of those tests).
+export LLVM_PROFILE_FILE="$PWD/$build/profiles/%p-%m.profraw"
+ctest --test-dir "$build" -L unit -j2 --output-on-failure >"$build/ctest.log" 2>&1 &&
+  ctest --test-dir "$build" -R '^(fuzz_replay_(braking|hull)|properties_(in1|ovf1|det1|hull))$' -j2 \
+    --output-on-failure >>"$build/ctest.log" 2>&1 || {
     echo "mcdc: a test failed in the coverage build (see $build/ctest.log)"; tail -20 "$build/ctest.log"; exit 1; }
-# The core-only property groups at the fast tier's seed and case count (ctest's own settings).
-LLVM_PROFILE_FILE="$PWD/$build/profiles/%p-%m.profraw" \
-  ctest --test-dir "$build" -R '^properties_(in1|ovf1|det1|hull)$' -j2 --output-on-failure >>"$build/ctest.log" 2>&1 || {
-    echo "mcdc: a property failed in the coverage build (see $build/ctest.log)"; exit 1; }
+unset LLVM_PROFILE_FILE
 "$llvm/llvm-profdata" merge -sparse "$build"/profiles/*.profraw -o "$build/core.profdata"
 # Every binary that ran: the unit tests (tests/CMakeLists.txt names them test_*) and the rest.
 objects=()

@@ -1246,5 +1246,31 @@ TEST(InvalidInput, DescribeTruncatesSafely) {
   EXPECT_EQ(none, 'y');
 }
 
+// MC/DC (COV-1, scripts/mcdc.sh): each condition of these decisions decides the outcome alone.
+TEST(InvalidInput, ScannerFovMaxBelowMinusPi) {
+  // phi_1 below -pi while phi_0 is in range: the range rule of phi_1 rejects it (index 1), before
+  // the order rule would.
+  VehicleSpec s = demo_spec();
+  s.scanner.fov_min = 0.0f;
+  s.scanner.fov_max = down(-kPiF);
+  expect_config_rejected(s, Status::scanner_fov_out_of_range, "scanner.fov", 1);
+}
+
+TEST(InvalidInput, ScannerOnTheLineOfASegmentFootprint) {
+  // A two-point footprint is a segment: a scanner on its line is inside only between its ends.
+  VehicleSpec s = demo_spec();
+  s.shape = {{-0.5f, 0.0f}, {0.5f, 0.0f}};
+  const auto at = [&](float x, float y) {
+    s.scanner.x = x;
+    s.scanner.y = y;
+  };
+  at(0.0f, 0.0f);
+  expect_config_accepted(s, "between the ends");
+  at(-0.6f, 0.0f);  // before the first end
+  expect_config_rejected(s, Status::scanner_outside_shape, "scanner.pose", -1);
+  at(0.6f, 0.0f);  // beyond the second end
+  expect_config_rejected(s, Status::scanner_outside_shape, "scanner.pose", -1);
+}
+
 }  // namespace
 }  // namespace sams::test
