@@ -73,8 +73,15 @@ def coverage_panel(ev: dict) -> str:
             rows.append(("pending (files under rewrite)", _fmt(s["pending"])))
     else:
         rows.append(("static analysis", f"{html.escape(str(s))} (ctest -L static)"))
+    per_file = ""
+    if isinstance(m, dict) and m.get("files"):
+        per_file = ("<details id='mcdc-files'><summary>MC/DC per file</summary><table><tr><th>file</th><th>decisions</th>"
+                    "<th>conditions</th><th>shown</th><th>justified</th><th>unexplained</th><th>MC/DC %</th></tr>" +
+                    "".join(f"<tr><td>{html.escape(f)}</td><td>{v['decisions']}</td><td>{v['conditions']}</td><td>{v['shown']}</td>"
+                            f"<td>{v['justified']}</td><td>{v['unexplained']}</td><td>{_fmt(v['mcdc_percent'])}</td></tr>"
+                            for f, v in sorted(m["files"].items())) + "</table></details>")
     return ("<table id='coverage-panel'><tr><th colspan='2'>Coverage and static analysis of core/ (COV-1)</th></tr>" +
-            "".join(f"<tr><td>{html.escape(k)}</td><td>{v}</td></tr>" for k, v in rows) + "</table>")
+            "".join(f"<tr><td>{html.escape(k)}</td><td>{v}</td></tr>" for k, v in rows) + "</table>" + per_file)
 
 
 def first_screen(ev: dict, hazard_table: str) -> str:

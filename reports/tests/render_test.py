@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 """The evidence page really renders: evidence.py --quick writes a bundle into a temporary folder,
 headless Chromium loads index.html, dumps the DOM after rendering and takes a screenshot; the test
-checks the requirement table and the traceability matrix (a row per SPEC §4 ID in each), every plot
+checks the first-screen panel (requirement verdicts, hazard table, coverage summary), the requirement table and the traceability matrix (a row per SPEC §4 ID in each), every plot
 and every zone drawing by element id, and that the screenshot is a real picture (PNG signature, size, more than one colour in it)."""
 import json
 import subprocess
@@ -16,7 +16,8 @@ sys.path.insert(0, str(ROOT / "cmake"))
 import req_marks  # noqa: E402 - the requirement list
 IDS = ["export", "overall", "assumptions", "domain", "requirements", "findings-table", "cases", "plot-cycle-time",
        "plot-num1-histogram", "plot-overestimation", "plot-buffer-radius", "zone-straight", "zone-curve",
-       "zone-spin", "zone-reverse", "bench-table", "tools", "traceability", "traceability-matrix"]
+       "zone-spin", "zone-reverse", "bench-table", "tools", "traceability", "traceability-matrix",
+       "first-screen", "req-summary", "hazards", "coverage-panel"]
 REQS = [rid for rid, _ in req_marks.requirements(ROOT)]
 
 
