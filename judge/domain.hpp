@@ -263,7 +263,7 @@ inline Domain physics_in_domain(const VehicleConfig& c) {
                          static_cast<long double>(p.centroid.y) * p.centroid.y;
   const long double about_centroid = p.mass * g2;
   if (p.inertia < about_centroid * (1 - 1e-12L)) return Domain::outside;
-  Domain verdict = p.inertia <= about_centroid * (1 + 1e-12L) ? Domain::borderline : Domain::inside;
+  const Domain verdict = p.inertia <= about_centroid * (1 + 1e-12L) ? Domain::borderline : Domain::inside;
   for (int kind = 0; kind < 3; ++kind) {
     int count = 0;
     bool one_point_on_axis = true;
@@ -280,7 +280,7 @@ inline Domain physics_in_domain(const VehicleConfig& c) {
   long double sup = 0;
   const long double d = std::sqrt(radius_squared(c));
   for (int k = 0; k < 1440; ++k) {
-    const double t = 2 * kPiL * k / 1440;
+    const double t = 2 * 3.14159265358979323846 * k / 1440;
     const reference::Mp v(std::cos(t));
     const reference::Mp w(std::sin(t) / static_cast<double>(d));
     sup = std::fmax(sup, static_cast<long double>(static_cast<double>(star.rho(v, w))));
@@ -308,7 +308,8 @@ inline Domain braking_box_in_domain(const VehicleConfig& c, const VelocityBox& b
     LD a_lo = 0, a_hi = 0;
     for (int i = 0; i <= 8; ++i) {
       for (int j = 0; j <= 8; ++j) {
-        LD s, a;
+        LD s = 0;
+        LD a = 0;
         bm_long_double(c, b.v_min + (LD{b.v_max} - b.v_min) * i / 8, b.w_min + (LD{b.w_max} - b.w_min) * j / 8, &s, &a);
         a_lo = i + j == 0 ? a : std::fmin(a_lo, a);
         a_hi = i + j == 0 ? a : std::fmax(a_hi, a);

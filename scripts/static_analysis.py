@@ -35,12 +35,7 @@ CPPCHECK_DESELECTED = {
 # Files that the lead is rewriting while this analysis is added (issue 18): their findings are
 # reported as `pending` (listed, counted, shown on the evidence page) and do not fail the test
 # until the rewrite is merged. Remove an entry when its file is clean; an empty set is the goal.
-PENDING_FILES = {
-    "core/include/sams/detail/braking_model_impl.hpp",
-    "core/include/sams/braking_model.hpp",
-    "core/include/sams/detail/vehicle_impl.hpp",
-    "core/include/sams/types.hpp",
-}
+PENDING_FILES: set[str] = set()  # files whose findings are listed but do not fail (none)
 CLANG_TIDY = ["clang-tidy-19", "/usr/lib/llvm-19/bin/clang-tidy"]
 # The analysed sources: production code and the judges that pass or fail a requirement. The
 # analysis covers every file of these folders; a file left out would be a silent exclusion.

@@ -32,7 +32,6 @@ void energy_range(const PreparedPhysicsT<S>& p, const WideOf<S> (&v)[2], const W
   using W = WideOf<S>;
   W largest(0);
   W smallest(0);
-  bool first = true;
   for (std::int32_t i = 0; i < 2; ++i) {
     for (std::int32_t j = 0; j < 2; ++j) {
       largest = max_of(largest, energy_speed_squared(p, v[i], w[j]));
@@ -40,6 +39,7 @@ void energy_range(const PreparedPhysicsT<S>& p, const WideOf<S> (&v)[2], const W
   }
   const bool has_origin = !(v[0] > W(0)) && !(v[1] < W(0)) && !(w[0] > W(0)) && !(w[1] < W(0));
   if (!has_origin) {
+    bool first = true;
     for (std::int32_t i = 0; i < 2; ++i) {
       // Edge v = v[i]: minimum at w = -e_vw v / e_ww, clamped; edge w = w[i]: at v = -e_vw w.
       const W ws = max_of(w[0], min_of(w[1], -p.energy_vw * v[i] / p.energy_ww));
@@ -203,8 +203,8 @@ Status braking_star_interval(const VehicleT<S>& vehicle, const VelocityBoxT<S>& 
     // Quadrant q: 0 (v >= 0, w >= 0), 1 (v <= 0, w >= 0), 2 (v <= 0, w <= 0), 3 (v >= 0, w <= 0).
     const bool v_positive = q == 0 || q == 3;
     const bool w_positive = q <= 1;
-    W v[2] = {v_positive ? max_of(vb[0], W(0)) : vb[0], v_positive ? vb[1] : min_of(vb[1], W(0))};
-    W w[2] = {w_positive ? max_of(wb[0], W(0)) : wb[0], w_positive ? wb[1] : min_of(wb[1], W(0))};
+    const W v[2] = {v_positive ? max_of(vb[0], W(0)) : vb[0], v_positive ? vb[1] : min_of(vb[1], W(0))};
+    const W w[2] = {w_positive ? max_of(wb[0], W(0)) : wb[0], w_positive ? wb[1] : min_of(wb[1], W(0))};
     if (v[1] < v[0] || w[1] < w[0]) {
       continue;
     }

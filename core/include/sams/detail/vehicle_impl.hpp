@@ -36,7 +36,7 @@ Status check_shape_size(std::span<const Vec2T<S>> shape, Diagnostic* d) {
   const W limit(kMinVehicleRadius);
   const W limit_squared = limit * limit;  // exact: 24 significant bits squared
   std::size_t farthest = 0;
-  double largest = -1.0;
+  double largest = 0.0;
   for (std::size_t i = 0; i < shape.size(); ++i) {
     if (radius_squared_at_least(shape[i], limit_squared)) {
       return Status::safe;
