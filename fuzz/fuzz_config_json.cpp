@@ -60,9 +60,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     judge::FpTrap trap;
     st = prepare_vehicle(config, vehicle.get(), &diagnostic);
   }
-  // judge/domain.hpp restates SPEC §3 without `physics`, so it is compared with the core's verdict
-  // on the configuration without it (the physics rules come last: the first rule broken there is
-  // the first one here); a rejection by the physics alone must name a physics field.
+  // judge/domain.hpp restates SPEC §3 with the physics rules (physics_in_domain); a rejection by
+  // the physics alone (the configuration without it is accepted) must name a physics field.
   Status domain_status = st;
   if (config.has_physics) {
     VehicleConfig without = config;
@@ -71,11 +70,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     domain_status = validate_vehicle(without);
   }
   const judge::Domain domain = judge::config_in_domain(config);
-  if (domain_status == Status::safe && domain == judge::Domain::outside) {
+  if (st == Status::safe && domain == judge::Domain::outside) {
     fuzz::report_finding("IN-1", "a configuration outside SPEC §3 was accepted");
   }
-  if (domain_status != Status::safe && domain == judge::Domain::inside) {
-    std::fprintf(stderr, "prepare_vehicle: %s\n", status_name(domain_status));
+  if (st != Status::safe && domain == judge::Domain::inside) {
+    std::fprintf(stderr, "prepare_vehicle: %s\n", status_name(st));
     fuzz::report_finding("IN-1", "a configuration inside SPEC §3 was rejected");
   }
   if (st == Status::safe) {

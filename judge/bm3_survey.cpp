@@ -146,7 +146,11 @@ Bm3Survey run_bm3_survey(std::uint64_t seed, int vehicles, int motions) {
           row.worst_bm = std::max(row.worst_bm, paper.worst_ratio());
           row.bm_violations += paper.holds ? 0 : 1;
         }
-        if (star.core_status != Status::safe && star.core_status != Status::speed_beyond_braking_table) {
+        // Refused by BM*'s own rules (viscous, a layout that can turn without braking); other
+        // statuses are the domain's (a spin too fast for L, u* beyond the table): not a case.
+        const auto code = static_cast<int>(star.core_status);
+        if (code >= static_cast<int>(Status::physics_mass_out_of_range) &&
+            code <= static_cast<int>(Status::physics_dissipation_ratio_too_large)) {
           refused = true;
           continue;
         }

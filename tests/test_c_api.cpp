@@ -126,6 +126,7 @@ struct CDemo {
   scenes::DemoVehicle demo;
   std::vector<sams_vec2> shape;
   std::vector<sams_braking_measurement> braking;
+  std::vector<sams_brake> brakes;
   sams_vehicle_config config{};
 
   CDemo() {
@@ -144,6 +145,17 @@ struct CDemo {
     config.has_scanner = 1;
     const ScannerConfig& s = demo.scanner;
     config.scanner = {s.x, s.y, s.theta, s.fov_min, s.fov_max, s.sectors, s.unit};
+    // The demo's physics (step 1 is BM*), as the C++ twin has it.
+    for (const Brake& b : demo.brakes) {
+      brakes.push_back({{b.at.x, b.at.y}, static_cast<uint8_t>(b.kind), b.c});
+    }
+    config.mass = demo.mass;
+    config.brakes = brakes.data();
+    config.brake_count = static_cast<std::int32_t>(brakes.size());
+    config.inertia = demo.inertia;
+    config.centroid = {demo.centroid.x, demo.centroid.y};
+    config.has_physics = demo.has_physics ? 1 : 0;
+    config.paper_braking_model = demo.paper_braking_model ? 1 : 0;
   }
 };
 
@@ -412,7 +424,9 @@ TEST(CApiVehicle, physicsGivesTheCppBrakingModelBitForBit) {
     const auto plain_vehicle = std::make_unique<Vehicle>();
     ASSERT_EQ(prepare_vehicle(c.spec.config(), cpp_vehicle.get()), Status::safe);
     ASSERT_EQ(sams_prepare_vehicle(&c.config, c_vehicle.get(), nullptr), SAMS_SAFE);
-    ASSERT_EQ(prepare_vehicle(c.demo.config(), plain_vehicle.get()), Status::safe);
+    scenes::DemoVehicle plain = c.demo;
+    plain.has_physics = false;  // the demo without its physics: the paper's BM
+    ASSERT_EQ(prepare_vehicle(plain.config(), plain_vehicle.get()), Status::safe);
     bool differs_from_bm = false;
     for (const auto& [v, w] : {std::pair{2.0f, 0.0f}, {2.0f, 0.5f}, {0.0f, 1.0f}, {-1.0f, -0.3f}}) {
       BrakingConfig bm, plain;

@@ -28,11 +28,21 @@ struct Scene {
 // and copy the "actual" values printed on mismatch here (after checking why they changed).
 // Recorded from the core of commit c7fdc2b (step 1* in double with D in double), after the SC-1
 // checks of test_sampling passed on the same four boxes.
+// These four are the paper's BM (the demo with "braking_model": "paper"): unchanged since c7fdc2b,
+// also through -fno-tree-slp-vectorize (corpus/README.md, toolchain-gcc12-slp-float-roundtrip).
 const Scene kScenes[] = {
     {"straight", {1.96f, 2.04f, -0.04f, 0.04f}, 0x2908ce11594b85afull},
     {"curve", scenes::demo_velocity_box(), 0x82a3990772a1f9b5ull},
     {"spin", {-0.02f, 0.02f, 0.9f, 1.1f}, 0xdbe96d402afb7280ull},
     {"reverse", {-1.0f, -0.9f, -0.1f, 0.1f}, 0x9ed5c70275379ce3ull},
+};
+// The same boxes under BM* (the demo's physics, docs/braking-model.md), recorded when BM* was
+// added, after BmStar.* and BM3Star.* passed.
+const Scene kStarScenes[] = {
+    {"straight", {1.96f, 2.04f, -0.04f, 0.04f}, 0xbb38a09ebae3ae2cull},
+    {"curve", scenes::demo_velocity_box(), 0x4321dc0ebada47b5ull},
+    {"spin", {-0.02f, 0.02f, 0.9f, 1.1f}, 0xd6366548c97c2310ull},
+    {"reverse", {-1.0f, -0.9f, -0.1f, 0.1f}, 0xf4b9eea7cddb326eull},
 };
 
 struct Output {
@@ -117,13 +127,19 @@ TEST_F(Determinism, TwoRunsAreBitIdentical) {
 }
 
 TEST_F(Determinism, GoldenHashes) {
-  for (const Scene& scene : kScenes) {
-    const Output o = run(*vehicle_, scene.box);
-    ASSERT_EQ(o.status, Status::safe) << scene.name;
-    const std::uint64_t actual = output_hash(o);
-    char text[32];
-    std::snprintf(text, sizeof text, "0x%016" PRIx64 "ull", actual);
-    EXPECT_EQ(actual, scene.golden) << scene.name << ": actual " << text;
+  scenes::DemoVehicle paper;
+  paper.paper_braking_model = true;
+  auto bm = std::make_unique<Vehicle>();
+  ASSERT_EQ(prepare_vehicle(paper.config(), bm.get()), Status::safe);
+  for (const auto& [vehicle, scenes_of] : {std::pair{bm.get(), &kScenes}, std::pair{vehicle_.get(), &kStarScenes}}) {
+    for (const Scene& scene : *scenes_of) {
+      const Output o = run(*vehicle, scene.box);
+      ASSERT_EQ(o.status, Status::safe) << scene.name;
+      const std::uint64_t actual = output_hash(o);
+      char text[32];
+      std::snprintf(text, sizeof text, "0x%016" PRIx64 "ull", actual);
+      EXPECT_EQ(actual, scene.golden) << scene.name << (vehicle == bm.get() ? " (BM)" : " (BM*)") << ": actual " << text;
+    }
   }
 }
 

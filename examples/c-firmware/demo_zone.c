@@ -4,6 +4,9 @@
 static const sams_vec2 kShape[DEMO_SHAPE_POINTS] = {
     {0.45f, 0.3f}, {-0.25f, 0.3f}, {-0.25f, -0.3f}, {0.45f, -0.3f}};
 static const sams_braking_measurement kBraking[] = {{1.25f, 0.30f}, {2.5f, 1.05f}};
+/* The demo AGV's physics (scenes/demo.json): step 1 is BM*. */
+static const sams_brake kBrakes[] = {{{0.0f, 0.25f}, SAMS_BRAKE_COULOMB, 120.0f},
+                                     {{0.0f, -0.25f}, SAMS_BRAKE_COULOMB, 120.0f}};
 
 /* The core's memory, sized for this vehicle: K points, K scratch, 2 K hull, K sampling. */
 static sams_vehicle vehicle;
@@ -31,6 +34,13 @@ sams_status demo_zone_compute(demo_zone_result* result) {
   config.scanner.fov_max = 2.35619449f;
   config.scanner.sectors = DEMO_SECTORS;
   config.scanner.unit = 0.001f;
+  config.has_physics = 1;
+  config.mass = 80.0f;
+  config.brakes = kBrakes;
+  config.brake_count = (int32_t)(sizeof kBrakes / sizeof kBrakes[0]);
+  config.inertia = 6.4666667f;
+  config.centroid.x = 0.1f;
+  config.centroid.y = 0.0f;
   status = sams_prepare_vehicle(&config, &vehicle, &result->why);
   if (status != SAMS_SAFE) {
     return status;

@@ -15,6 +15,9 @@ namespace {
 
 constexpr sams::Vec2 kShape[] = {{0.45f, 0.3f}, {-0.25f, 0.3f}, {-0.25f, -0.3f}, {0.45f, -0.3f}};
 constexpr sams::BrakingMeasurement kBraking[] = {{1.25f, 0.30f}, {2.5f, 1.05f}};
+// The demo AGV's physics (scenes/demo.json): step 1 is BM*.
+constexpr sams::Brake kBrakes[] = {{{0.0f, 0.25f}, sams::BrakeKind::coulomb, 120.0f},
+                                   {{0.0f, -0.25f}, sams::BrakeKind::coulomb, 120.0f}};
 constexpr std::int32_t kArcSegments = 8;
 constexpr std::int32_t kSectors = 540;
 
@@ -78,6 +81,11 @@ int main() {
   config.arc_segments = kArcSegments;
   config.has_scanner = true;
   config.scanner = sams::ScannerConfig{0.4f, 0.0f, 0.0f, -2.35619449f, 2.35619449f, kSectors, 0.001f};
+  config.has_physics = true;
+  config.physics.mass = 80.0f;
+  config.physics.brakes = kBrakes;
+  config.physics.inertia = 6.4666667f;
+  config.physics.centroid = {0.1f, 0.0f};
   sams::Diagnostic why;
   if (sams::prepare_vehicle(config, &vehicle, &why) != sams::Status::safe) {
     return fail(why);

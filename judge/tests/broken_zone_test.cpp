@@ -57,6 +57,7 @@ TEST(BrokenZones, HalvedBufferIsCaughtBySweptArcs) {
   // end points by ~ s h^2 / 6 = q_A, which the corner motions' own sweeps do not cover; half of q
   // leaves them outside.
   Input in = demo("demo/straight");
+  in.has_physics = false;  // a 2 mm point vehicle: the demo AGV's physics does not fit it
   in.shape = {{0.002f, 0.0f}};
   in.scanner.x = 0.002f;
   in.scanner.y = 0.0f;

@@ -269,11 +269,12 @@ TEST(BmStar, TheDemoVehiclesMomentsAreItsFootprints) {
   const sams::scenes::DemoVehicle demo;
   ASSERT_TRUE(demo.has_physics);
   const Footprint fp = footprint_of(demo.shape);
-  EXPECT_EQ(demo.centroid.x, static_cast<float>(fp.cx));
-  EXPECT_EQ(demo.centroid.y, static_cast<float>(fp.cy));
+  // The file writes the nominal decimals (0.1, 6.4666667); the float footprint's own moments
+  // differ from them by the rounding of its coordinates (0.45 is 0.449999988f).
+  EXPECT_NEAR(demo.centroid.x, fp.cx, 2e-8);
+  EXPECT_NEAR(demo.centroid.y, fp.cy, 2e-8);
   const double j = fp.inertia_about(demo.mass, 0, 0);
-  EXPECT_GE(double{demo.inertia}, j);
-  EXPECT_LT(double{demo.inertia}, j * (1 + 2e-7));
+  EXPECT_NEAR(double{demo.inertia}, j, 2e-7 * j);
   Vehicle v;
   EXPECT_EQ(prepare_vehicle(demo.config(), &v), Status::safe);
   EXPECT_TRUE(v.uses_physics);

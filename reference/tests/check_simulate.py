@@ -132,7 +132,14 @@ def check_zone_physics():
             assert math.isclose(x, y, rel_tol=1e-6, abs_tol=1e-12), (v, w, a, b)
         if w == 0:
             assert a["stop"] == b["stop"], (a, b)  # straight braking: J plays no part
-    error(["--vehicle", "scenes/demo.json", "--v", "1", "--w", "0"], "config_field_missing")
+    # A zone file without physics has nothing to brake: the demo's file with its physics removed.
+    with tempfile.TemporaryDirectory() as tmp:
+        plain = json.load(open("scenes/demo.json"))
+        plain.pop("physics")
+        path = os.path.join(tmp, "no_physics.json")
+        with open(path, "w") as f:
+            json.dump(plain, f)
+        error(["--vehicle", path, "--v", "1", "--w", "0"], "config_field_missing")
     error(["--vehicle", "cli/testdata/physics_viscous.json", "--v", "1", "--w", "0"], "physics_brake_viscous")
     error(["--vehicle", "cli/testdata/physics_kind_unknown.json", "--v", "1", "--w", "0"], "config_brake_kind_unknown")
 

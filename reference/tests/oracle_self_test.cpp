@@ -181,7 +181,8 @@ TEST(OracleSelfTest, ExactSectorExtentsAgreeWithDenseSampling) {
 // REQ: BM-1 BM-2
 TEST(OracleSelfTest, BrakingModelByHand) {
   // The demo table (1.25, 0.30), (2.5, 1.05), latency 0.1, D = |(0.45, 0.3)|.
-  const reference::Input in = reference::demo_inputs()[0];
+  reference::Input in = reference::demo_inputs()[0];
+  in.has_physics = false;  // the paper's BM, by hand (BM* is BmStar.*'s)
   const BrakingOracle bm(in.config());
   const auto near = [](const Mp& x, double expected) { return std::fabs(static_cast<double>(x) - expected) < 1e-7; };
   const double s1 = 0.30f, v1 = 1.25f, s2 = 1.05f, v2 = 2.5f;

@@ -55,8 +55,9 @@ def main() -> int:
     pdf = a.get("pdf") or {}
     if pdf.get("file"):
         assert shutil.which("pdftotext"), "pdftotext missing (poppler-utils, scripts/deps.sh)"
-        text = subprocess.run(["pdftotext", "-layout", str(two / "report.pdf"), "-"], capture_output=True,
-                              text=True, timeout=120).stdout
+        # Reading order, whitespace joined: a table header wrapped over two lines is still its words.
+        text = " ".join(subprocess.run(["pdftotext", str(two / "report.pdf"), "-"], capture_output=True,
+                                       text=True, timeout=120).stdout.split())
         ids = [rid for rid, _ in req_marks.requirements(ROOT)]
         missing = [w for w in ["Requirements", "what was checked", "verdict", "what happens", *ids] if w not in text]
         assert not missing, f"report.pdf lacks {missing}"
