@@ -7,6 +7,7 @@
 #include <memory>
 #include <random>
 
+#include "reference/sim_from_config.hpp"
 #include "sams/braking_model.hpp"
 #include "sams/vehicle.hpp"
 
@@ -38,21 +39,6 @@ struct Domain {
 
 }  // namespace
 
-sim::SimVehicle simulator_vehicle(const VehicleConfig& config) {
-  sim::SimVehicle v;
-  v.shape.assign(config.shape.begin(), config.shape.end());
-  v.mass = config.physics.mass;
-  v.v_max = config.braking.empty() ? 0.0 : double{config.braking.back().v};
-  for (const Brake& b : config.physics.brakes) {
-    v.brakes.push_back({b.at.x, b.at.y, b.kind, b.c});
-  }
-  v.explicit_moments = true;
-  v.inertia = config.physics.inertia;
-  v.cx = config.physics.centroid.x;
-  v.cy = config.physics.centroid.y;
-  return v;
-}
-
 Bm3VehicleReport judge_bm3_vehicle(const VehicleConfig& config, const Bm3Options& options) {
   Bm3VehicleReport report;
   report.verdict = not_judged("BM-3", "the configuration has no physics");
@@ -61,7 +47,7 @@ Bm3VehicleReport judge_bm3_vehicle(const VehicleConfig& config, const Bm3Options
   }
   report.model = config.paper_braking_model ? "paper BM" : "BM*";
   const sim::Model model = config.paper_braking_model ? sim::Model::paper : sim::Model::star;
-  const sim::SimVehicle veh = simulator_vehicle(config);
+  const sim::SimVehicle veh = sim::sim_vehicle_of(config);
   for (const BrakingMeasurement& m : config.braking) {
     report.table_speeds.push_back(m.v);
     report.configured.push_back(m.s);

@@ -47,10 +47,6 @@ struct Bm3VehicleReport {
   std::size_t search = 0;
 };
 
-/// The simulator's vehicle of a configuration with physics: the same numbers (float values,
-/// explicit moments), v_max the table's last speed.
-[[nodiscard]] sim::SimVehicle simulator_vehicle(const VehicleConfig& config);
-
 /// BM-3 judged for `config`; not judged (with the reason) when it has no physics or the core
 /// refuses it.
 [[nodiscard]] Bm3VehicleReport judge_bm3_vehicle(const VehicleConfig& config, const Bm3Options& options = {});
