@@ -114,10 +114,11 @@ if ((needs_reference)); then
     compile "$src" "$o" "${plain[@]}"
     ref_objs+=("$o")
   done
-  # judge/ without the DET-1 allocation counter (it replaces the global operator new).
+  # judge/ without the DET-1 allocation counter (it replaces the global operator new) and without
+  # BM-3's judges (bm3, bm3_survey: they brake in the simulator, which no fuzz target links).
   for src in "$root"/judge/*.cpp; do
     name="$(basename "${src%.cpp}")"
-    [[ "$name" == alloc_count ]] && continue
+    [[ "$name" == alloc_count || "$name" == bm3 || "$name" == bm3_survey ]] && continue
     o="$obj/judge_$name.o"
     compile "$src" "$o" "${plain[@]}"
     ref_objs+=("$o")
