@@ -62,4 +62,5 @@ add_test(NAME target.qemu
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_target.py
                  --build ${PROJECT_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}
                  --host $<TARGET_FILE:sams_fixed_scenes> --qemu "${SAMS_QEMU_ARM}" ${arm_state})
-set_tests_properties(target.qemu PROPERTIES LABELS "target;REQ:TGT-1" SKIP_RETURN_CODE 77 TIMEOUT 600)
+set_tests_properties(target.qemu PROPERTIES LABELS "target;REQ:TGT-1" SKIP_RETURN_CODE 77 TIMEOUT 600
+                     RESOURCE_LOCK sams_target_report)
