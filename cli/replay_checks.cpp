@@ -12,6 +12,7 @@
 
 #include "reference/oracle_tangent.hpp"
 #include "judge/domain.hpp"
+#include "judge/hull.hpp"
 #include "judge/num1.hpp"
 #include "reference/oracle_braking.hpp"
 #include "reference/oracle_geometry.hpp"
@@ -50,255 +51,19 @@ ReplayCheck verdict(const char* id, bool holds, std::string detail, std::optiona
 }
 
 // ---------------------------------------------------------------------------------------------
-// SPEC §3 restated: long double, the reference's own exact hull and BM (MPFR). The
-// limits are SPEC's numbers as float32 values (what a configuration that writes them holds), and
-// pi is the float nearest pi (3.14159274, slightly above pi), as the core documents in limits.hpp.
-
-constexpr float kPiF = 3.14159265358979323846f;
-constexpr LD kRelBand = 1e-6L;  // a rule within this relative distance of its limit is borderline
-
-class Rules {
- public:
-  DomainVerdict v;
-
-  void broken(const std::string& what, std::initializer_list<Status> statuses) {
-    v.broken.push_back(what);
-    v.statuses.insert(v.statuses.end(), statuses);
-  }
-  void borderline(const std::string& what, std::initializer_list<Status> statuses) {
-    v.borderline.push_back(what);
-    v.statuses.insert(v.statuses.end(), statuses);
-  }
-  void not_evaluated(const std::string& what) { v.not_evaluated.push_back(what); }
-  /// value > limit: broken beyond the band, borderline inside it.
-  void at_most(LD value, LD limit, const std::string& what, std::initializer_list<Status> statuses) {
-    if (value > limit * (1 + kRelBand)) {
-      broken(what, statuses);
-    } else if (value >= limit * (1 - kRelBand)) {
-      borderline(what, statuses);
-    }
-  }
-};
-
-bool finite(float f) { return std::isfinite(f); }
+// The domain of docs/requirements.md §3 as judge/domain.hpp decides it, every rule an input breaks
+// in words (the log), with the statuses that name them.
 
 DomainVerdict restate_domain(const VehicleConfig& c, const VelocityBox& b) {
-  Rules r;
-  using S = Status;
-  // Footprint.
-  const std::size_t n = c.shape.size();
-  bool shape_ok = n >= 1 && n <= 64;
-  if (n == 0) r.broken("shape has no points (1 ... 64)", {S::shape_empty});
-  if (n > 64) r.broken("shape has " + std::to_string(n) + " points (1 ... 64)", {S::shape_too_large});
-  LD d2 = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& p = c.shape[i];
-    const std::string at = "shape[" + std::to_string(i) + "]";
-    if (!finite(p.x) || !finite(p.y)) {
-      r.broken(at + " is not finite", {S::value_not_finite, S::shape_coordinate_out_of_range});
-      shape_ok = false;
-    } else if (std::fabs(p.x) > 100.0f || std::fabs(p.y) > 100.0f) {
-      r.broken(at + " = " + point(p.x, p.y) + " is beyond 100 m", {S::shape_coordinate_out_of_range});
-      shape_ok = false;
-    } else {
-      d2 = std::max(d2, static_cast<LD>(p.x) * p.x + static_cast<LD>(p.y) * p.y);
-    }
-  }
-  // D >= 1 mm, with judge/domain.hpp's limit (decided on D^2, exact in long double).
-  if (shape_ok && d2 < judge::kMinRadiusL * judge::kMinRadiusL) {
-    r.broken("D = " + num(static_cast<double>(std::sqrt(d2))) + " m is below 1 mm", {S::shape_too_small});
-  }
-  // Braking table.
-  const std::size_t m = c.braking.size();
-  bool table_ok = m >= 1 && m <= 16;
-  if (m == 0) r.broken("braking has no measurements (1 ... 16)", {S::braking_table_empty});
-  if (m > 16) r.broken("braking has " + std::to_string(m) + " measurements (1 ... 16)", {S::braking_table_too_large});
-  for (std::size_t j = 0; j < m; ++j) {
-    const BrakingMeasurement& bm = c.braking[j];
-    const std::string at = "braking[" + std::to_string(j) + "]";
-    if (!finite(bm.v) || !finite(bm.s)) {
-      r.broken(at + " is not finite",
-               {S::value_not_finite, S::braking_speed_not_positive, S::braking_speeds_not_increasing,
-                S::braking_speed_too_high, S::braking_distance_out_of_range, S::braking_time_too_long,
-                S::braking_table_not_convex});
-      table_ok = false;
-      continue;
-    }
-    if (j == 0 && !(bm.v > 0.0f)) {
-      r.broken(at + ".v = " + num(bm.v) + " is not above 0", {S::braking_speed_not_positive});
-      table_ok = false;
-    }
-    if (j == 0 && bm.v > 0.0f && static_cast<LD>(bm.v) < judge::kMinTableSpeedL) {
-      r.broken(at + ".v = " + num(bm.v) + " is below 1 mm/s", {S::braking_speed_too_low});
-      table_ok = false;
-    }
-    if (j > 0 && finite(c.braking[j - 1].v) && !(bm.v > c.braking[j - 1].v)) {
-      r.broken(at + ".v = " + num(bm.v) + " is not above the previous speed", {S::braking_speeds_not_increasing});
-      table_ok = false;
-    }
-    if (bm.v > 30.0f) {
-      r.broken(at + ".v = " + num(bm.v) + " is above 30 m/s", {S::braking_speed_too_high});
-      table_ok = false;
-    }
-    if (!(bm.s > 0.0f) || bm.s > 1000.0f) {
-      r.broken(at + ".s = " + num(bm.s) + " is outside (0, 1000] m", {S::braking_distance_out_of_range});
-      table_ok = false;
-    } else if (bm.v > 0.0f && static_cast<LD>(bm.s) > 1000.0L * bm.v) {
-      r.broken(at + ": s / v = " + num(static_cast<double>(static_cast<LD>(bm.s) / bm.v)) +
-                   " s is above 1000 s (core extension of SPEC §3, limits.hpp kMaxCharacteristicTime)",
-               {S::braking_time_too_long});
-      table_ok = false;
-    }
-  }
-  if (table_ok) {  // convex: the slopes of the polyline through (0, 0) never decrease
-    LD pv = 0, ps = 0, dv = 0, ds = 0;
-    for (std::size_t j = 0; j < m; ++j) {
-      const LD v = c.braking[j].v, s = c.braking[j].s;
-      if (j > 0) {
-        const LD lhs = (s - ps) * dv;  // slope_j >= slope_{j-1}, cross-multiplied (dv, v - pv > 0)
-        const LD rhs = ds * (v - pv);
-        const std::string what = "braking[" + std::to_string(j) + "]: the slope decreases (the table is not convex)";
-        if (lhs < rhs) {
-          if (rhs - lhs > 1e-12L * (std::fabs(lhs) + std::fabs(rhs))) {
-            r.broken(what, {S::braking_table_not_convex});
-            table_ok = false;
-          } else {
-            r.borderline(what, {S::braking_table_not_convex});
-          }
-        }
-      }
-      dv = v - pv;
-      ds = s - ps;
-      pv = v;
-      ps = s;
-    }
-  }
-  // Latency, arc segments.
-  if (!finite(c.latency)) {
-    r.broken("latency is not finite", {S::value_not_finite, S::latency_out_of_range});
-  } else if (c.latency < 0.0f || c.latency > 10.0f) {
-    r.broken("latency = " + num(c.latency) + " is outside [0, 10] s", {S::latency_out_of_range});
-  }
-  if (c.arc_segments < 5 || c.arc_segments > 64) {
-    r.broken("arc_segments = " + std::to_string(c.arc_segments) + " is outside 5 ... 64", {S::arc_segments_out_of_range});
-  }
-  // Scanner.
-  if (c.has_scanner) {
-    const ScannerConfig& s = c.scanner;
-    const struct {
-      const char* name;
-      float value;
-      Status status;
-    } fields[] = {{"scanner.pose[0]", s.x, S::scanner_outside_shape},  {"scanner.pose[1]", s.y, S::scanner_outside_shape},
-                  {"scanner.pose[2]", s.theta, S::value_not_finite},    {"scanner.fov[0]", s.fov_min, S::scanner_fov_out_of_range},
-                  {"scanner.fov[1]", s.fov_max, S::scanner_fov_out_of_range}, {"scanner.unit", s.unit, S::scanner_unit_out_of_range}};
-    bool finite_scanner = true;
-    for (const auto& f : fields) {
-      if (!finite(f.value)) {
-        r.broken(std::string(f.name) + " is not finite", {S::value_not_finite, f.status, S::scanner_fov_reversed});
-        finite_scanner = false;
-      }
-    }
-    if (finite(s.unit) && (s.unit < 1e-6f || s.unit > 1.0f)) {
-      r.broken("scanner.unit = " + num(s.unit) + " is outside [1e-6, 1] m", {S::scanner_unit_out_of_range});
-    }
-    if (s.sectors < 1 || s.sectors > 4096) {
-      r.broken("scanner.sectors = " + std::to_string(s.sectors) + " is outside 1 ... 4096", {S::scanner_sectors_out_of_range});
-    }
-    for (const float phi : {s.fov_min, s.fov_max}) {
-      if (finite(phi) && (phi < -kPiF || phi > kPiF)) {
-        r.broken("scanner.fov end " + num(phi) + " is outside [-pi, pi]", {S::scanner_fov_out_of_range});
-      }
-    }
-    if (finite(s.fov_min) && finite(s.fov_max) && !(s.fov_min < s.fov_max)) {
-      r.broken("scanner.fov = [" + num(s.fov_min) + ", " + num(s.fov_max) + "] is not increasing", {S::scanner_fov_reversed});
-    }
-    if (shape_ok && finite_scanner) {
-      std::vector<oracle::P2> shape;
-      LD scale = std::max(std::fabs(static_cast<LD>(s.x)), std::fabs(static_cast<LD>(s.y)));
-      for (const Vec2& p : c.shape) {
-        shape.push_back({p.x, p.y});
-        scale = std::max({scale, std::fabs(static_cast<LD>(p.x)), std::fabs(static_cast<LD>(p.y))});
-      }
-      const LD dist = oracle::hull_distance(oracle::exact_hull(shape), {s.x, s.y});
-      const std::string what = "the scanner " + point(s.x, s.y) + " is " + num(static_cast<double>(dist)) +
-                               " m outside conv(shape)";
-      if (dist > std::ldexp(scale, -48)) {
-        r.broken(what, {S::scanner_outside_shape});
-      } else if (dist > 0) {
-        r.borderline(what, {S::scanner_outside_shape});
-      }
-    } else {
-      r.not_evaluated("the scanner inside conv(shape) (needs a valid footprint and a finite pose)");
-    }
-    r.not_evaluated("every d_j fits Int32 (core: at most 2^20 units): needs the zone; SC-1 and NUM-1 judge the scan");
-  }
-  // Velocity box.
-  bool box_ok = finite(b.v_min) && finite(b.v_max) && finite(b.w_min) && finite(b.w_max);
-  if (!box_ok) {
-    r.broken("the velocity box is not finite", {S::value_not_finite, S::speed_out_of_range, S::turn_rate_out_of_range,
-                                                S::velocity_interval_reversed, S::speed_beyond_braking_table});
-  } else {
-    const std::string vb = "[" + num(b.v_min) + ", " + num(b.v_max) + "]";
-    const std::string wb = "[" + num(b.w_min) + ", " + num(b.w_max) + "]";
-    if (b.v_min > b.v_max || b.w_min > b.w_max) {
-      r.broken("the velocity box v " + vb + ", w " + wb + " is reversed", {S::velocity_interval_reversed});
-      box_ok = false;
-    }
-    if (std::fabs(b.v_min) > 30.0f || std::fabs(b.v_max) > 30.0f) {
-      r.broken("v " + vb + " is beyond 30 m/s", {S::speed_out_of_range});
-      box_ok = false;
-    }
-    if (std::fabs(b.w_min) > 20.0f || std::fabs(b.w_max) > 20.0f) {
-      r.broken("w " + wb + " is beyond 20 rad/s", {S::turn_rate_out_of_range});
-      box_ok = false;
-    }
-  }
-  if (box_ok && shape_ok && table_ok) {
-    // u = sqrt(v^2 + D^2 w^2) is convex in (v, w): its maximum over the box is at a corner.
-    const LD limit = 1.5L * c.braking.back().v;
-    LD worst = 0;
-    for (const float v : {b.v_min, b.v_max}) {
-      for (const float w : {b.w_min, b.w_max}) {
-        worst = std::max(worst, std::sqrt(static_cast<LD>(v) * v + d2 * w * w));
-      }
-    }
-    r.at_most(worst, limit,
-              "u = " + num(static_cast<double>(worst)) + " m/s at a corner of the box is above 1.5 v_m = " +
-                  num(static_cast<double>(limit)),
-              {S::speed_beyond_braking_table});
-  } else {
-    r.not_evaluated("u <= 1.5 v_m (needs a valid footprint, table and box)");
-  }
-  if (r.v.broken.empty()) {
-    // alpha of BM over the box, by the oracle's own BM at the analytic extremes {v_min, v_max,
-    // nearest 0} x {w_min, w_max, nearest 0} (reference/oracle_braking.hpp).
-    const oracle::BrakingOracle bm(c);
-    const auto nearest0 = [](float lo, float hi) { return lo > 0.0f ? lo : (hi < 0.0f ? hi : 0.0f); };
-    LD a_min = 0, a_max = 0;
-    bool first = true;
-    for (const float v : {b.v_min, b.v_max, nearest0(b.v_min, b.v_max)}) {
-      for (const float w : {b.w_min, b.w_max, nearest0(b.w_min, b.w_max)}) {
-        const LD a = static_cast<LD>(bm.bm(Mp(v), Mp(w)).alpha);
-        a_min = first ? a : std::min(a_min, a);
-        a_max = first ? a : std::max(a_max, a);
-        first = false;
-      }
-    }
-    const LD half_pi = 1.570796326794896619231321691639751442L;
-    const LD per_segment = std::max(std::fabs(a_min), std::fabs(a_max)) / c.arc_segments;
-    r.at_most(per_segment, half_pi,
-              "|alpha| / L = " + num(static_cast<double>(per_segment)) + " rad is not below pi/2",
-              {S::arc_segments_too_few});
-    r.at_most(a_max - a_min, 2.0L * kPiF,
-              "alpha_max - alpha_min = " + num(static_cast<double>(a_max - a_min)) +
-                  " rad is above one turn (core extension of SPEC §3, limits.hpp kMaxAngleRange)",
-              {S::braking_angle_range_too_wide});
-  } else {
-    r.not_evaluated("|alpha| / L < pi/2 and alpha_max - alpha_min <= 2 pi (need every other rule)");
-  }
-  r.v.verdict = !r.v.broken.empty() ? "outside" : (!r.v.borderline.empty() ? "borderline" : "inside");
-  return r.v;
+  judge::DomainLog log;
+  const judge::Domain d = judge::input_domain(c, b, &log);
+  DomainVerdict v;
+  v.verdict = judge::domain_name(d);
+  v.broken = log.rules(judge::Domain::outside);
+  v.borderline = log.rules(judge::Domain::borderline);
+  v.not_evaluated = log.not_evaluated;
+  v.statuses = log.statuses();
+  return v;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -430,52 +195,10 @@ std::string capacity_problem(const Vehicle& vehicle, const VelocityBox& box) {
   return "";
 }
 
-/// The hull step's own contract on the core's output (properties/hull_props.cpp, restated): every
-/// point of W within 2^-45 M of conv, counter-clockwise and convex, vertices from W, no repeats.
+/// The hull step's contract on the core's output (judge/hull.hpp, exact).
 std::string hull_problem(std::span<const Vec2> w, std::span<const Vec2> hull) {
-  const std::size_t k = hull.size();
-  if (k == 0) return "the hull is empty";
-  LD scale = 0;
-  for (const Vec2& p : w) scale = std::max<LD>(scale, std::max(std::fabs(p.x), std::fabs(p.y)));
-  const LD delta = scale * 0x1p-45L;
-  const auto orient = [](const Vec2& a, const Vec2& b, const Vec2& c) {
-    return (static_cast<LD>(b.x) - a.x) * (static_cast<LD>(c.y) - a.y) -
-           (static_cast<LD>(b.y) - a.y) * (static_cast<LD>(c.x) - a.x);
-  };
-  const auto seg = [](const Vec2& a, const Vec2& b, const Vec2& p) {
-    const LD ex = static_cast<LD>(b.x) - a.x, ey = static_cast<LD>(b.y) - a.y;
-    const LD px = static_cast<LD>(p.x) - a.x, py = static_cast<LD>(p.y) - a.y;
-    const LD len2 = ex * ex + ey * ey;
-    const LD t = len2 > 0 ? std::clamp((px * ex + py * ey) / len2, 0.0L, 1.0L) : 0.0L;
-    return std::hypot(px - t * ex, py - t * ey);
-  };
-  for (std::size_t i = 0; i < k; ++i) {
-    const bool from_w = std::any_of(w.begin(), w.end(), [&](const Vec2& p) { return same_bytes(p, hull[i]); });
-    if (!from_w) return "hull vertex " + std::to_string(i) + " is not a point of W";
-    for (std::size_t j = i + 1; j < k; ++j) {
-      if (hull[i].x == hull[j].x && hull[i].y == hull[j].y) return "hull vertex " + std::to_string(i) + " repeats";
-    }
-  }
-  const auto at = [&](std::size_t i) -> const Vec2& { return hull[i % k]; };
-  if (k >= 3) {
-    for (std::size_t i = 0; i < k; ++i) {
-      const LD chord = std::hypot(static_cast<LD>(at(i + 2).x) - at(i).x, static_cast<LD>(at(i + 2).y) - at(i).y);
-      if (orient(at(i), at(i + 1), at(i + 2)) < -delta * chord) {
-        return "a clockwise turn at hull vertex " + std::to_string((i + 1) % k);
-      }
-    }
-  }
-  for (std::size_t p = 0; p < w.size(); ++p) {
-    bool inside = k >= 3;
-    for (std::size_t i = 0; inside && i < k; ++i) inside = orient(at(i), at(i + 1), w[p]) >= 0;
-    if (inside) continue;
-    LD nearest = std::numeric_limits<LD>::infinity();
-    for (std::size_t i = 0; i < k; ++i) nearest = std::min(nearest, seg(at(i), at(i + 1), w[p]));
-    if (nearest > delta) {
-      return "W[" + std::to_string(p) + "] is " + num(static_cast<double>(nearest)) + " m outside the hull";
-    }
-  }
-  return "";
+  const judge::HullProblem p = judge::hull_problem(w, hull);
+  return p.ok() ? "" : std::string(p.what) + " at " + point(p.point.x, p.point.y);
 }
 
 std::string sweep_detail(const oracle::SweepReport& r, const char* what) {
@@ -649,13 +372,13 @@ ReplayResult run_replay_checks(const VehicleConfig& config, const VelocityBox& b
     out.checks.push_back(verdict("SZ-1", tangent.holds,
                                  tangent_detail + "; the sweep of the reference's step 2 not run (the reference "
                                                   "rejected the input: " + out.reference_status + ")"));
-    const oracle::ConvexZone a(w, f32.radius.q);
+    const judge::FastZone a(w, f32.radius.q);
     const std::vector<oracle::P2> footprint = oracle::footprint_samples(config.shape, o.sweep.per_edge);
     const BrakingBoxT<oracle::Real> b{f32.box.s_min, f32.box.s_max, f32.box.alpha_min, f32.box.alpha_max};
-    const oracle::SweepReport sz2 = oracle::check_braking_box_sweep(footprint, b, a, o.sweep);
+    const oracle::SweepReport sz2 = judge::sweep_braking_box(footprint, b, a, o.sweep);
     out.checks.push_back(verdict("SZ-2", sz2.holds, sweep_detail(sz2, "A(W; q) over the braking box"),
                                  static_cast<double>(sz2.worst_excess)));
-    const oracle::SweepReport sz3 = oracle::check_velocity_sweep(config, box, a, o.sweep);
+    const oracle::SweepReport sz3 = judge::sweep_velocity_box(config, box, footprint, a, o.sweep);
     out.checks.push_back(verdict("SZ-3", sz3.holds, sweep_detail(sz3, "A(W; q) over the velocity box"),
                                  static_cast<double>(sz3.worst_excess)));
     out.checks.push_back(config.has_scanner
@@ -665,7 +388,7 @@ ReplayResult run_replay_checks(const VehicleConfig& config, const VelocityBox& b
   const std::string hull = hull_problem(first.points(), first.hull());
   out.checks.push_back(hull.empty() ? pass("HULL", std::to_string(first.hull().size()) + " hull vertices of " +
                                                        std::to_string(first.points().size()) +
-                                                       " points: counter-clockwise, convex, complete")
+                                                       " points: exactly counter-clockwise, strictly convex, complete")
                                     : fail("HULL", hull));
   const judge::Comparison c = judge::compare_zones(f32, ref, config);
   if (!c.compared) {

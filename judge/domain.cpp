@@ -4,18 +4,103 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "judge/bm.hpp"
 #include "judge/core_run.hpp"
 #include "judge/scan_extents.hpp"
 
 namespace sams::judge {
 
-Domain input_domain(const VehicleConfig& config, const VelocityBox& velocity) {
-  const Domain c = config_in_domain(config);
-  if (c == Domain::outside) return c;
-  if (!finite_box(velocity)) return Domain::outside;
-  const Domain v = velocity_in_domain(config, velocity);
-  if (v == Domain::outside) return v;
-  return combine(combine(c, v), braking_box_in_domain(config, velocity));
+namespace {
+
+using LD = long double;
+using S = Status;
+using num = DomainText;
+
+std::string interval(float lo, float hi) { return "[" + num(lo) + ", " + num(hi) + "]"; }
+
+}  // namespace
+
+Domain velocity_in_domain(const VehicleConfig& c, const VelocityBox& b, DomainLog* log) {
+  if (note(log, outside_if(!finite_box(b)), [] { return std::string("the velocity box is not finite"); },
+           {S::value_not_finite, S::speed_out_of_range, S::turn_rate_out_of_range, S::velocity_interval_reversed,
+            S::speed_beyond_braking_table}) == Domain::outside) {
+    return Domain::outside;
+  }
+  const auto box = [&] { return "the velocity box v " + interval(b.v_min, b.v_max) + ", w " + interval(b.w_min, b.w_max); };
+  Domain v = note(log, outside_if(b.v_min > b.v_max || b.w_min > b.w_max), [&] { return box() + " is reversed"; },
+                  {S::velocity_interval_reversed});
+  v = combine(v, note(log, outside_if(std::fabs(b.v_min) > 30 || std::fabs(b.v_max) > 30),
+                      [&] { return "v " + interval(b.v_min, b.v_max) + " is beyond 30 m/s"; }, {S::speed_out_of_range}));
+  v = combine(v, note(log, outside_if(std::fabs(b.w_min) > 20 || std::fabs(b.w_max) > 20),
+                      [&] { return "w " + interval(b.w_min, b.w_max) + " is beyond 20 rad/s"; }, {S::turn_rate_out_of_range}));
+  if (v == Domain::outside || shape_in_domain(c) == Domain::outside || table_in_domain(c) == Domain::outside) {
+    not_evaluated(log, "u <= 1.5 v_m (needs a valid footprint, table and box)");
+    return v;
+  }
+  const LD d2 = radius_squared(c);
+  const LD limit = 1.5L * c.braking.back().v;
+  // BM*: the energy-equivalent speed u*^2 = v^2 - 2 y_g v w + (J / m) w^2.
+  const bool star = c.has_physics && !c.paper_braking_model;
+  const LD e_vw = star ? -static_cast<LD>(c.physics.centroid.y) : 0.0L;
+  const LD e_ww = star ? static_cast<LD>(c.physics.inertia) / c.physics.mass : d2;
+  LD worst = 0;
+  for (const float vs : {b.v_min, b.v_max}) {
+    for (const float ws : {b.w_min, b.w_max}) {
+      const LD lv = vs, lw = ws;
+      worst = std::fmax(worst, std::sqrt(lv * lv + 2 * e_vw * lv * lw + e_ww * lw * lw));
+    }
+  }
+  return combine(v, note(log, at_most(worst, limit, 1e-5L),
+                         [&] { return std::string(star ? "u*" : "u") + " = " + num(worst) +
+                                      " m/s at a corner of the box is above 1.5 v_m = " + num(limit); },
+                         {S::speed_beyond_braking_table}));
+}
+
+Domain braking_box_in_domain(const VehicleConfig& c, const VelocityBox& b, DomainLog* log) {
+  const bool star = c.has_physics && !c.paper_braking_model;
+  // alpha's extremes: BM*'s from a 9 x 9 grid, BM's at the analytic candidates {lo, hi, 0 if inside}.
+  std::vector<LD> vs, ws;
+  const auto candidates = [star](LD lo, LD hi, std::vector<LD>* out) {
+    if (star) {
+      for (int i = 0; i <= 8; ++i) out->push_back(lo + (hi - lo) * i / 8);
+      return;
+    }
+    *out = {lo, hi};
+    if (lo < 0 && hi > 0) out->push_back(0);
+  };
+  candidates(b.v_min, b.v_max, &vs);
+  candidates(b.w_min, b.w_max, &ws);
+  LD a_lo = 0, a_hi = 0;
+  bool first = true;
+  for (const LD v : vs) {
+    for (const LD w : ws) {
+      LD s = 0, a = 0;
+      bm_long_double(c, v, w, &s, &a);
+      a_lo = first ? a : std::fmin(a_lo, a);
+      a_hi = first ? a : std::fmax(a_hi, a);
+      first = false;
+    }
+  }
+  // The core compares |alpha| with L * float(pi/2) in float, itself within 1e-7 of L pi/2.
+  const LD margin = star ? 0.05L : 1e-5L;
+  const LD per_segment = std::fmax(std::fabs(a_lo), std::fabs(a_hi)) / c.arc_segments;
+  const Domain v = note(log, at_most(per_segment, kPiL / 2, margin),
+                        [&] { return "|alpha| / L = " + num(per_segment) + " rad is not below pi/2"; },
+                        {S::arc_segments_too_few});
+  return combine(v, note(log, at_most(a_hi - a_lo, 2 * kPiL, margin),
+                         [&] { return "alpha_max - alpha_min = " + num(a_hi - a_lo) + " rad is above one turn"; },
+                         {S::braking_angle_range_too_wide}));
+}
+
+Domain input_domain(const VehicleConfig& config, const VelocityBox& velocity, DomainLog* log) {
+  const Domain c = config_in_domain(config, log);
+  const Domain v = velocity_in_domain(config, velocity, log);
+  if (config.has_scanner) not_evaluated(log, "every d_j fits 2^20 units: needs the zone (SC-1 and NUM-1 judge the scan)");
+  if (c == Domain::outside || v == Domain::outside) {
+    not_evaluated(log, "|alpha| / L < pi/2 and alpha_max - alpha_min <= 2 pi (need every other rule)");
+    return Domain::outside;
+  }
+  return combine(combine(c, v), braking_box_in_domain(config, velocity, log));
 }
 
 Domain scan_coordinate_rule(std::span<const Vec2> w, float unit) {
