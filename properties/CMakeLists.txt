@@ -37,8 +37,9 @@ foreach(group IN LISTS SAMS_PROPERTY_GROUPS SAMS_REFERENCE_PROPERTY_GROUPS)
     SAMS_PROPERTY_REGRESSIONS="${PROJECT_SOURCE_DIR}/corpus/regressions/properties"
     SAMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SAMS_PROPERTY_GROUP="${group}" SAMS_PROPERTY_NAMES="${prop_names}")
   target_link_libraries(properties_${group} PRIVATE sams_core sams_text rapidcheck rapidcheck_gtest GTest::gtest)
-  if(group STREQUAL "det1")
-    target_link_libraries(properties_det1 PRIVATE sams_judge)  # the allocation counter of DET-1
+  if(group STREQUAL "det1" OR group STREQUAL "hull")
+    # DET-1's allocation counter; the hull's contract (judge/hull.hpp, exact, no MPFR)
+    target_link_libraries(properties_${group} PRIVATE sams_judge)
   endif()
   # An oracle check costs ~15 ms, a core run ~20 us: the fast tier sizes each group to seconds.
   set(cases 300)
