@@ -98,7 +98,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (!e.empty()) fuzz::report_finding("harness", e.c_str());
     }
   }
-  judge::SweepPlan sweep;
+  judge::SweepPlan sweep = judge::SweepPlan::fast();
   sweep.budget = kBudget;
   sweep.offset = hash;
   for (const judge::Verdict& v : judge::judge_sweeps(in.config, in.box, zone, a, sweep)) fuzz::require(v);

@@ -120,15 +120,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const judge::Comparison cmp =
       judge::compare_zones(core.zone, ref, in.config);
   fuzz::require_num(cmp);
-  judge::SuiteOptions options;
-  options.bm_grid = 9;
-  options.bm_random = 16;
-  options.sweep.lambdas = 9;
-  options.sweep.random_lambdas = 2;
-  options.sweep.per_edge = 2;
-  options.sweep.grid = 3;
-  options.sweep.random_configs = 4;
-  options.scan_sampling = 0;
+  const judge::SuiteOptions options = judge::SuiteOptions::sampled();
   const judge::SuiteReport suite = judge::check_zone(in.config, in.box, core.zone, ref, options);
   if (!suite.holds()) {
     std::fprintf(stderr, "%s", suite.summary().c_str());

@@ -11,15 +11,6 @@ using reference::Mp;
 
 namespace {
 
-void keep_worse(SweepReport* into, const SweepReport& r) {
-  const std::size_t checked = into->checked + r.checked;
-  if (into->checked == 0 || r.worst_excess > into->worst_excess) {
-    *into = r;
-  }
-  into->checked = checked;
-  into->holds = !(into->worst_excess > 0);
-}
-
 BrakingBoxT<Real> to_real(const BrakingBox& b) { return {b.s_min, b.s_max, b.alpha_min, b.alpha_max}; }
 
 BrakingBoxT<Real> to_real(const BrakingBoxT<Mp>& b) {
@@ -31,7 +22,7 @@ BrakingBoxT<Real> to_real(const BrakingBoxT<Mp>& b) {
 /// (s_min, a_max), (s_max, a_min), (s_max, a_max), n (L + 1) points each (safety_zone.hpp); the
 /// box centre is computed by the reference's step 2 separately.
 SweepReport check_step2(const VehicleConfig& config, std::span<const P2> footprint,
-                        const reference::ReferenceZone<Mp>& ref, const SweepOptions& options) {
+                        const reference::ReferenceZone<Mp>& ref, const SweepPlan& options) {
   SweepReport report;
   const std::size_t n = config.shape.size();
   const std::size_t per_motion = n * static_cast<std::size_t>(config.arc_segments + 1);
@@ -39,8 +30,7 @@ SweepReport check_step2(const VehicleConfig& config, std::span<const P2> footpri
   const auto check = [&](std::span<const P2> motion_points, const Mp& s, const Mp& alpha) {
     std::vector<P2> points = shape;
     points.insert(points.end(), motion_points.begin(), motion_points.end());
-    const ConvexZone zone(points, 0);
-    keep_worse(&report, check_motion(footprint, static_cast<Real>(s), static_cast<Real>(alpha), zone, options));
+    keep_worse(&report, sweep_motion(footprint, static_cast<Real>(s), static_cast<Real>(alpha), FastZone(points, 0), options));
   };
   const std::vector<P2> w = to_oracle_points(ref.points);
   const Mp* s_corner[2] = {&ref.box.s_min, &ref.box.s_max};
@@ -76,24 +66,18 @@ bool SuiteReport::holds() const {
   return bm2.holds && sz1.holds && sz2.holds && sz2_margin_free.holds && sz3.holds && (!has_scan || !sc1.failed());
 }
 
-namespace {
-
-Verdict sweep_verdict(const char* id, const SweepReport& r, const char* what) {
-  Verdict v;
-  v.id = id;
-  v.unit = "m";
-  v.bound = 0;
-  v.cases = r.checked;
-  v.worst = static_cast<double>(r.worst_excess);
-  v.outcome = r.holds ? Outcome::pass : Outcome::fail;
-  char text[300];
-  std::snprintf(text, sizeof text, "%s: worst at s=%.9Lg alpha=%.9Lg lambda=%.4Lg, footprint (%.6Lg, %.6Lg) -> (%.9Lg, %.9Lg)",
-                what, r.s, r.alpha, r.lambda, r.footprint_point.x, r.footprint_point.y, r.image.x, r.image.y);
-  v.witness = text;
-  return v;
+SuiteOptions SuiteOptions::sampled() {
+  SuiteOptions o;
+  o.bm_grid = 9;
+  o.bm_random = 16;
+  o.sweep.lambdas = 9;
+  o.sweep.random_lambdas = 2;
+  o.sweep.per_edge = 2;
+  o.sweep.grid = 3;
+  o.sweep.random_configs = 4;
+  o.scan_sampling = 0;
+  return o;
 }
-
-}  // namespace
 
 Verdict bm2_verdict(const BrakingCoverageReport& r) {
   Verdict b;
@@ -144,12 +128,12 @@ SuiteReport check_zone(const VehicleConfig& config, const VelocityBox& velocity,
   const std::vector<P2> footprint = footprint_samples(config.shape, options.sweep.per_edge);
   r.sz1 = check_step2(config, footprint, ref, options.sweep);
   const std::vector<P2> w = to_oracle_points(zone.points);
-  const ConvexZone a(w, zone.radius.q);
-  r.sz2 = check_braking_box_sweep(footprint, to_real(zone.box), a, options.sweep);
+  const FastZone a(w, zone.radius.q);
+  r.sz2 = sweep_braking_box(footprint, to_real(zone.box), a, options.sweep);
   const std::vector<P2> w_ref = to_oracle_points(ref.points);
-  const ConvexZone a_ref(w_ref, static_cast<Real>(Mp(ref.radius.q_a + ref.radius.q_b)));
-  r.sz2_margin_free = check_braking_box_sweep(footprint, to_real(ref.box), a_ref, options.sweep);
-  r.sz3 = check_velocity_sweep(config, velocity, a, options.sweep);
+  const FastZone a_ref(w_ref, static_cast<Real>(Mp(ref.radius.q_a + ref.radius.q_b)));
+  r.sz2_margin_free = sweep_braking_box(footprint, to_real(ref.box), a_ref, options.sweep);
+  r.sz3 = sweep_velocity_box(config, velocity, footprint, a, options.sweep);
   r.has_scan = config.has_scanner;
   if (r.has_scan) {
     Sc1Options o;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Every judge of one computed zone: BM-2 (reference/oracle_braking.hpp), SZ-1, SZ-2, SZ-3
-// (reference/oracle_swept.hpp), SC-1 (judge/sc1.hpp). What each oracle checks and why it shares no
+// (judge/sweep.hpp), SC-1 (judge/sc1.hpp). What each oracle checks and why it shares no
 // code with core is in its own header.
 #pragma once
 
@@ -12,21 +12,24 @@
 #include "judge/sc1.hpp"
 #include "judge/verdict.hpp"
 #include "reference/oracle_points.hpp"
-#include "reference/oracle_swept.hpp"
+#include "judge/sweep.hpp"
 #include "reference/reference.hpp"
 
 namespace sams::judge {
 
 using oracle::BrakingCoverageReport;
-using oracle::SweepOptions;
-using oracle::SweepReport;
 
 struct SuiteOptions {
-  SweepOptions sweep{};
+  SweepPlan sweep{};  ///< the exhaustive plan by default
   int bm_grid = 21;
   int bm_random = 200;
   int scan_sampling = 0;  ///< SC-1 cross-check rays per sector (0: off)
   Depth depth = Depth::exhaustive;  ///< SC-1: every sector (exhaustive) or a budgeted subset
+
+  /// A lighter plan for many inputs (the MPFR fuzz target, the random-input suite test): nine
+  /// lambdas, a 3 x 3 box grid, two points per edge. T(lambda s, lambda alpha) is affine for fixed
+  /// lambda, so the footprint's vertices decide; the edge points check that argument.
+  static SuiteOptions sampled();
 };
 
 struct SuiteReport {

@@ -34,90 +34,146 @@ std::string cross_check_motion(std::span<const P2> footprint, Real s, Real alpha
   return {};
 }
 
+SweepPlan SweepPlan::fast() {
+  SweepPlan p;
+  p.lambdas = 5;
+  p.random_lambdas = 1;
+  p.per_edge = 1;
+  p.grid = 3;
+  p.random_configs = 2;
+  p.velocity_grid = 2;
+  p.random_velocities = 0;
+  return p;
+}
+
 namespace {
 
-struct SweepWorst {
-  Real excess = -std::numeric_limits<Real>::infinity();
-  Real s = 0, alpha = 0, lambda = 0;
-  P2 footprint{}, image{};
-  std::size_t cases = 0;
-};
+using Rng = std::mt19937_64;
 
+/// Folds the images of one configuration (s, alpha) at every lambda into `r`.
 void sweep(std::span<const P2> footprint, Real s, Real alpha, const FastZone& zone, std::span<const Real> lambdas,
-           SweepWorst* worst) {
+           SweepReport* r) {
   for (const Real lambda : lambdas) {
     const RigidMotion m = rigid_motion(lambda * s, lambda * alpha);
     for (const P2& p : footprint) {
       const P2 image = m.apply(p);
       const Real e = zone.excess(image);
-      ++worst->cases;
-      if (!(e <= worst->excess)) *worst = {e, s, alpha, lambda, p, image, worst->cases};
+      if (r->checked == 0 || !(e <= r->worst_excess)) {
+        r->worst_excess = e;
+        r->s = s;
+        r->alpha = alpha;
+        r->lambda = lambda;
+        r->footprint_point = p;
+        r->image = image;
+      }
+      ++r->checked;
     }
   }
+  r->holds = r->worst_excess <= 0;
 }
 
-Verdict sweep_verdict(const char* requirement, const char* what, const SweepWorst& w, std::size_t cases) {
-  Verdict v;
-  v.id = requirement;
-  v.unit = "m";
-  v.bound = 0;
-  v.cases = cases;
-  v.worst = static_cast<double>(w.excess);
-  v.outcome = w.excess > 0 || std::isnan(w.excess) ? Outcome::fail : Outcome::pass;
-  char text[300];
-  std::snprintf(text, sizeof text, "s=%.12Lg alpha=%.12Lg lambda=%.6Lg footprint (%.9Lg, %.9Lg) -> (%.12Lg, %.12Lg) excess %.6Lg m",
-                w.s, w.alpha, w.lambda, w.footprint.x, w.footprint.y, w.image.x, w.image.y, w.excess);
-  v.witness = text;
-  if (v.failed()) v.witness = std::string(what) + ": " + v.witness;
-  return v;
-}
-
-}  // namespace
-
-namespace {
-
-std::vector<Real> lambda_grid(const SweepPlan& plan, std::mt19937_64& rng) {
+std::vector<Real> lambda_grid(const SweepPlan& plan, Rng& rng) {
   std::vector<Real> lambdas;
   const int nl = std::max(plan.lambdas, 2);
-  lambdas.reserve(static_cast<std::size_t>(nl) + static_cast<std::size_t>(std::max(plan.random_lambdas, 0)));
   for (int k = 0; k < nl; ++k) lambdas.push_back(Real(k) / (nl - 1));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int k = 0; k < plan.random_lambdas; ++k) lambdas.push_back(unit(rng));
   return lambdas;
 }
 
-Real grid_point(Real lo, Real hi, int k, int n) { return lo * (n - 1 - k) / (n - 1) + hi * k / (n - 1); }
+Real grid_point(Real lo, Real hi, int k, int n) { return k == n - 1 ? hi : lo * (n - 1 - k) / (n - 1) + hi * k / (n - 1); }
 
-/// (s, alpha) over a braking box: a grid with the corners plus random configurations.
-SweepWorst sweep_box(std::span<const P2> footprint, const BrakingBoxT<Real>& b, const FastZone& a, const SweepPlan& plan,
-                     std::mt19937_64& rng, std::span<const Real> lambdas) {
+Real random_in(Real lo, Real hi, Rng& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  return std::clamp(lo + (hi - lo) * Real(unit(rng)), lo, hi);
+}
+
+SweepReport sweep_box(std::span<const P2> footprint, const BrakingBoxT<Real>& b, const FastZone& a, const SweepPlan& plan,
+                      Rng& rng, std::span<const Real> lambdas) {
   const int g = std::max(plan.grid, 2);
-  SweepWorst worst;
+  SweepReport r;
   for (int i = 0; i < g; ++i) {
     for (int j = 0; j < g; ++j) {
-      sweep(footprint, grid_point(b.s_min, b.s_max, i, g), grid_point(b.alpha_min, b.alpha_max, j, g), a, lambdas, &worst);
+      sweep(footprint, grid_point(b.s_min, b.s_max, i, g), grid_point(b.alpha_min, b.alpha_max, j, g), a, lambdas, &r);
     }
   }
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int k = 0; k < plan.random_configs; ++k) {
-    const Real s = std::clamp(b.s_min + (b.s_max - b.s_min) * Real(unit(rng)), b.s_min, b.s_max);
-    const Real al = std::clamp(b.alpha_min + (b.alpha_max - b.alpha_min) * Real(unit(rng)), b.alpha_min, b.alpha_max);
-    sweep(footprint, s, al, a, lambdas, &worst);
+    const Real s = random_in(b.s_min, b.s_max, rng);
+    sweep(footprint, s, random_in(b.alpha_min, b.alpha_max, rng), a, lambdas, &r);
   }
-  return worst;
+  return r;
 }
+
 
 }  // namespace
 
+void keep_worse(SweepReport* into, const SweepReport& r) {
+  const std::size_t checked = into->checked + r.checked;
+  if (into->checked == 0 || !(r.worst_excess <= into->worst_excess)) *into = r;
+  into->checked = checked;
+  into->holds = into->worst_excess <= 0;
+}
+
+SweepReport sweep_motion(std::span<const P2> footprint, Real s, Real alpha, const FastZone& zone, const SweepPlan& plan) {
+  Rng rng(plan.seed);
+  const std::vector<Real> lambdas = lambda_grid(plan, rng);
+  SweepReport r;
+  sweep(footprint, s, alpha, zone, lambdas, &r);
+  return r;
+}
+
+SweepReport sweep_braking_box(std::span<const P2> footprint, const BrakingBoxT<Real>& box, const FastZone& zone,
+                              const SweepPlan& plan) {
+  Rng rng(plan.seed);
+  const std::vector<Real> lambdas = lambda_grid(plan, rng);
+  return sweep_box(footprint, box, zone, plan, rng, lambdas);
+}
+
+SweepReport sweep_velocity_box(const VehicleConfig& config, const VelocityBox& velocity, std::span<const P2> footprint,
+                               const FastZone& zone, const SweepPlan& plan) {
+  Rng rng(plan.seed);
+  const std::vector<Real> lambdas = lambda_grid(plan, rng);
+  const Real v0 = velocity.v_min, v1 = velocity.v_max, w0 = velocity.w_min, w1 = velocity.w_max;
+  std::vector<std::pair<Real, Real>> vw;
+  const auto nearest_zero = [](Real lo, Real hi) { return lo > 0 ? lo : (hi < 0 ? hi : Real(0)); };
+  for (const Real v : {v0, v1, nearest_zero(v0, v1)}) {
+    for (const Real w : {w0, w1, nearest_zero(w0, w1)}) vw.emplace_back(v, w);
+  }
+  const int g = std::max(plan.velocity_grid, 2);
+  for (int i = 0; i < g; ++i) {
+    for (int j = 0; j < g; ++j) vw.emplace_back(grid_point(v0, v1, i, g), grid_point(w0, w1, j, g));
+  }
+  for (int k = 0; k < plan.random_velocities; ++k) {
+    const Real v = random_in(v0, v1, rng);
+    vw.emplace_back(v, random_in(w0, w1, rng));
+  }
+  SweepReport r;
+  for (const auto& [v, w] : vw) {
+    Real s = 0, alpha = 0;
+    bm_long_double(config, v, w, &s, &alpha);  // latency included: the vehicle drives dt, then brakes on the same arc
+    SweepReport one;
+    sweep(footprint, s, alpha, zone, lambdas, &one);
+    keep_worse(&r, one);
+  }
+  return r;
+}
+
+Verdict sweep_verdict(const char* requirement, const SweepReport& r, const char* what) {
+  char text[300];
+  std::snprintf(text, sizeof text, "%s: worst at s=%.12Lg alpha=%.12Lg lambda=%.6Lg, footprint (%.9Lg, %.9Lg) -> (%.12Lg, %.12Lg), excess %.6Lg m",
+                what, r.s, r.alpha, r.lambda, r.footprint_point.x, r.footprint_point.y, r.image.x, r.image.y, r.worst_excess);
+  return judged(requirement, r.holds, r.checked, static_cast<double>(r.worst_excess), 0, "m", text);
+}
+
 std::vector<Verdict> judge_sweeps(const VehicleConfig& config, const VelocityBox& velocity,
                                   const reference::ReferenceZone<float>& zone, const FastZone& a, const SweepPlan& plan) {
-  using LD = long double;
   std::vector<P2> footprint = oracle::footprint_samples(config.shape, plan.per_edge);
   // Within the budget: every footprint sample, else the vertices of conv(R) (they sweep farthest)
   // and every stride-th edge point from an input-dependent offset, else a stride over vertices.
-  const std::size_t configs = static_cast<std::size_t>(std::max(plan.grid, 2) * std::max(plan.grid, 2) + plan.random_configs) *
-                                  static_cast<std::size_t>(std::max(plan.lambdas, 2) + plan.random_lambdas) +
-                              static_cast<std::size_t>((plan.velocity_grid + 1) * (plan.velocity_grid + 1) * std::max(plan.lambdas, 2));
+  const auto squared = [](int g) { return static_cast<std::size_t>(std::max(g, 2) * std::max(g, 2)); };
+  const std::size_t configs = (squared(plan.grid) + static_cast<std::size_t>(plan.random_configs) + 9 +
+                               squared(plan.velocity_grid) + static_cast<std::size_t>(plan.random_velocities)) *
+                              static_cast<std::size_t>(std::max(plan.lambdas, 2) + plan.random_lambdas);
   const std::size_t per_point = configs * std::max<std::size_t>(a.hull().size(), 1);
   if (footprint.size() * per_point > plan.budget) {
     const std::vector<P2> vertices = oracle::exact_hull(oracle::to_oracle_points(config.shape));
@@ -133,38 +189,15 @@ std::vector<Verdict> judge_sweeps(const VehicleConfig& config, const VelocityBox
     }
     footprint = std::move(chosen);
   }
-  // NOLINTNEXTLINE(cert-msc32-c,cert-msc51-cpp): a fixed seed, so that a verdict and its worst case reproduce
-  std::mt19937_64 rng(1);
-  const std::vector<Real> lambdas = lambda_grid(plan, rng);
-  // SZ-2: (s, alpha) over the float braking box.
   const BrakingBoxT<Real> box{zone.box.s_min, zone.box.s_max, zone.box.alpha_min, zone.box.alpha_max};
-  const SweepWorst sz2 = sweep_box(footprint, box, a, plan, rng, lambdas);
-  std::vector<Verdict> out;
-  out.push_back(sweep_verdict("SZ-2", "a motion of the braking box leaves A(W; q)", sz2, sz2.cases));
-  // SZ-3: (v, w) over the velocity box through BM in long double (latency included).
-  const int gv = std::max(plan.velocity_grid, 1) + 1;
-  SweepWorst sz3;
-  const std::span<const Real> grid_lambdas(lambdas.data(), static_cast<std::size_t>(std::max(plan.lambdas, 2)));
-  for (int i = 0; i < gv; ++i) {
-    for (int j = 0; j < gv; ++j) {
-      LD s = 0, al = 0;
-      bm_long_double(config, grid_point(velocity.v_min, velocity.v_max, i, gv), grid_point(velocity.w_min, velocity.w_max, j, gv),
-                     &s, &al);
-      sweep(footprint, s, al, a, grid_lambdas, &sz3);
-    }
-  }
-  out.push_back(sweep_verdict("SZ-3", "the area swept while braking from the velocity box leaves A(W; q)", sz3, sz3.cases));
-  return out;
+  return {sweep_verdict("SZ-2", sweep_braking_box(footprint, box, a, plan), "A(W; q) over the braking box"),
+          sweep_verdict("SZ-3", sweep_velocity_box(config, velocity, footprint, a, plan), "A(W; q) over the velocity box through BM")};
 }
 
 Verdict judge_box_sweep(const VehicleConfig& config, const FastZone& zone, const BrakingBoxT<Real>& box,
                         const SweepPlan& plan, const char* requirement) {
   const std::vector<P2> footprint = oracle::footprint_samples(config.shape, plan.per_edge);
-  // NOLINTNEXTLINE(cert-msc32-c,cert-msc51-cpp): a fixed seed, so that a verdict and its worst case reproduce
-  std::mt19937_64 rng(1);
-  const std::vector<Real> lambdas = lambda_grid(plan, rng);
-  const SweepWorst w = sweep_box(footprint, box, zone, plan, rng, lambdas);
-  return sweep_verdict(requirement, "a motion of the braking box leaves the zone", w, w.cases);
+  return sweep_verdict(requirement, sweep_braking_box(footprint, box, zone, plan), "a motion of the braking box leaves the zone");
 }
 
 Verdict judge_sz1_blocks(const VehicleConfig& config, std::span<const P2> w_ref, const BrakingBoxT<Real>& box,
@@ -178,11 +211,8 @@ Verdict judge_sz1_blocks(const VehicleConfig& config, std::span<const P2> w_ref,
     v.witness = "the reference W has not n + 4 n (L + 1) points";
     return v;
   }
-  SweepWorst all;
+  SweepReport all;
   const std::vector<P2> footprint = oracle::footprint_samples(config.shape, plan.per_edge);
-  // NOLINTNEXTLINE(cert-msc32-c,cert-msc51-cpp): a fixed seed, so that a verdict and its worst case reproduce
-  std::mt19937_64 rng(1);
-  const std::vector<Real> lambdas = lambda_grid(plan, rng);
   const Real s_corner[2] = {box.s_min, box.s_max};
   const Real a_corner[2] = {box.alpha_min, box.alpha_max};
   std::size_t block = 0;
@@ -191,16 +221,11 @@ Verdict judge_sz1_blocks(const VehicleConfig& config, std::span<const P2> w_ref,
       std::vector<P2> points(w_ref.begin(), w_ref.begin() + static_cast<std::ptrdiff_t>(n));
       const auto begin = w_ref.begin() + static_cast<std::ptrdiff_t>(n + block * per_motion);
       points.insert(points.end(), begin, begin + static_cast<std::ptrdiff_t>(per_motion));
-      const FastZone zone(points, 0);
-      SweepWorst worst;
-      sweep(footprint, s, al, zone, lambdas, &worst);
-      const std::size_t cases = all.cases + worst.cases;
-      if (!(worst.excess <= all.excess)) all = worst;
-      all.cases = cases;
+      keep_worse(&all, sweep_motion(footprint, s, al, FastZone(points, 0), plan));
       ++block;
     }
   }
-  return sweep_verdict("SZ-1", "a motion leaves conv(R u its step-2 points)", all, all.cases);
+  return sweep_verdict("SZ-1", all, "the reference's step-2 blocks, q = 0");
 }
 
 }  // namespace sams::judge

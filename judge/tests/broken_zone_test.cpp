@@ -135,7 +135,7 @@ TEST(BrokenZones, ArcEndPointsInsteadOfTangentPointsAreCaughtBySweptArcs) {
   // SZ-1 on the one motion: conv(R u points) must contain the arcs; the chords do not.
   const std::vector<P2> footprint = oracle::footprint_samples(in.shape, 3);
   const oracle::SweepReport sz1 =
-      oracle::check_motion(footprint, b.s_max, b.alpha_max, oracle::ConvexZone(corner_motion, 0));
+      judge::sweep_motion(footprint, b.s_max, b.alpha_max, judge::FastZone(corner_motion, 0), judge::SweepPlan{});
   EXPECT_FALSE(sz1.holds);
   EXPECT_GT(sz1.worst_excess, 1e-3L);
   // SZ-2 on the whole broken zone, with its buffer.

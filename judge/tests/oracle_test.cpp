@@ -46,15 +46,11 @@ class RandomOracles : public ::testing::TestWithParam<int> {};
 
 // REQ: BM-2 SZ-1 SZ-2 SZ-3 SC-1
 TEST_P(RandomOracles, AcceptTheCore) {
-  // Lighter sampling than the demo's: T(lambda s, lambda alpha) is affine for fixed lambda, so the
-  // footprint's vertices decide (one edge point each is kept as a check of that argument).
-  judge::SuiteOptions options;
+  // Lighter sampling than the demo's (SuiteOptions::sampled), with one edge point and a 4 x 4 grid.
+  judge::SuiteOptions options = judge::SuiteOptions::sampled();
   options.scan_sampling = 2;
   options.sweep.per_edge = 1;
-  options.sweep.lambdas = 9;
-  options.sweep.random_lambdas = 2;
   options.sweep.grid = 4;
-  options.sweep.random_configs = 4;
   options.bm_grid = 11;
   options.bm_random = 50;
   test::Tally tally;
