@@ -4,15 +4,10 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # physics_defaults.cpp takes the footprint's moments from the §6.2 simulator (reference/simulator.hpp).
 set(SAMS_CONFIG_SOURCES config_json.cpp config_interval.cpp physics_defaults.cpp)
-add_library(sams_config STATIC ${SAMS_CONFIG_SOURCES})
-target_link_libraries(sams_config PUBLIC sams_core sams_text sams_simulator nlohmann_json::nlohmann_json)
-target_include_directories(sams_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})  # reference/owned_config.hpp
-target_compile_options(sams_config PRIVATE -Wall -Wextra)
-# The vehicle-file reader under ASan + UBSan: the code under test of the fuzz target `config_json`.
-add_library(sams_config_sanitized STATIC ${SAMS_CONFIG_SOURCES})
-target_link_libraries(sams_config_sanitized PUBLIC sams_core_sanitized sams_text_sanitized sams_simulator_sanitized nlohmann_json::nlohmann_json)
-target_include_directories(sams_config_sanitized PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})  # reference/owned_config.hpp
-target_compile_options(sams_config_sanitized PRIVATE ${SAMS_SANITIZE})
+# sams_config_sanitized: the vehicle-file reader under ASan + UBSan, the code under test of the
+# fuzz target `config_json`. reference/owned_config.hpp is included from the repository root.
+sams_layer_library(sams_config SOURCES ${SAMS_CONFIG_SOURCES} BELOW sams_core sams_text sams_simulator
+  INCLUDES ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR} PUBLIC nlohmann_json::nlohmann_json)
 
 add_executable(sams main.cpp cli_common.cpp cmd_zone.cpp cmd_bench.cpp cmd_evidence.cpp svg.cpp)
 # sams evidence runs reports/evidence.py of this checkout against this build.

@@ -120,4 +120,15 @@ std::optional<int> parse_command(std::string_view command, std::span<const std::
   return std::nullopt;
 }
 
+int run_command(std::string_view command, std::span<const std::string_view> args, std::span<const OptionSpec> specs,
+                std::string_view summary, int (*body)(const ParsedOptions&)) {
+  ParsedOptions options;
+  if (const auto done = parse_command(command, args, specs, summary, &options)) return *done;
+  return body(options);
+}
+
+std::optional<Failure> load_case(const ParsedOptions& options, VehicleFile* file, VelocityBox* velocity) {
+  return load_case(std::string(*options.get("config")), *options.get("v"), *options.get("w"), file, velocity);
+}
+
 }  // namespace sams::cli

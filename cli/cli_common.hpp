@@ -18,17 +18,8 @@ inline constexpr int kExitCheckFailed = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitInternal = 3;
 
-namespace status {
-inline constexpr const char* kCommandMissing = "command_missing";
-inline constexpr const char* kCommandUnknown = "command_unknown";
-inline constexpr const char* kOptionUnknown = "option_unknown";
-inline constexpr const char* kOptionMissing = "option_missing";
-inline constexpr const char* kOptionRepeated = "option_repeated";
-inline constexpr const char* kOptionValueMissing = "option_value_missing";
-inline constexpr const char* kOutputUnwritable = "output_unwritable";
-inline constexpr const char* kOutputNotFinite = "output_not_finite";
-inline constexpr const char* kInternalError = "internal_error";
-}  // namespace status
+/// The arguments of a subcommand (after its name).
+using Args = std::span<const std::string_view>;
 
 /// A subcommand: `run` gets the arguments after its name and returns the exit status.
 struct Command {
@@ -73,6 +64,14 @@ void print_usage(std::string_view command, std::string_view summary, std::span<c
 [[nodiscard]] std::optional<int> parse_command(std::string_view command, std::span<const std::string_view> args,
                                                std::span<const OptionSpec> specs, std::string_view summary,
                                                ParsedOptions* out);
+
+/// A command of options (zone, compare, bench, simulate, export): parse_command, then `body` on
+/// the options unless --help or a bad option has ended it. Returns the exit status.
+int run_command(std::string_view command, std::span<const std::string_view> args, std::span<const OptionSpec> specs,
+                std::string_view summary, int (*body)(const ParsedOptions&));
+
+/// load_case of the --config, --v and --w options.
+[[nodiscard]] std::optional<Failure> load_case(const ParsedOptions& options, VehicleFile* file, VelocityBox* velocity);
 
 /// Parses a decimal integer in [lo, hi] given to `option`.
 [[nodiscard]] std::optional<Failure> parse_int(std::string_view text, std::string_view option, long long lo,

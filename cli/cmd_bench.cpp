@@ -29,11 +29,8 @@ constexpr std::string_view kSummary =
 
 }  // namespace
 
-int run_bench(std::span<const std::string_view> args) {
-  ParsedOptions opt;
-  if (const auto done = parse_command("bench", args, kOptions, kSummary, &opt)) {
-    return *done;
-  }
+/// The command once its options are read.
+static int bench_main(const ParsedOptions& opt) {
   long long n = 8;
   long long cycles = 1000;
   // The n range is the core's to judge (shape_empty, shape_too_large); this only bounds the int.
@@ -82,5 +79,7 @@ int run_bench(std::span<const std::string_view> args) {
               cycles, median, min_us, max_us);
   return kExitOk;
 }
+
+int run_bench(Args args) { return run_command("bench", args, kOptions, kSummary, bench_main); }
 
 }  // namespace sams::cli

@@ -12,11 +12,7 @@
 namespace sams::cli {
 namespace {
 
-constexpr std::array kOptions{
-    kConfigOption,
-    kSpeedOption,
-    kTurnRateOption,
-};
+constexpr std::array kOptions{kConfigOption, kSpeedOption, kTurnRateOption};
 
 constexpr std::string_view kSummary =
     "Runs the float32 core and the same algorithm in MPFR (30 digits) on one input and prints one\n"
@@ -29,16 +25,11 @@ constexpr std::string_view kSummary =
 
 }  // namespace
 
-int run_compare(std::span<const std::string_view> args) {
-  ParsedOptions opt;
-  if (const auto done = parse_command("compare", args, kOptions, kSummary, &opt)) {
-    return *done;
-  }
+/// The command once its options are read.
+static int compare_main(const ParsedOptions& opt) {
   VelocityBox velocity;
   VehicleFile file;
-  if (auto f = load_case(std::string(*opt.get("config")), *opt.get("v"), *opt.get("w"), &file, &velocity)) {
-    return report(*f);
-  }
+  if (auto f = load_case(opt, &file, &velocity)) return report(*f);
   const VehicleConfig config = file.view();
   const reference::ReferenceZone<float> f32 = reference::core_zone_f32(config, velocity);
   if (f32.status != Status::safe) {
@@ -49,5 +40,7 @@ int run_compare(std::span<const std::string_view> args) {
   std::fputs(out.c_str(), stdout);
   return c.num1_holds ? kExitOk : kExitCheckFailed;
 }
+
+int run_compare(Args args) { return run_command("compare", args, kOptions, kSummary, compare_main); }
 
 }  // namespace sams::cli

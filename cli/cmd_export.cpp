@@ -149,11 +149,8 @@ std::optional<Failure> write_csv(const BandZones& zones, const Bands& bands, std
 
 }  // namespace
 
-int run_export(std::span<const std::string_view> args) {
-  ParsedOptions opt;
-  if (const auto done = parse_command("export", args, kOptions, kSummary, &opt)) {
-    return *done;
-  }
+/// The command once its options are read.
+static int export_main(const ParsedOptions& opt) {
   const std::string& format = *opt.get("format");
   if (format != "nav2" && format != "csv") {
     return report(Failure{status::kArgumentInvalid, std::string(status::kArgumentInvalid) + ": --format = " +
@@ -216,5 +213,7 @@ int run_export(std::span<const std::string_view> args) {
   std::fputs(text.c_str(), stdout);
   return kExitOk;
 }
+
+int run_export(Args args) { return run_command("export", args, kOptions, kSummary, export_main); }
 
 }  // namespace sams::cli

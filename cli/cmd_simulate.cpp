@@ -120,11 +120,8 @@ constexpr std::string_view kSummary =
 
 }  // namespace
 
-int run_simulate(std::span<const std::string_view> args) {
-  ParsedOptions opt;
-  if (const auto done = parse_command("simulate", args, kOptions, kSummary, &opt)) {
-    return *done;
-  }
+/// The command once its options are read.
+static int simulate_main(const ParsedOptions& opt) {
   float v = 0, w = 0;
   if (auto f = parse_float(*opt.get("v"), "--v", &v)) return report(*f);
   if (auto f = parse_float(*opt.get("w"), "--w", &w)) return report(*f);
@@ -184,5 +181,7 @@ int run_simulate(std::span<const std::string_view> args) {
   std::fputs(out.c_str(), stdout);
   return kExitOk;
 }
+
+int run_simulate(Args args) { return run_command("simulate", args, kOptions, kSummary, simulate_main); }
 
 }  // namespace sams::cli

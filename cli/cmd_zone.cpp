@@ -54,16 +54,11 @@ constexpr std::string_view kSummary =
 
 }  // namespace
 
-int run_zone(std::span<const std::string_view> args) {
-  ParsedOptions opt;
-  if (const auto done = parse_command("zone", args, kOptions, kSummary, &opt)) {
-    return *done;
-  }
+/// The command once its options are read.
+static int zone_main(const ParsedOptions& opt) {
   VelocityBox velocity;
   VehicleFile file;
-  if (auto f = load_case(std::string(*opt.get("config")), *opt.get("v"), *opt.get("w"), &file, &velocity)) {
-    return report(*f);
-  }
+  if (auto f = load_case(opt, &file, &velocity)) return report(*f);
   // Vehicle (~100 kB) and ZoneStorage (~1.5 MB) are too large for the stack.
   const auto vehicle = std::make_unique<Vehicle>();
   Diagnostic d;
@@ -114,5 +109,7 @@ int run_zone(std::span<const std::string_view> args) {
   std::fputs(out.c_str(), stdout);
   return kExitOk;
 }
+
+int run_zone(Args args) { return run_command("zone", args, kOptions, kSummary, zone_main); }
 
 }  // namespace sams::cli

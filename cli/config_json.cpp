@@ -117,21 +117,15 @@ class VehicleReader {
     return fail(status::kJsonSyntax, what, " (byte ", position, ")");
   }
 
-  /// After a parse that succeeded: the root object was complete and valid.
-  void result(VehicleFile* out) const {
-    out->shape.assign(shape_.begin(), shape_.begin() + static_cast<std::ptrdiff_t>(shape_count_));
-    out->braking.assign(braking_.begin(), braking_.begin() + static_cast<std::ptrdiff_t>(braking_count_));
-    out->latency = latency_;
-    out->arc_segments = arc_segments_;
-    out->has_scanner = has_scanner_;
-    out->scanner = scanner_;
-    out->has_physics = has_physics_;
-    out->mass = mass_;
-    out->brakes.assign(brakes_.begin(), brakes_.begin() + static_cast<std::ptrdiff_t>(brake_count_));
-    out->inertia = inertia_;
-    out->centroid = centroid_;
-    out->paper_braking_model = paper_braking_model_;
+  /// Element `count` - 1 (count >= 1) of an array being read, appended when it is new.
+  template <class T>
+  static T& element(std::vector<T>& array, std::size_t count) {
+    if (array.size() < count) array.resize(count);
+    return array[count - 1];
   }
+
+  /// After a parse that succeeded: the root object was complete and valid.
+  void result(VehicleFile* out) const { *out = file_; }
 
   /// After result(): which of the physics moments the file gave (the others are defaults).
   bool has_inertia = false;
@@ -197,7 +191,7 @@ class VehicleReader {
     const auto& kinds = schema::kBrakeKinds;
     for (std::size_t i = 0; i < kinds.size(); ++i) {
       if (kinds[i] == word) {
-        brakes_[frames_[depth_ - 2].count - 1].kind = static_cast<BrakeKind>(i);
+        element(file_.brakes, frames_[depth_ - 2].count).kind = static_cast<BrakeKind>(i);
         return true;
       }
     }
@@ -210,8 +204,8 @@ class VehicleReader {
   /// braking_model: "paper" (the paper's BM although physics is given) or "physics" (BM*).
   bool read_braking_model(std::string_view word) {
     if (word == schema::kBrakingModels[0] || word == schema::kBrakingModels[1]) {
-      paper_braking_model_ = word == schema::kBrakingModels[0];
-      asks_for_physics_ = !paper_braking_model_;
+      file_.paper_braking_model = word == schema::kBrakingModels[0];
+      asks_for_physics_ = !file_.paper_braking_model;
       return true;
     }
     const std::string_view nearest =
@@ -280,31 +274,31 @@ class VehicleReader {
   /// Where a number of node_ goes (a scalar field, or a coordinate of the open tuple).
   float* float_slot() {
     switch (node_) {
-      case Node::latency: return &latency_;
-      case Node::unit: return &scanner_.unit;
-      case Node::mass: return &mass_;
-      case Node::inertia: return &inertia_;
-      case Node::coefficient: return &brakes_[frames_[depth_ - 2].count - 1].c;
+      case Node::latency: return &file_.latency;
+      case Node::unit: return &file_.scanner.unit;
+      case Node::mass: return &file_.mass;
+      case Node::inertia: return &file_.inertia;
+      case Node::coefficient: return &element(file_.brakes, frames_[depth_ - 2].count).c;
       default: break;
     }
     const Frame& top = frames_[depth_ - 1];
     const std::size_t k = top.count - 1;
     switch (top.node) {
       case Node::point: {
-        Vec2& p = shape_[frames_[depth_ - 2].count - 1];
+        Vec2& p = element(file_.shape, frames_[depth_ - 2].count);
         return k == 0 ? &p.x : &p.y;
       }
       case Node::measurement: {
-        BrakingMeasurement& m = braking_[frames_[depth_ - 2].count - 1];
+        BrakingMeasurement& m = element(file_.braking, frames_[depth_ - 2].count);
         return k == 0 ? &m.v : &m.s;
       }
       case Node::at: {
-        Vec2& p = brakes_[frames_[depth_ - 3].count - 1].at;
+        Vec2& p = element(file_.brakes, frames_[depth_ - 3].count).at;
         return k == 0 ? &p.x : &p.y;
       }
-      case Node::centroid: return k == 0 ? &centroid_.x : &centroid_.y;
-      case Node::pose: return k == 0 ? &scanner_.x : k == 1 ? &scanner_.y : &scanner_.theta;
-      default: return k == 0 ? &scanner_.fov_min : &scanner_.fov_max;
+      case Node::centroid: return k == 0 ? &file_.centroid.x : &file_.centroid.y;
+      case Node::pose: return k == 0 ? &file_.scanner.x : k == 1 ? &file_.scanner.y : &file_.scanner.theta;
+      default: return k == 0 ? &file_.scanner.fov_min : &file_.scanner.fov_max;
     }
   }
 
@@ -320,7 +314,7 @@ class VehicleReader {
       case Kind::any: return true;
       case Kind::float32: e = check_float32(j, float_slot(), false); break;
       case Kind::int32:
-        e = check_int32(j, node_ == Node::sectors ? &scanner_.sectors : &arc_segments_);
+        e = check_int32(j, node_ == Node::sectors ? &file_.scanner.sectors : &file_.arc_segments);
         break;
       default: return wrong_type(node_, what_is(j));
     }
@@ -376,21 +370,21 @@ class VehicleReader {
                         "\", which is required");
           }
         }
-        if (top.node == Node::vehicle && asks_for_physics_ && !has_physics_) {
+        if (top.node == Node::vehicle && asks_for_physics_ && !file_.has_physics) {
           return fail(status::kFieldMissing, "braking_model = \"physics\" needs the field \"physics\", which ",
                       PathOf{depth_ - 1}, " does not have");
         }
-        has_scanner_ = has_scanner_ || top.node == Node::scanner;
+        file_.has_scanner = file_.has_scanner || top.node == Node::scanner;
         if (top.node == Node::physics) {
-          has_physics_ = true;
+          file_.has_physics = true;
           has_inertia = (top.seen & (1u << schema::kInertiaField)) != 0;
           has_centroid = (top.seen & (1u << schema::kCentroidField)) != 0;
         }
         break;
       }
-      case Node::shape: shape_count_ = top.count; break;
-      case Node::braking: braking_count_ = top.count; break;
-      case Node::brakes: brake_count_ = top.count; break;
+      case Node::shape: file_.shape.resize(top.count); break;
+      case Node::braking: file_.braking.resize(top.count); break;
+      case Node::brakes: file_.brakes.resize(top.count); break;
       default: {
         const Tuple t = tuple_of(top.node);
         if (top.count != t.size) {
@@ -413,21 +407,9 @@ class VehicleReader {
   std::size_t skip_count_ = 0;
   bool skip_array_ = false;
 
-  std::array<Vec2, kMaxShapePoints> shape_{};
-  std::size_t shape_count_ = 0;
-  std::array<BrakingMeasurement, kMaxMeasurements> braking_{};
-  std::size_t braking_count_ = 0;
-  float latency_ = 0.0f;
-  std::int32_t arc_segments_ = kDefaultArcSegments;
-  bool has_scanner_ = false;
-  ScannerConfig scanner_{};
-  bool has_physics_ = false;
-  float mass_ = 0.0f;
-  std::array<Brake, kMaxBrakes> brakes_{};
-  std::size_t brake_count_ = 0;
-  float inertia_ = 0.0f;
-  Vec2 centroid_{};
-  bool paper_braking_model_ = false;
+  // What is read so far; an array element is appended when it begins (element() grows the
+  // array to the frame's count, which the limit checks keep within the core's capacities).
+  VehicleFile file_;
   bool asks_for_physics_ = false;  // braking_model = "physics"
 };
 
@@ -439,28 +421,29 @@ Failure core_failure(const Diagnostic& diagnostic) {
   return Failure{status_name(diagnostic.status), sentence};
 }
 
+std::optional<std::string> read_text_file(const std::string& path, std::size_t limit, std::string* text) {
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!file) return std::string(std::strerror(errno));
+  char chunk[65536];
+  std::size_t got = 0;
+  while ((got = std::fread(chunk, 1, sizeof chunk, file.get())) > 0) {
+    text->append(chunk, got);
+    if (text->size() > limit) return std::string(kFileTooLargeReason);
+  }
+  if (std::ferror(file.get()) != 0) return std::string(std::strerror(errno));
+  return std::nullopt;
+}
+
 std::optional<Failure> load_vehicle_file(const std::string& path, VehicleFile* out) {
   const auto unreadable = [&path](const char* why) {
     return Failure{status::kFileUnreadable,
                    with_prefix(status::kFileUnreadable, json_quoted(path), std::string("cannot read the file: ") + why)};
   };
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file) {
-    return unreadable(std::strerror(errno));
-  }
   std::string text;
-  char chunk[65536];
-  std::size_t got = 0;
-  while ((got = std::fread(chunk, 1, sizeof chunk, file.get())) > 0) {
-    text.append(chunk, got);
-    if (text.size() > kMaxFileBytes) {
-      return Failure{status::kFileTooLarge, with_prefix(status::kFileTooLarge, json_quoted(path),
-                                                         "the file is larger than " +
-                                                             std::to_string(kMaxFileBytes) + " bytes")};
-    }
-  }
-  if (std::ferror(file.get()) != 0) {
-    return unreadable(std::strerror(errno));  // e.g. a directory: EISDIR
+  if (const std::optional<std::string> why = read_text_file(path, kMaxFileBytes, &text)) {
+    if (*why != kFileTooLargeReason) return unreadable(why->c_str());  // e.g. a directory: EISDIR
+    return Failure{status::kFileTooLarge, with_prefix(status::kFileTooLarge, json_quoted(path),
+                                                       "the file is larger than " + std::to_string(kMaxFileBytes) + " bytes")};
   }
   return parse_vehicle_json(text, path, out);
 }

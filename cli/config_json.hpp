@@ -10,30 +10,11 @@
 #include <vector>
 
 #include "reference/owned_config.hpp"
+#include "status_names.hpp"
 #include "sams/status.hpp"
 #include "sams/types.hpp"
 
 namespace sams::cli {
-
-/// Status names of failures found before the core runs (the JSON `status`; see cli/README.md).
-namespace status {
-inline constexpr const char* kFileUnreadable = "config_file_unreadable";
-inline constexpr const char* kFileTooLarge = "config_file_too_large";
-inline constexpr const char* kJsonSyntax = "config_json_syntax";
-inline constexpr const char* kFieldMissing = "config_field_missing";
-inline constexpr const char* kFieldUnknown = "config_field_unknown";
-inline constexpr const char* kFieldDuplicate = "config_field_duplicate";
-inline constexpr const char* kFieldWrongType = "config_field_wrong_type";
-inline constexpr const char* kFieldWrongLength = "config_field_wrong_length";
-inline constexpr const char* kValueNotFloat32 = "config_value_not_float32";
-inline constexpr const char* kValueNotInteger = "config_value_not_integer";
-inline constexpr const char* kValueNotInt32 = "config_value_not_int32";
-inline constexpr const char* kBrakeKindUnknown = "config_brake_kind_unknown";
-inline constexpr const char* kBrakingModelUnknown = "config_braking_model_unknown";
-inline constexpr const char* kPhysicsMomentsUndefined = "config_physics_moments_undefined";
-inline constexpr const char* kArgumentInvalid = "argument_invalid";
-inline constexpr const char* kArgumentNotFloat32 = "argument_not_float32";
-}  // namespace status
 
 /// A rejected input: the JSON `status` and one sentence (field, index, value) for stderr.
 struct Failure {
@@ -51,6 +32,11 @@ struct VehicleFile : reference::OwnedConfig {
 
 /// Largest vehicle file read (a full-size configuration is a few kB).
 inline constexpr std::size_t kMaxFileBytes = 16u << 20;
+
+/// Reads a whole file of at most `limit` bytes into `text`. Returns nullopt when it did; else
+/// "too large", or why it could not be read (strerror).
+[[nodiscard]] std::optional<std::string> read_text_file(const std::string& path, std::size_t limit, std::string* text);
+inline constexpr const char* kFileTooLargeReason = "too large";
 
 /// Reads and parses `path`; `origin` in messages is the path as given.
 [[nodiscard]] std::optional<Failure> load_vehicle_file(const std::string& path, VehicleFile* out);

@@ -113,33 +113,32 @@ class Reader {
     return tuple(j, path, 2, "[lo, hi]") && number(j[0], path + "[0]", a) && number(j[1], path + "[1]", b);
   }
 
+  /// j[field]: an array of pairs [a, b] (`form`), read into T's members a and b.
+  template <class T>
+  bool points(const json& j, const std::string& prefix, const char* field, const char* form, const char* a_name,
+              const char* b_name, float T::*a, float T::*b, std::vector<T>* out) {
+    const json& array = j[field];
+    if (!array.is_array()) {
+      return fail(status::kFieldWrongType, prefix + field + " must be an array, but it is " + what_is(array));
+    }
+    for (std::size_t i = 0; i < array.size(); ++i) {
+      const std::string at = prefix + field + "[" + std::to_string(i) + "]";
+      T p{};
+      if (!tuple(array[i], at, 2, form) || !number(array[i][0], at + a_name, &(p.*a)) ||
+          !number(array[i][1], at + b_name, &(p.*b))) {
+        return false;
+      }
+      out->push_back(p);
+    }
+    return true;
+  }
+
   /// The SPEC §5 vehicle fields of `j` (which may hold others, already checked by the caller).
   bool vehicle(const json& j, const std::string& prefix, ReplayCase* out) {
-    const json& shape = j["shape"];
-    if (!shape.is_array()) {
-      return fail(status::kFieldWrongType, prefix + "shape must be an array, but it is " + what_is(shape));
-    }
-    for (std::size_t i = 0; i < shape.size(); ++i) {
-      const std::string at = prefix + "shape[" + std::to_string(i) + "]";
-      Vec2 p;
-      if (!tuple(shape[i], at, 2, "[x, y]") || !number(shape[i][0], at + ".x", &p.x) ||
-          !number(shape[i][1], at + ".y", &p.y)) {
-        return false;
-      }
-      out->shape.push_back(p);
-    }
-    const json& braking = j["braking"];
-    if (!braking.is_array()) {
-      return fail(status::kFieldWrongType, prefix + "braking must be an array, but it is " + what_is(braking));
-    }
-    for (std::size_t i = 0; i < braking.size(); ++i) {
-      const std::string at = prefix + "braking[" + std::to_string(i) + "]";
-      BrakingMeasurement m;
-      if (!tuple(braking[i], at, 2, "[v, s]") || !number(braking[i][0], at + ".v", &m.v) ||
-          !number(braking[i][1], at + ".s", &m.s)) {
-        return false;
-      }
-      out->braking.push_back(m);
+    if (!points(j, prefix, "shape", "[x, y]", ".x", ".y", &Vec2::x, &Vec2::y, &out->shape) ||
+        !points(j, prefix, "braking", "[v, s]", ".v", ".s", &BrakingMeasurement::v, &BrakingMeasurement::s,
+                &out->braking)) {
+      return false;
     }
     if (!number(j["latency"], prefix + "latency", &out->latency)) {
       return false;
@@ -297,23 +296,11 @@ std::optional<Failure> load_replay_case(const std::string& path, ReplayCase* out
     return Failure{status::kCaseFileUnreadable,
                    std::string(status::kCaseFileUnreadable) + ": " + origin + ": cannot read the file: " + why + "."};
   };
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file) {
-    return unreadable(std::strerror(errno));
-  }
   std::string bytes;
-  char chunk[65536];
-  std::size_t got = 0;
-  while ((got = std::fread(chunk, 1, sizeof chunk, file.get())) > 0) {
-    bytes.append(chunk, got);
-    if (bytes.size() > kMaxCaseBytes) {
-      return Failure{status::kCaseFileTooLarge, std::string(status::kCaseFileTooLarge) + ": " + origin +
-                                                    ": the file is larger than " + std::to_string(kMaxCaseBytes) +
-                                                    " bytes."};
-    }
-  }
-  if (std::ferror(file.get()) != 0) {
-    return unreadable(std::strerror(errno));
+  if (const std::optional<std::string> why = read_text_file(path, kMaxCaseBytes, &bytes)) {
+    if (*why != kFileTooLargeReason) return unreadable(why->c_str());
+    return Failure{status::kCaseFileTooLarge, std::string(status::kCaseFileTooLarge) + ": " + origin +
+                                                  ": the file is larger than " + std::to_string(kMaxCaseBytes) + " bytes."};
   }
   return parse_replay_case(bytes, origin, out);
 }

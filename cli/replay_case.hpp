@@ -24,13 +24,6 @@
 
 namespace sams::cli {
 
-namespace status {
-inline constexpr const char* kCaseFileUnreadable = "case_file_unreadable";
-inline constexpr const char* kCaseFileTooLarge = "case_file_too_large";
-inline constexpr const char* kCaseFileEmpty = "case_file_empty";
-inline constexpr const char* kCaseFormatUnknown = "case_format_unknown";
-}  // namespace status
-
 /// The vehicle (config() is a view into it) and the velocity box of one saved case.
 struct ReplayCase : reference::OwnedConfig {
   std::string format;    ///< "property", "reference_input" or "fuzz_zone_record"
