@@ -157,28 +157,18 @@ Comparison compare(const VehicleConfig& config, const VelocityBox& velocity) {
 }
 
 Verdict Comparison::num1() const {
-  Verdict v;
-  v.id = "NUM-1";
-  v.unit = "of the bound";
-  v.bound = 1;
-  v.worst = worst_error;
-  v.cases = scalars.size() + 2 * point_errors.size() + scan_errors.size();
-  v.outcome = num1_holds ? Outcome::pass : Outcome::fail;
+  Verdict v = judged("NUM-1", num1_holds, scalars.size() + 2 * point_errors.size() + scan_errors.size(), worst_error, 1,
+                     "of the bound",
+                     compared ? "worst " + worst_name + " (" + std::to_string(worst_error) + " of its bound)"
+                              : std::string("float32 ") + status_name(status_f32) + ", reference " + status_name(status_ref));
   if (!compared && num1_holds) v.outcome = Outcome::not_judged;
-  v.witness = compared ? "worst " + worst_name + " (" + std::to_string(worst_error) + " of its bound)"
-                       : std::string("float32 ") + status_name(status_f32) + ", reference " + status_name(status_ref);
   return v;
 }
 
 Verdict Comparison::num2() const {
-  Verdict v;
-  v.id = "NUM-2";
-  v.unit = "m";
-  v.bound = 0;
-  v.worst = num2_worst_excess;
-  v.cases = num2_points;
-  v.outcome = !num2_checked ? Outcome::not_judged : (num2_holds ? Outcome::pass : Outcome::fail);
-  v.witness = "A(W_ref; q_A + q_B) with q = " + std::to_string(num2_inner_q) + " m against A(W_f32; q_f32)";
+  Verdict v = judged("NUM-2", num2_holds, num2_points, num2_worst_excess, 0, "m",
+                     "A(W_ref; q_A + q_B) with q = " + std::to_string(num2_inner_q) + " m against A(W_f32; q_f32)");
+  if (!num2_checked) v.outcome = Outcome::not_judged;
   return v;
 }
 

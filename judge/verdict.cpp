@@ -2,6 +2,7 @@
 #include "judge/verdict.hpp"
 
 #include <cstdio>
+#include <utility>
 
 namespace sams::judge {
 
@@ -25,6 +26,19 @@ std::string Verdict::summary() const {
   if (outcome != Outcome::not_judged) out += figures;
   if (!witness.empty()) out += "; " + witness;
   return out;
+}
+
+Verdict judged(std::string_view id, bool holds, std::size_t cases, double worst, double bound, std::string unit,
+               std::string witness) {
+  Verdict v;
+  v.id = std::string(id);
+  v.outcome = holds ? Outcome::pass : Outcome::fail;
+  v.cases = cases;
+  v.worst = worst;
+  v.bound = bound;
+  v.unit = std::move(unit);
+  v.witness = std::move(witness);
+  return v;
 }
 
 Verdict not_judged(std::string_view id, std::string reason) {

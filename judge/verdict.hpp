@@ -40,6 +40,10 @@ struct Verdict {
   [[nodiscard]] std::string summary() const;
 };
 
+/// A verdict judged against `bound`: pass when the worst holds, fail otherwise.
+[[nodiscard]] Verdict judged(std::string_view id, bool holds, std::size_t cases, double worst, double bound,
+                             std::string unit, std::string witness);
+
 /// A verdict for a requirement that was not judged, with the reason.
 [[nodiscard]] Verdict not_judged(std::string_view id, std::string reason);
 

@@ -71,8 +71,8 @@ int orientation_sign(const P2& a, const P2& b, const P2& c);
 
 /// Andrew's monotone chain over points sorted lexicographically without duplicates (at least
 /// two), with the given exact orientation sign: the counter-clockwise hull from the smallest
-/// point, collinear points dropped. exact_hull and the fuzz
-/// harness's hull of float points (fuzz/domain_oracle.hpp) use it.
+/// point, collinear points dropped. exact_hull, the domain's scanner rule (judge/domain_config.cpp)
+/// and the hull test's integer reference (tests/test_convex_hull.cpp) use it.
 template <class P, class Sign>
 std::vector<P> monotone_chain(const std::vector<P>& pts, Sign sign) {
   std::vector<P> h(2 * pts.size());

@@ -14,6 +14,7 @@
 #include <random>
 #include <vector>
 
+#include "reference/oracle_geometry.hpp"
 #include "sams/convex_hull.hpp"
 #include "test_util.hpp"
 
@@ -369,27 +370,18 @@ TEST(ConvexHull, ExactCapacityNeverWritesPastTheEnd) {
 // ----- randomised comparison with an exact reference ---------------------------------------------
 
 /// Exact reference for integer points (|coordinate| <= 2^22, so the cross products fit int64 and
-/// the points are exact in float): Andrew's monotone chain in integers, strict left turns only,
-/// counter-clockwise from the lexicographically smallest point.
+/// the points are exact in float): Andrew's monotone chain with the integer orientation, strict
+/// left turns only, counter-clockwise from the lexicographically smallest point.
 std::vector<std::array<std::int64_t, 2>> exact_hull(std::vector<std::array<std::int64_t, 2>> p) {
   std::sort(p.begin(), p.end());
   p.erase(std::unique(p.begin(), p.end()), p.end());
   if (p.size() <= 1) return p;
-  const auto cross = [](const auto& o, const auto& a, const auto& b) {
-    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+  // The oracle's monotone chain (reference/oracle_geometry.hpp) with the integer sign, exact here.
+  const auto sign = [](const auto& o, const auto& a, const auto& b) {
+    const std::int64_t cross = (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+    return cross > 0 ? 1 : cross < 0 ? -1 : 0;
   };
-  std::vector<std::array<std::int64_t, 2>> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  h.resize(k - 1);
-  return h;
+  return sams::oracle::monotone_chain(p, sign);
 }
 
 // REQ: SZ-2 NUM-1

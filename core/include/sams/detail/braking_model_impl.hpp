@@ -170,11 +170,7 @@ Status braking_model_interval(const VehicleT<S>& vehicle, const VelocityBoxT<S>&
   const std::int32_t nw = interval_candidates(box.w_min, box.w_max, ws);
   const W limit = speed_limit(vehicle);
   const W latency = static_cast<W>(vehicle.latency);
-  W s_min(0);
-  W s_max(0);
-  W a_min(0);
-  W a_max(0);
-  bool first = true;
+  BoxAccumulator<W> acc;
   for (std::int32_t i = 0; i < nv; ++i) {
     for (std::int32_t j = 0; j < nw; ++j) {
       const W v = static_cast<W>(vs[i]);
@@ -195,24 +191,11 @@ Status braking_model_interval(const VehicleT<S>& vehicle, const VelocityBoxT<S>&
       const W a_b = w * time_hi;
       const W s_lo = widen_down(min_of(s_a, s_b), 1);
       const W s_hi = widen_up(max_of(s_a, s_b), 1);
-      const W a_lo = widen_down(min_of(a_a, a_b), 1);
-      const W a_hi = widen_up(max_of(a_a, a_b), 1);
-      if (first) {
-        s_min = s_lo;
-        s_max = s_hi;
-        a_min = a_lo;
-        a_max = a_hi;
-        first = false;
-      } else {
-        s_min = min_of(s_min, s_lo);
-        s_max = max_of(s_max, s_hi);
-        a_min = min_of(a_min, a_lo);
-        a_max = max_of(a_max, a_hi);
-      }
+      acc.add(s_lo, s_hi, widen_down(min_of(a_a, a_b), 1), widen_up(max_of(a_a, a_b), 1));
     }
   }
-  *out = BrakingBoxT<S>{round_down<S>(s_min), round_up<S>(s_max), round_down<S>(a_min),
-                        round_up<S>(a_max)};
+  *out = BrakingBoxT<S>{round_down<S>(acc.s_min), round_up<S>(acc.s_max), round_down<S>(acc.a_min),
+                        round_up<S>(acc.a_max)};
   return accept(d);
 }
 

@@ -94,7 +94,7 @@ void sector_range(const PreparedPhysicsT<S>& p, std::int32_t q, const WideOf<S> 
   *last = q * per_quadrant + clamp(hi);
 }
 
-/// Running extremes of step 1*.
+/// Running extremes of step 1 and step 1*: the box of every part added so far.
 template <class W>
 struct BoxAccumulator {
   W s_min{};

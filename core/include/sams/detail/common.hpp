@@ -79,31 +79,30 @@ const S& min_of(const S& a, const S& b) {
   return b < a ? b : a;
 }
 
-/// x rounded to S towards -inf (down) or +inf (up); the identity when S is already Wide.
+/// x rounded to S towards +inf (up) or -inf (down); the identity when S is already Wide.
 template <class S>
-S round_down(const WideOf<S>& x) {
+S round_toward(const WideOf<S>& x, bool up) {
   if constexpr (std::is_same_v<S, WideOf<S>>) {
+    (void)up;
     return x;
   } else {
     S r = static_cast<S>(x);
-    if (static_cast<WideOf<S>>(r) > x) {
-      r = std::nextafter(r, -std::numeric_limits<S>::infinity());
+    const WideOf<S> back = static_cast<WideOf<S>>(r);
+    if (up ? back < x : back > x) {
+      r = std::nextafter(r, up ? std::numeric_limits<S>::infinity() : -std::numeric_limits<S>::infinity());
     }
     return r;
   }
 }
 
 template <class S>
+S round_down(const WideOf<S>& x) {
+  return round_toward<S>(x, false);
+}
+
+template <class S>
 S round_up(const WideOf<S>& x) {
-  if constexpr (std::is_same_v<S, WideOf<S>>) {
-    return x;
-  } else {
-    S r = static_cast<S>(x);
-    if (static_cast<WideOf<S>>(r) < x) {
-      r = std::nextafter(r, std::numeric_limits<S>::infinity());
-    }
-    return r;
-  }
+  return round_toward<S>(x, true);
 }
 
 }  // namespace sams::detail
