@@ -50,6 +50,7 @@ if(SAMS_CORE_ONLY)
 endif()
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(Traceability)  # REQ:<ID> test labels (sams_trace_gtest, sams_req_labels)
+include(Layers)  # sams_layer_library: a layer's library, plain and sanitized
 add_subdirectory(scenes)  # the demo vehicle, generated from scenes/demo.json
 add_subdirectory(cli)
 add_subdirectory(tests)

@@ -1,8 +1,7 @@
 # judge/: each requirement's check (docs/requirements.md §4), written once and used by the
 # properties, the fuzz targets, `sams replay`, `sams compare`, the numerical survey and the
 # evidence. Depends on reference/ (instantiations, oracles, simulator) and core/ only.
-# sams_judge_library(<name> <reference library>) defines the library over a given reference
-# build: the plain one here, the sanitized one for the fuzz replays (fuzz/CMakeLists.txt).
+# sams_judge and, over the sanitized reference, sams_judge_sanitized for the fuzz replays.
 find_package(nlohmann_json 3 REQUIRED)
 set(SAMS_JUDGE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/verdict.cpp
@@ -11,6 +10,8 @@ set(SAMS_JUDGE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/bm3_survey.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/core_run.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/domain.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/domain_config.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/hull.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scan_extents.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sc1.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/containment.cpp
@@ -21,15 +22,9 @@ set(SAMS_JUDGE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/alloc_count.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/exp1.cpp
   CACHE INTERNAL "judge/ sources")
-function(sams_judge_library name reference)
-  add_library(${name} STATIC ${SAMS_JUDGE_SOURCES})
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PUBLIC ${reference} PRIVATE nlohmann_json::nlohmann_json)
-  target_compile_options(${name} PRIVATE -Wall -Wextra ${ARGN})
-endfunction()
-sams_judge_library(sams_judge sams_reference)
+sams_layer_library(sams_judge SOURCES ${SAMS_JUDGE_SOURCES} BELOW sams_reference INCLUDES ${PROJECT_SOURCE_DIR}
+  PRIVATE nlohmann_json::nlohmann_json)
 add_library(sams::judge ALIAS sams_judge)
-sams_judge_library(sams_judge_sanitized sams_reference_sanitized ${SAMS_SANITIZE})
 
 # Tests of the judges on the reference and the core (label "reference"): NUM-1/NUM-2, the oracle
 # suite on demo and random inputs, broken zones each judged failing, and the kept core findings.

@@ -20,19 +20,12 @@ set(SAMS_REFERENCE_SOURCES
   oracle_tangent.cpp
   oracle_scan.cpp
   inputs.cpp)
-# The reference over a given core build: the plain one, and the sanitized one of the fuzz replays
-# (its own core: sams_core's symbols would clash with the sanitized core's).
-function(sams_reference_library name core)
-  add_library(${name} STATIC ${SAMS_REFERENCE_SOURCES})
-  target_include_directories(${name} PUBLIC ${SAMS_REPO_ROOT} ${SAMS_MPFR_INCLUDE_DIR})
-  target_link_libraries(${name}
-    PUBLIC ${core} Boost::headers Eigen3::Eigen ${SAMS_MPFR_LIBRARY} ${SAMS_GMP_LIBRARY}
-    PRIVATE nlohmann_json::nlohmann_json sams_demo_vehicle)  # demo_inputs(): scenes/demo_vehicle.hpp
-  target_compile_options(${name} PRIVATE -Wall -Wextra ${ARGN})
-endfunction()
-sams_reference_library(sams_reference sams_core)
+# The reference over the plain core, and over the sanitized one for the fuzz replays.
+sams_layer_library(sams_reference SOURCES ${SAMS_REFERENCE_SOURCES} BELOW sams_core
+  INCLUDES ${SAMS_REPO_ROOT} ${SAMS_MPFR_INCLUDE_DIR}
+  PUBLIC Boost::headers Eigen3::Eigen ${SAMS_MPFR_LIBRARY} ${SAMS_GMP_LIBRARY}
+  PRIVATE nlohmann_json::nlohmann_json sams_demo_vehicle)  # demo_inputs(): scenes/demo_vehicle.hpp
 add_library(sams::reference ALIAS sams_reference)
-sams_reference_library(sams_reference_sanitized sams_core_sanitized ${SAMS_SANITIZE})
 
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -51,18 +44,12 @@ sams_trace_gtest(sams_reference_tests LABELS reference SOURCES ${reference_test_
 # The paper's §6.2 braking simulator (BM-3 ground truth, `sams simulate`) and the availability
 # study (AV-1). Its own library, linked into sams_reference's interface so that every reference
 # consumer (properties, cli) sees it.
-add_library(sams_simulator simulator.cpp availability.cpp sim_from_config.cpp)
+# The sanitized build serves the vehicle-file reader under the fuzz replays (cli/physics_defaults.cpp
+# takes the footprint's moments from it).
+sams_layer_library(sams_simulator SOURCES simulator.cpp availability.cpp sim_from_config.cpp BELOW sams_core
+  INCLUDES ${SAMS_REPO_ROOT} PUBLIC Boost::headers PRIVATE nlohmann_json::nlohmann_json)
 add_library(sams::simulator ALIAS sams_simulator)
-target_include_directories(sams_simulator PUBLIC ${SAMS_REPO_ROOT})
-target_link_libraries(sams_simulator PUBLIC sams_core Boost::headers PRIVATE nlohmann_json::nlohmann_json)
-target_compile_options(sams_simulator PRIVATE -Wall -Wextra)
 target_link_libraries(sams_reference PUBLIC sams_simulator)
-# The simulator over the sanitized core, for the vehicle-file reader under the fuzz replays
-# (cli/physics_defaults.cpp takes the footprint's moments from it).
-add_library(sams_simulator_sanitized STATIC simulator.cpp)
-target_include_directories(sams_simulator_sanitized PUBLIC ${SAMS_REPO_ROOT})
-target_link_libraries(sams_simulator_sanitized PUBLIC sams_core_sanitized Boost::headers PRIVATE nlohmann_json::nlohmann_json)
-target_compile_options(sams_simulator_sanitized PRIVATE -Wall -Wextra ${SAMS_SANITIZE})
 
 # AV-1: the availability study (paper Fig. 17-19, 23, 24) as JSON.
 add_executable(sams_availability tools/availability_main.cpp)

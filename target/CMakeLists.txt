@@ -32,13 +32,14 @@ if(NOT SAMS_TARGET_IMAGES)
   set(arm_state --skip "the Arm images are switched off (-DSAMS_TARGET_IMAGES=OFF)")
 elseif(SAMS_ARM_CXX)
   include(ExternalProject)
+  # No compiler launcher (ccache): a cached object comes without the -fstack-usage and
+  # -fcallgraph-info files beside it, and stack_bound.py would find no call graph.
   foreach(cpu m4f m7)
     ExternalProject_Add(sams_target_${cpu}
       SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/firmware
       BINARY_DIR ${CMAKE_CURRENT_BINARY_DIR}/${cpu}
       CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${CMAKE_CURRENT_SOURCE_DIR}/arm-none-eabi.cmake
                  -DCMAKE_BUILD_TYPE=Release
-                 -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
                  -DSAMS_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DSAMS_TARGET_GEN_DIR=${gen_dir}
                  -DSAMS_TARGET_CPU=${cpu}
