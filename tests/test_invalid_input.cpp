@@ -9,9 +9,11 @@
 #include <cfenv>
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
 #include <limits>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sams/pipeline.hpp"
@@ -30,17 +32,7 @@ float up(float x) { return std::nextafter(x, kInf); }
 float down(float x) { return std::nextafter(x, -kInf); }
 
 /// The demo vehicle with its scanner (SPEC §5 example).
-VehicleSpec demo_spec() {
-  const scenes::DemoVehicle demo;
-  VehicleSpec v;
-  v.shape = demo.shape;
-  v.braking = demo.braking;
-  v.latency = demo.latency;
-  v.arc_segments = demo.arc_segments;
-  v.has_scanner = true;
-  v.scanner = demo.scanner;
-  return v;
-}
+VehicleSpec demo_spec() { return with_scanner(demo_paper_spec(), scenes::DemoVehicle{}.scanner); }
 
 VehicleSpec no_scanner(VehicleSpec v) {
   v.has_scanner = false;
@@ -78,8 +70,9 @@ void expect_diagnostic(const Diagnostic& d, Status status, const char* field, st
 }
 
 /// validate_vehicle and prepare_vehicle both reject; prepare leaves the vehicle untouched.
-void expect_config_rejected(const VehicleSpec& spec, Status status, const char* field, std::int32_t index,
-                            const char* member = nullptr) {
+/// Returns validate_vehicle's diagnostic, for the callers that check its value and limit too.
+Diagnostic expect_config_rejected(const VehicleSpec& spec, Status status, const char* field, std::int32_t index,
+                                  const char* member = nullptr) {
   Diagnostic d;
   EXPECT_EQ(validate_vehicle(spec.config(), &d), status) << status_name(status);
   expect_diagnostic(d, status, field, index, member);
@@ -91,6 +84,7 @@ void expect_config_rejected(const VehicleSpec& spec, Status status, const char* 
   expect_diagnostic(d2, status, field, index, member);
   EXPECT_EQ(vehicle->shape_count, -7);
   EXPECT_EQ(vehicle->braking_count, -7);
+  return d;
 }
 
 void expect_config_accepted(const VehicleSpec& spec, const char* what) {
@@ -204,70 +198,32 @@ void expect_cycle_safe(const Vehicle& vehicle, const VelocityBox& box, const cha
 
 TEST(InvalidInput, ValueNotFinite) {
   const VehicleSpec base = demo_spec();
-  {
+  // One non-finite number in the demo vehicle each, and the field / index / member it is named by.
+  const struct {
+    void (*spoil)(VehicleSpec&);
+    const char* field;
+    std::int32_t index;
+    const char* member;
+  } cases[] = {
+      {[](VehicleSpec& s) { s.shape[1].y = kNaN; }, "shape", 1, "y"},
+      {[](VehicleSpec& s) { s.shape[3].x = kInf; }, "shape", 3, "x"},
+      {[](VehicleSpec& s) { s.shape[0].x = -kInf; }, "shape", 0, "x"},
+      {[](VehicleSpec& s) { s.braking[0].v = kNaN; }, "braking", 0, "v"},
+      {[](VehicleSpec& s) { s.braking[1].s = kInf; }, "braking", 1, "s"},
+      {[](VehicleSpec& s) { s.latency = kNaN; }, "latency", -1, nullptr},
+      {[](VehicleSpec& s) { s.latency = kInf; }, "latency", -1, nullptr},
+      {[](VehicleSpec& s) { s.scanner.x = kInf; }, "scanner.pose", 0, nullptr},
+      {[](VehicleSpec& s) { s.scanner.y = kNaN; }, "scanner.pose", 1, nullptr},
+      {[](VehicleSpec& s) { s.scanner.theta = kNaN; }, "scanner.pose", 2, nullptr},
+      {[](VehicleSpec& s) { s.scanner.fov_min = -kInf; }, "scanner.fov", 0, nullptr},
+      {[](VehicleSpec& s) { s.scanner.fov_max = kInf; }, "scanner.fov", 1, nullptr},
+      {[](VehicleSpec& s) { s.scanner.unit = kNaN; }, "scanner.unit", -1, nullptr},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE("case " + std::to_string(&c - cases));
     VehicleSpec s = base;
-    s.shape[1].y = kNaN;
-    expect_config_rejected(s, Status::value_not_finite, "shape", 1, "y");
-  }
-  {
-    VehicleSpec s = base;
-    s.shape[3].x = kInf;
-    expect_config_rejected(s, Status::value_not_finite, "shape", 3, "x");
-  }
-  {
-    VehicleSpec s = base;
-    s.shape[0].x = -kInf;
-    expect_config_rejected(s, Status::value_not_finite, "shape", 0, "x");
-  }
-  {
-    VehicleSpec s = base;
-    s.braking[0].v = kNaN;
-    expect_config_rejected(s, Status::value_not_finite, "braking", 0, "v");
-  }
-  {
-    VehicleSpec s = base;
-    s.braking[1].s = kInf;
-    expect_config_rejected(s, Status::value_not_finite, "braking", 1, "s");
-  }
-  {
-    VehicleSpec s = base;
-    s.latency = kNaN;
-    expect_config_rejected(s, Status::value_not_finite, "latency", -1);
-  }
-  {
-    VehicleSpec s = base;
-    s.latency = kInf;
-    expect_config_rejected(s, Status::value_not_finite, "latency", -1);
-  }
-  {
-    VehicleSpec s = base;
-    s.scanner.x = kInf;
-    expect_config_rejected(s, Status::value_not_finite, "scanner.pose", 0);
-  }
-  {
-    VehicleSpec s = base;
-    s.scanner.y = kNaN;
-    expect_config_rejected(s, Status::value_not_finite, "scanner.pose", 1);
-  }
-  {
-    VehicleSpec s = base;
-    s.scanner.theta = kNaN;
-    expect_config_rejected(s, Status::value_not_finite, "scanner.pose", 2);
-  }
-  {
-    VehicleSpec s = base;
-    s.scanner.fov_min = -kInf;
-    expect_config_rejected(s, Status::value_not_finite, "scanner.fov", 0);
-  }
-  {
-    VehicleSpec s = base;
-    s.scanner.fov_max = kInf;
-    expect_config_rejected(s, Status::value_not_finite, "scanner.fov", 1);
-  }
-  {
-    VehicleSpec s = base;
-    s.scanner.unit = kNaN;
-    expect_config_rejected(s, Status::value_not_finite, "scanner.unit", -1);
+    c.spoil(s);
+    expect_config_rejected(s, Status::value_not_finite, c.field, c.index, c.member);
   }
   {
     // Without a scanner its fields are not read: a NaN there is not an error.
@@ -407,9 +363,7 @@ TEST(InvalidInput, NonFiniteValueIsReportedAsGiven) {
 TEST(InvalidInput, ShapeEmpty) {
   VehicleSpec s = no_scanner(demo_spec());
   s.shape.clear();
-  expect_config_rejected(s, Status::shape_empty, "shape", -1);
-  Diagnostic d;
-  ASSERT_EQ(validate_vehicle(s.config(), &d), Status::shape_empty);
+  const Diagnostic d = expect_config_rejected(s, Status::shape_empty, "shape", -1);
   EXPECT_EQ(d.value, 0.0) << "the number of points given";
   EXPECT_EQ(d.limit, 1.0) << "the fewest points allowed";
   // One point is the smallest valid footprint.
@@ -459,9 +413,7 @@ TEST(InvalidInput, ShapeTooSmall) {
     expect_config_accepted(s, "D = 0.001f on y");
     // One float ulp below: rejected, naming the farthest point.
     s.shape = {{down(limit), 0.0f}};
-    expect_config_rejected(s, Status::shape_too_small, "shape", 0, "radius");
-    Diagnostic d;
-    ASSERT_EQ(validate_vehicle(s.config(), &d), Status::shape_too_small);
+    const Diagnostic d = expect_config_rejected(s, Status::shape_too_small, "shape", 0, "radius");
     EXPECT_EQ(d.value, static_cast<double>(down(limit))) << "the value is D";
     EXPECT_EQ(d.limit, static_cast<double>(limit)) << "the limit is kMinVehicleRadius";
   }
@@ -506,9 +458,7 @@ TEST(InvalidInput, ShapeSizeIsDecidedWithoutRounding) {
 TEST(InvalidInput, BrakingTableEmpty) {
   VehicleSpec s = demo_spec();
   s.braking.clear();
-  expect_config_rejected(s, Status::braking_table_empty, "braking", -1);
-  Diagnostic d;
-  ASSERT_EQ(validate_vehicle(s.config(), &d), Status::braking_table_empty);
+  const Diagnostic d = expect_config_rejected(s, Status::braking_table_empty, "braking", -1);
   EXPECT_EQ(d.value, 0.0) << "the value is the table's size";
   EXPECT_EQ(d.limit, 1.0) << "the limit is the smallest size allowed";
 }
@@ -524,17 +474,23 @@ TEST(InvalidInput, BrakingTableTooLarge) {
   expect_config_rejected(s, Status::braking_table_too_large, "braking", -1);
 }
 
-TEST(InvalidInput, BrakingSpeedNotPositive) {
+/// Each of `values` as the `name` member of the demo vehicle's first measurement is rejected with
+/// `status`; the diagnostic's value is the number given and its limit 0, the bound it must exceed.
+void expect_first_measurement_not_positive(float BrakingMeasurement::*member, const char* name,
+                                           std::initializer_list<float> values, Status status) {
   const VehicleSpec base = demo_spec();
-  for (float v : {0.0f, -0.0f, -1.0f, -kDenorm}) {
+  for (float bad : values) {
     VehicleSpec s = base;
-    s.braking[0].v = v;
-    expect_config_rejected(s, Status::braking_speed_not_positive, "braking", 0, "v");
-    Diagnostic d;
-    (void)validate_vehicle(s.config(), &d);
-    EXPECT_EQ(d.value, static_cast<double>(v));  // the speed found
-    EXPECT_EQ(d.limit, 0.0);                     // the bound it must exceed
+    s.braking[0].*member = bad;
+    const Diagnostic d = expect_config_rejected(s, status, "braking", 0, name);
+    EXPECT_EQ(d.value, static_cast<double>(bad)) << "the value found";
+    EXPECT_EQ(d.limit, 0.0) << "the lower end, which the value must exceed";
   }
+}
+
+TEST(InvalidInput, BrakingSpeedNotPositive) {
+  expect_first_measurement_not_positive(&BrakingMeasurement::v, "v", {0.0f, -0.0f, -1.0f, -kDenorm},
+                                        Status::braking_speed_not_positive);
 }
 
 TEST(InvalidInput, BrakingSpeedTooLow) {
@@ -545,9 +501,7 @@ TEST(InvalidInput, BrakingSpeedTooLow) {
     s.braking = {{limit, 0.0001f}, {2.5f, 1.05f}};  // slopes 0.1, 0.42: convex; s/v = 0.1 s
     expect_config_accepted(s, "v_1 = 0.001f");
     s.braking[0].v = down(limit);
-    expect_config_rejected(s, Status::braking_speed_too_low, "braking", 0, "v");
-    Diagnostic d;
-    ASSERT_EQ(validate_vehicle(s.config(), &d), Status::braking_speed_too_low);
+    const Diagnostic d = expect_config_rejected(s, Status::braking_speed_too_low, "braking", 0, "v");
     EXPECT_EQ(d.value, static_cast<double>(down(limit))) << "the speed found";
     EXPECT_EQ(d.limit, static_cast<double>(limit)) << "the lowest first speed";
   }
@@ -577,9 +531,7 @@ TEST(InvalidInput, BrakingSpeedsNotIncreasing) {
     s.braking[1].v = s.braking[0].v;  // equal
     expect_config_rejected(s, Status::braking_speeds_not_increasing, "braking", 1, "v");
     s.braking[1].v = down(s.braking[0].v);  // one ulp below
-    expect_config_rejected(s, Status::braking_speeds_not_increasing, "braking", 1, "v");
-    Diagnostic d;
-    (void)validate_vehicle(s.config(), &d);
+    const Diagnostic d = expect_config_rejected(s, Status::braking_speeds_not_increasing, "braking", 1, "v");
     EXPECT_EQ(d.value, static_cast<double>(s.braking[1].v));  // the speed found
     EXPECT_EQ(d.limit, static_cast<double>(s.braking[0].v));  // the previous speed it must exceed
     s.braking[1].v = up(s.braking[0].v);  // one ulp above: increasing; slope (1.05 - 0.3) / ulp is huge
@@ -596,24 +548,14 @@ TEST(InvalidInput, BrakingSpeedTooHigh) {
 }
 
 TEST(InvalidInput, BrakingDistanceOutOfRange) {
+  // A distance not above 0 names the lower end of (0, 1000].
+  expect_first_measurement_not_positive(&BrakingMeasurement::s, "s", {0.0f, -0.0f, -0.5f, -kDenorm},
+                                        Status::braking_distance_out_of_range);
   const VehicleSpec base = demo_spec();
-  for (float bad : {0.0f, -0.0f, -0.5f, -kDenorm}) {
-    VehicleSpec s = base;
-    s.braking[0].s = bad;
-    expect_config_rejected(s, Status::braking_distance_out_of_range, "braking", 0, "s");
-    Diagnostic d;
-    (void)validate_vehicle(s.config(), &d);
-    EXPECT_EQ(d.value, static_cast<double>(bad));
-    EXPECT_EQ(d.limit, 0.0) << "a distance not above 0 names the lower end of (0, 1000]";
-  }
   VehicleSpec s = base;
   s.braking[1] = {30.0f, up(1000.0f)};
-  expect_config_rejected(s, Status::braking_distance_out_of_range, "braking", 1, "s");
-  {
-    Diagnostic d;
-    (void)validate_vehicle(s.config(), &d);
-    EXPECT_EQ(d.limit, 1000.0) << "a distance above 1000 m names the upper end";
-  }
+  EXPECT_EQ(expect_config_rejected(s, Status::braking_distance_out_of_range, "braking", 1, "s").limit, 1000.0)
+      << "a distance above 1000 m names the upper end";
   s.braking[1].s = 1000.0f;  // (0, 1000]: the limit itself is in; s/v = 33 s
   expect_config_accepted(s, "s = 1000");
   s = base;
@@ -645,15 +587,12 @@ TEST(InvalidInput, BrakingTableNotConvex) {
   VehicleSpec s = demo_spec();
   // (1, 1), (2, 1.5): slope from the origin 1, then 0.5 < 1 -> not convex at index 1, by 0.5.
   s.braking = {{1.0f, 1.0f}, {2.0f, 1.5f}};
-  expect_config_rejected(s, Status::braking_table_not_convex, "braking", 1, "slope");
-  Diagnostic d;
-  (void)validate_vehicle(s.config(), &d);
+  Diagnostic d = expect_config_rejected(s, Status::braking_table_not_convex, "braking", 1, "slope");
   EXPECT_DOUBLE_EQ(d.value, 0.5);  // the slope found
   EXPECT_DOUBLE_EQ(d.limit, 1.0);  // the previous slope it must not fall below
   // Measurements 2 m/s apart: slopes 0.5 then 0.25; the limit is the previous slope, 1 / 2.
   s.braking = {{2.0f, 1.0f}, {4.0f, 1.5f}};
-  expect_config_rejected(s, Status::braking_table_not_convex, "braking", 1, "slope");
-  (void)validate_vehicle(s.config(), &d);
+  d = expect_config_rejected(s, Status::braking_table_not_convex, "braking", 1, "slope");
   EXPECT_DOUBLE_EQ(d.value, 0.25);
   EXPECT_DOUBLE_EQ(d.limit, 0.5);
   // Equal slopes (collinear with the origin) are convex: accepted.
@@ -664,78 +603,52 @@ TEST(InvalidInput, BrakingTableNotConvex) {
   expect_config_rejected(s, Status::braking_table_not_convex, "braking", 1, "slope");
   // Three entries, the dent at index 2: slopes 0.5, 1, 0.75.
   s.braking = {{1.0f, 0.5f}, {2.0f, 1.5f}, {4.0f, 3.0f}};
-  expect_config_rejected(s, Status::braking_table_not_convex, "braking", 2, "slope");
-  (void)validate_vehicle(s.config(), &d);
+  d = expect_config_rejected(s, Status::braking_table_not_convex, "braking", 2, "slope");
   EXPECT_DOUBLE_EQ(d.value, 0.75);
   EXPECT_DOUBLE_EQ(d.limit, 1.0);
 }
 
-TEST(InvalidInput, LatencyOutOfRange) {
+/// A number of the demo vehicle whose domain is the closed range [lo, hi]: each of `inside` is
+/// accepted; each of `outside` is rejected with `status` naming `field`, the diagnostic's value is
+/// the number given and its limit the end of [lo, hi] that the number is beyond.
+template <class T, class Field>
+void expect_closed_range(Field field_of, std::initializer_list<T> inside, std::initializer_list<T> outside,
+                         Status status, const char* field, double lo, double hi, const char* what) {
   VehicleSpec s = demo_spec();
-  for (float ok : {0.0f, -0.0f, kDenorm, 10.0f}) {
-    s.latency = ok;
-    expect_config_accepted(s, "latency in [0, 10]");
+  for (T ok : inside) {
+    field_of(s) = ok;
+    expect_config_accepted(s, what);
   }
-  for (float bad : {-kDenorm, -1.0f, up(10.0f), 1e30f}) {
-    s.latency = bad;
-    expect_config_rejected(s, Status::latency_out_of_range, "latency", -1);
-    // The limit is the end of [0, 10] s that the latency is beyond.
-    Diagnostic d;
-    (void)validate_vehicle(s.config(), &d);
+  for (T bad : outside) {
+    field_of(s) = bad;
+    const Diagnostic d = expect_config_rejected(s, status, field, -1);
     EXPECT_EQ(d.value, static_cast<double>(bad));
-    EXPECT_EQ(d.limit, bad < 0.0f ? 0.0 : 10.0) << bad;
+    EXPECT_EQ(d.limit, static_cast<double>(bad) < lo ? lo : hi) << bad;
   }
+}
+
+TEST(InvalidInput, LatencyOutOfRange) {
+  expect_closed_range<float>([](VehicleSpec& s) -> float& { return s.latency; }, {0.0f, -0.0f, kDenorm, 10.0f},
+                             {-kDenorm, -1.0f, up(10.0f), 1e30f}, Status::latency_out_of_range, "latency", 0.0, 10.0,
+                             "latency in [0, 10]");
 }
 
 TEST(InvalidInput, ArcSegmentsOutOfRange) {
-  VehicleSpec s = demo_spec();
-  for (std::int32_t ok : {5, 64}) {
-    s.arc_segments = ok;
-    expect_config_accepted(s, "L in [5, 64]");
-  }
-  for (std::int32_t bad : {4, 65, 0, -1, std::numeric_limits<std::int32_t>::min()}) {
-    s.arc_segments = bad;
-    expect_config_rejected(s, Status::arc_segments_out_of_range, "arc_segments", -1);
-    // The limit is the end of [5, 64] that L is beyond.
-    Diagnostic d;
-    (void)validate_vehicle(s.config(), &d);
-    EXPECT_EQ(d.value, static_cast<double>(bad));
-    EXPECT_EQ(d.limit, bad < 5 ? 5.0 : 64.0) << bad;
-  }
+  expect_closed_range<std::int32_t>([](VehicleSpec& s) -> std::int32_t& { return s.arc_segments; }, {5, 64},
+                                    {4, 65, 0, -1, std::numeric_limits<std::int32_t>::min()},
+                                    Status::arc_segments_out_of_range, "arc_segments", 5.0, 64.0, "L in [5, 64]");
 }
 
 TEST(InvalidInput, ScannerUnitOutOfRange) {
-  VehicleSpec s = demo_spec();
-  for (float ok : {1e-6f, 1.0f, 0.001f}) {
-    s.scanner.unit = ok;
-    expect_config_accepted(s, "unit in [1e-6, 1]");
-  }
-  for (float bad : {down(1e-6f), up(1.0f), 0.0f, -0.001f, kDenorm}) {
-    s.scanner.unit = bad;
-    expect_config_rejected(s, Status::scanner_unit_out_of_range, "scanner.unit", -1);
-    // The limit is the end of [1e-6, 1] that the unit is beyond.
-    Diagnostic d;
-    (void)validate_vehicle(s.config(), &d);
-    EXPECT_EQ(d.value, static_cast<double>(bad));
-    EXPECT_EQ(d.limit, bad < 1e-6f ? static_cast<double>(1e-6f) : 1.0) << bad;
-  }
+  expect_closed_range<float>([](VehicleSpec& s) -> float& { return s.scanner.unit; }, {1e-6f, 1.0f, 0.001f},
+                             {down(1e-6f), up(1.0f), 0.0f, -0.001f, kDenorm}, Status::scanner_unit_out_of_range,
+                             "scanner.unit", static_cast<double>(1e-6f), 1.0, "unit in [1e-6, 1]");
 }
 
 TEST(InvalidInput, ScannerSectorsOutOfRange) {
-  VehicleSpec s = demo_spec();
-  for (std::int32_t ok : {1, 4096}) {
-    s.scanner.sectors = ok;
-    expect_config_accepted(s, "N in [1, 4096]");
-  }
-  for (std::int32_t bad : {0, -1, 4097}) {
-    s.scanner.sectors = bad;
-    expect_config_rejected(s, Status::scanner_sectors_out_of_range, "scanner.sectors", -1);
-    // The limit is the end of [1, 4096] that N is beyond.
-    Diagnostic d;
-    (void)validate_vehicle(s.config(), &d);
-    EXPECT_EQ(d.value, static_cast<double>(bad));
-    EXPECT_EQ(d.limit, bad < 1 ? 1.0 : 4096.0) << bad;
-  }
+  expect_closed_range<std::int32_t>([](VehicleSpec& s) -> std::int32_t& { return s.scanner.sectors; }, {1, 4096},
+                                    {0, -1, 4097}, Status::scanner_sectors_out_of_range, "scanner.sectors", 1.0,
+                                    4096.0, "N in [1, 4096]");
 }
 
 TEST(InvalidInput, ScannerFovOutOfRange) {
@@ -842,14 +755,17 @@ TEST(InvalidInput, VelocityIntervalReversed) {
   EXPECT_EQ(d.limit, static_cast<double>(0.1f));
 }
 
-/// Table v_m = 20 m/s (1.5 v_m = 30 = the speed limit) and L = 16, so the speed and turn-rate
-/// limits can be reached without hitting the table or arc limits first.
-VehicleSpec fast_spec() {
+/// The demo vehicle without its scanner, with the braking table `braking` and L = `arc_segments`.
+VehicleSpec demo_with_table(std::vector<BrakingMeasurement> braking, std::int32_t arc_segments) {
   VehicleSpec s = no_scanner(demo_spec());
-  s.braking = {{20.0f, 20.0f}};
-  s.arc_segments = 16;
+  s.braking = std::move(braking);
+  s.arc_segments = arc_segments;
   return s;
 }
+
+/// Table v_m = 20 m/s (1.5 v_m = 30 = the speed limit) and L = 16, so the speed and turn-rate
+/// limits can be reached without hitting the table or arc limits first.
+VehicleSpec fast_spec() { return demo_with_table({{20.0f, 20.0f}}, 16); }
 
 TEST(InvalidInput, SpeedOutOfRange) {
   auto vehicle = prepare(fast_spec());
@@ -896,13 +812,14 @@ TEST(InvalidInput, SpeedBeyondBrakingTable) {
   EXPECT_EQ(braking_model(*vehicle, 3.75f, 0.0f, &c, &d), Status::safe);
 }
 
+/// Table (1, 10) and L = 5, the fewest: the arc limit 5 pi/2 and the one-turn range are reached
+/// at turn rates below the speed limits.
+VehicleSpec few_segments_spec() { return demo_with_table({{1.0f, 10.0f}}, 5); }
+
 TEST(InvalidInput, ArcSegmentsTooFew) {
   // Table (1, 10): tau = 10 s for u <= 1; latency 0.1; L = 5: |alpha| must stay below
   // 5 pi/2 = 7.854. w = 0.8: u = 0.54 * 0.8 < 1, alpha = 0.8 * 10.1 = 8.08 -> too few segments.
-  VehicleSpec spec = no_scanner(demo_spec());
-  spec.braking = {{1.0f, 10.0f}};
-  spec.arc_segments = 5;
-  auto vehicle = prepare(spec);
+  auto vehicle = prepare(few_segments_spec());
   ASSERT_NE(vehicle, nullptr);
   expect_cycle_rejected(*vehicle, {0.0f, 0.0f, 0.0f, 0.8f}, Status::arc_segments_too_few, "alpha", 1);
   expect_cycle_rejected(*vehicle, {0.0f, 0.0f, -0.8f, 0.0f}, Status::arc_segments_too_few, "alpha", 0);
@@ -926,10 +843,7 @@ TEST(InvalidInput, BrakingAngleRangeTooWide) {
   // Table (1, 10): tau = 10 s for u <= 1; latency 0.1, L = 5. w in [-0.7, 0.7]: alpha in
   // [-7.07, 7.07], each end below 5 pi/2 = 7.854, but the range 14.14 rad is more than one turn
   // (kMaxAngleRange = 2 pi). w in [-0.31, 0.31]: range 2 * 3.131 = 6.262 < 6.283, accepted.
-  VehicleSpec spec = no_scanner(demo_spec());
-  spec.braking = {{1.0f, 10.0f}};
-  spec.arc_segments = 5;
-  auto vehicle = prepare(spec);
+  auto vehicle = prepare(few_segments_spec());
   ASSERT_NE(vehicle, nullptr);
   expect_cycle_rejected(*vehicle, {0.0f, 0.0f, -0.7f, 0.7f}, Status::braking_angle_range_too_wide, "alpha", -1);
   expect_cycle_safe(*vehicle, {0.0f, 0.0f, -0.31f, 0.31f}, "alpha range 6.262");
@@ -1160,13 +1074,7 @@ TEST(InvalidInput, EdgeInputsRaiseNoFloatingPointException) {
       {"beyond the table", demo, table, 0.1f, 8, full, {-3.75f, 3.8f, -20, 20}},
   };
   for (const Scene& sc : scenes) {
-    VehicleSpec spec;
-    spec.shape = sc.shape;
-    spec.braking = sc.braking;
-    spec.latency = sc.latency;
-    spec.arc_segments = sc.arc_segments;
-    spec.has_scanner = true;
-    spec.scanner = sc.scanner;
+    const VehicleSpec spec = with_scanner(paper_spec(sc.shape, sc.braking, sc.latency, sc.arc_segments), sc.scanner);
     auto vehicle = std::make_unique<Vehicle>();
     std::feclearexcept(FE_ALL_EXCEPT);
     const Status prepared = prepare_vehicle(spec.config(), vehicle.get());

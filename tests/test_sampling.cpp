@@ -347,11 +347,7 @@ TEST(Sampling, DemoZonesAgainstTheirHull) {
   // SC-1 on the demo vehicle: compute_zone's hull and q define A(hull; q); its scan must cover the
   // exact extent of that set in every sector and exceed it by at most 0.2 % + 1 unit.
   const scenes::DemoVehicle demo;
-  VehicleSpec spec;
-  spec.shape = demo.shape;
-  spec.braking = demo.braking;
-  spec.latency = demo.latency;
-  spec.arc_segments = demo.arc_segments;
+  const VehicleSpec spec = demo_paper_spec();
   const VelocityBox boxes[] = {scenes::demo_velocity_box(), {1.96f, 2.04f, -0.04f, 0.04f},
                                {-0.02f, 0.02f, 0.9f, 1.1f}, {-1.0f, -0.9f, -0.1f, 0.1f}};
   for (const VelocityBox& vb : boxes) {

@@ -14,11 +14,13 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "reference/owned_config.hpp"
 #include "sams/pipeline.hpp"
 #include "sams/vehicle.hpp"
+#include "scenes/demo_vehicle.hpp"
 
 namespace sams::test {
 
@@ -60,6 +62,31 @@ inline std::unique_ptr<Vehicle> prepare(const VehicleSpec& spec) {
     return nullptr;
   }
   return vehicle;
+}
+
+/// A configuration of the paper's model alone (SPEC §1): footprint, braking table, latency and L;
+/// no scanner and no physics.
+inline VehicleSpec paper_spec(std::vector<Vec2> shape, std::vector<BrakingMeasurement> braking, float latency,
+                              std::int32_t arc_segments) {
+  VehicleSpec v;
+  v.shape = std::move(shape);
+  v.braking = std::move(braking);
+  v.latency = latency;
+  v.arc_segments = arc_segments;
+  return v;
+}
+
+/// `v` with `scanner` mounted.
+inline VehicleSpec with_scanner(VehicleSpec v, const ScannerConfig& scanner) {
+  v.has_scanner = true;
+  v.scanner = scanner;
+  return v;
+}
+
+/// The demo vehicle (scenes/demo.json) without its scanner and its physics.
+inline VehicleSpec demo_paper_spec() {
+  const scenes::DemoVehicle demo;
+  return paper_spec(demo.shape, demo.braking, demo.latency, demo.arc_segments);
 }
 
 /// The step-1 test table: (1, 0.5), (2, 1.5), (4, 5); slopes 0.5, 1, 1.75 (convex), every number
