@@ -32,7 +32,9 @@ float up(float x) { return std::nextafter(x, kInf); }
 float down(float x) { return std::nextafter(x, -kInf); }
 
 /// The demo vehicle with its scanner (SPEC §5 example).
-VehicleSpec demo_spec() { return with_scanner(demo_paper_spec(), scenes::DemoVehicle{}.scanner); }
+VehicleSpec demo_spec() {
+  return with_scanner(demo_paper_spec(), scenes::DemoVehicle{}.scanner);
+}
 
 VehicleSpec no_scanner(VehicleSpec v) {
   v.has_scanner = false;
@@ -71,8 +73,8 @@ void expect_diagnostic(const Diagnostic& d, Status status, const char* field, st
 
 /// validate_vehicle and prepare_vehicle both reject; prepare leaves the vehicle untouched.
 /// Returns validate_vehicle's diagnostic, for the callers that check its value and limit too.
-Diagnostic expect_config_rejected(const VehicleSpec& spec, Status status, const char* field, std::int32_t index,
-                                  const char* member = nullptr) {
+Diagnostic expect_config_rejected(const VehicleSpec& spec, Status status, const char* field,
+                                  std::int32_t index, const char* member = nullptr) {
   Diagnostic d;
   EXPECT_EQ(validate_vehicle(spec.config(), &d), status) << status_name(status);
   expect_diagnostic(d, status, field, index, member);
@@ -628,27 +630,29 @@ void expect_closed_range(Field field_of, std::initializer_list<T> inside, std::i
 }
 
 TEST(InvalidInput, LatencyOutOfRange) {
-  expect_closed_range<float>([](VehicleSpec& s) -> float& { return s.latency; }, {0.0f, -0.0f, kDenorm, 10.0f},
-                             {-kDenorm, -1.0f, up(10.0f), 1e30f}, Status::latency_out_of_range, "latency", 0.0, 10.0,
-                             "latency in [0, 10]");
+  expect_closed_range<float>([](VehicleSpec& s) -> float& { return s.latency; },
+                             {0.0f, -0.0f, kDenorm, 10.0f}, {-kDenorm, -1.0f, up(10.0f), 1e30f},
+                             Status::latency_out_of_range, "latency", 0.0, 10.0, "latency in [0, 10]");
 }
 
 TEST(InvalidInput, ArcSegmentsOutOfRange) {
   expect_closed_range<std::int32_t>([](VehicleSpec& s) -> std::int32_t& { return s.arc_segments; }, {5, 64},
                                     {4, 65, 0, -1, std::numeric_limits<std::int32_t>::min()},
-                                    Status::arc_segments_out_of_range, "arc_segments", 5.0, 64.0, "L in [5, 64]");
+                                    Status::arc_segments_out_of_range, "arc_segments", 5.0, 64.0,
+                                    "L in [5, 64]");
 }
 
 TEST(InvalidInput, ScannerUnitOutOfRange) {
   expect_closed_range<float>([](VehicleSpec& s) -> float& { return s.scanner.unit; }, {1e-6f, 1.0f, 0.001f},
-                             {down(1e-6f), up(1.0f), 0.0f, -0.001f, kDenorm}, Status::scanner_unit_out_of_range,
-                             "scanner.unit", static_cast<double>(1e-6f), 1.0, "unit in [1e-6, 1]");
+                             {down(1e-6f), up(1.0f), 0.0f, -0.001f, kDenorm},
+                             Status::scanner_unit_out_of_range, "scanner.unit", static_cast<double>(1e-6f),
+                             1.0, "unit in [1e-6, 1]");
 }
 
 TEST(InvalidInput, ScannerSectorsOutOfRange) {
-  expect_closed_range<std::int32_t>([](VehicleSpec& s) -> std::int32_t& { return s.scanner.sectors; }, {1, 4096},
-                                    {0, -1, 4097}, Status::scanner_sectors_out_of_range, "scanner.sectors", 1.0,
-                                    4096.0, "N in [1, 4096]");
+  expect_closed_range<std::int32_t>([](VehicleSpec& s) -> std::int32_t& { return s.scanner.sectors; },
+                                    {1, 4096}, {0, -1, 4097}, Status::scanner_sectors_out_of_range,
+                                    "scanner.sectors", 1.0, 4096.0, "N in [1, 4096]");
 }
 
 TEST(InvalidInput, ScannerFovOutOfRange) {
@@ -765,7 +769,9 @@ VehicleSpec demo_with_table(std::vector<BrakingMeasurement> braking, std::int32_
 
 /// Table v_m = 20 m/s (1.5 v_m = 30 = the speed limit) and L = 16, so the speed and turn-rate
 /// limits can be reached without hitting the table or arc limits first.
-VehicleSpec fast_spec() { return demo_with_table({{20.0f, 20.0f}}, 16); }
+VehicleSpec fast_spec() {
+  return demo_with_table({{20.0f, 20.0f}}, 16);
+}
 
 TEST(InvalidInput, SpeedOutOfRange) {
   auto vehicle = prepare(fast_spec());
@@ -814,7 +820,9 @@ TEST(InvalidInput, SpeedBeyondBrakingTable) {
 
 /// Table (1, 10) and L = 5, the fewest: the arc limit 5 pi/2 and the one-turn range are reached
 /// at turn rates below the speed limits.
-VehicleSpec few_segments_spec() { return demo_with_table({{1.0f, 10.0f}}, 5); }
+VehicleSpec few_segments_spec() {
+  return demo_with_table({{1.0f, 10.0f}}, 5);
+}
 
 TEST(InvalidInput, ArcSegmentsTooFew) {
   // Table (1, 10): tau = 10 s for u <= 1; latency 0.1; L = 5: |alpha| must stay below
@@ -1074,7 +1082,8 @@ TEST(InvalidInput, EdgeInputsRaiseNoFloatingPointException) {
       {"beyond the table", demo, table, 0.1f, 8, full, {-3.75f, 3.8f, -20, 20}},
   };
   for (const Scene& sc : scenes) {
-    const VehicleSpec spec = with_scanner(paper_spec(sc.shape, sc.braking, sc.latency, sc.arc_segments), sc.scanner);
+    const VehicleSpec spec =
+        with_scanner(paper_spec(sc.shape, sc.braking, sc.latency, sc.arc_segments), sc.scanner);
     auto vehicle = std::make_unique<Vehicle>();
     std::feclearexcept(FE_ALL_EXCEPT);
     const Status prepared = prepare_vehicle(spec.config(), vehicle.get());
