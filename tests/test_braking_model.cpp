@@ -220,6 +220,24 @@ void expect_upper(float actual, double exact, const char* what) {
   EXPECT_GE(actual, exact) << what << digits(actual, exact) << " (the box must contain it, BM-2)";
   EXPECT_LE(actual, exact + kBoxRel * std::abs(exact) + 1e-30) << what << digits(actual, exact);
 }
+/// Each end of the box close to and outside its hand value: [s_min, s_max] around [s_lo, s_hi],
+/// [alpha_min, alpha_max] around [alpha_lo, alpha_hi].
+void expect_box_near(const BrakingBox& box, double s_lo, double s_hi, double alpha_lo, double alpha_hi) {
+  expect_lower(box.s_min, s_lo, "s_min");
+  expect_upper(box.s_max, s_hi, "s_max");
+  expect_lower(box.alpha_min, alpha_lo, "alpha_min");
+  expect_upper(box.alpha_max, alpha_hi, "alpha_max");
+}
+
+/// Step 1* accepts vb, each end of its box is near the hand value given and outside it, and the
+/// box contains BM on a grid over vb.
+void expect_interval(const Vehicle& vehicle, const VelocityBox& vb, double s_lo, double s_hi, double alpha_lo,
+                     double alpha_hi) {
+  BrakingBox box;
+  ASSERT_EQ(braking_model_interval(vehicle, vb, &box), Status::safe);
+  expect_box_near(box, s_lo, s_hi, alpha_lo, alpha_hi);
+  expect_box_contains_grid(box, vb);
+}
 
 // REQ: BM-2
 TEST_F(BrakingModel, BoxNeedsTheZeroTurnRateCandidate) {
@@ -267,14 +285,8 @@ TEST_F(BrakingModel, BoxWithZeroInBothIntervals) {
   // v in [-1, 2], w in [-1, 1]: nine candidates. |s| and |alpha| grow with |v| and |w|
   // (tau is nondecreasing in u), so s_min = BM(-1, +-1).s, s_max = BM(2, +-1).s,
   // alpha_max = BM(2, 1).alpha, alpha_min = BM(2, -1).alpha = -alpha_max.
-  const VelocityBox vb{-1.0f, 2.0f, -1.0f, 1.0f};
-  BrakingBox box;
-  ASSERT_EQ(braking_model_interval(*vehicle_, vb, &box), Status::safe);
-  expect_lower(box.s_min, bm_hand(-1.0, 1.0).s, "s_min");
-  expect_upper(box.s_max, bm_hand(2.0, 1.0).s, "s_max");
-  expect_lower(box.alpha_min, bm_hand(2.0, -1.0).alpha, "alpha_min");
-  expect_upper(box.alpha_max, bm_hand(2.0, 1.0).alpha, "alpha_max");
-  expect_box_contains_grid(box, vb);
+  expect_interval(*vehicle_, {-1.0f, 2.0f, -1.0f, 1.0f}, bm_hand(-1.0, 1.0).s, bm_hand(2.0, 1.0).s,
+                  bm_hand(2.0, -1.0).alpha, bm_hand(2.0, 1.0).alpha);
 }
 
 // REQ: BM-2
@@ -282,16 +294,9 @@ TEST_F(BrakingModel, BoxWithoutZeroCandidates) {
   // v in [1.5, 3], w in [0.2, 0.6]: no 0 inside; s and alpha grow with v and w here, so the
   // extremes are the corners: s_min = BM(1.5, .2).s, s_max = BM(3, .6).s,
   // alpha_min = BM(1.5, .2).alpha, alpha_max = BM(3, .6).alpha.
-  const VelocityBox vb{1.5f, 3.0f, 0.2f, 0.6f};
-  BrakingBox box;
-  ASSERT_EQ(braking_model_interval(*vehicle_, vb, &box), Status::safe);
   const Bm lo = bm_hand(1.5, double(0.2f));
   const Bm hi = bm_hand(3.0, double(0.6f));
-  expect_lower(box.s_min, lo.s, "s_min");
-  expect_upper(box.s_max, hi.s, "s_max");
-  expect_lower(box.alpha_min, lo.alpha, "alpha_min");
-  expect_upper(box.alpha_max, hi.alpha, "alpha_max");
-  expect_box_contains_grid(box, vb);
+  expect_interval(*vehicle_, {1.5f, 3.0f, 0.2f, 0.6f}, lo.s, hi.s, lo.alpha, hi.alpha);
 }
 
 // REQ: BM-2
@@ -351,10 +356,7 @@ TEST_F(BrakingModel, BoxOfAPointIsTheBmOfThatPoint) {
   BrakingBox box;
   ASSERT_EQ(braking_model_interval(*vehicle_, vb, &box), Status::safe);
   const Bm b = bm_hand(1.5, double(1.6f));
-  expect_lower(box.s_min, b.s, "s_min");
-  expect_upper(box.s_max, b.s, "s_max");
-  expect_lower(box.alpha_min, b.alpha, "alpha_min");
-  expect_upper(box.alpha_max, b.alpha, "alpha_max");
+  expect_box_near(box, b.s, b.s, b.alpha, b.alpha);
 }
 
 // REQ: BM-2
