@@ -46,8 +46,18 @@ void* checked(void* p) {
   return p;
 }
 
-void* aligned(std::size_t size, std::align_val_t al) {
+/// The allocations and the release behind every replaced C++ operator, counted.
+void* counted_new(std::size_t size) {
+  count_allocation();
+  return __libc_malloc(size == 0 ? 1 : size);
+}
+void* counted_aligned_new(std::size_t size, std::align_val_t al) {
+  count_allocation();
   return __libc_memalign(static_cast<std::size_t>(al), size == 0 ? 1 : size);
+}
+void counted_delete(void* p) noexcept {
+  count_deallocation(p);
+  __libc_free(p);
 }
 
 }  // namespace
@@ -96,86 +106,33 @@ void* pvalloc(std::size_t size) noexcept {
 }
 
 // ----- C++ allocation API -----------------------------------------------------------------------------
-void* operator new(std::size_t size) {
-  count_allocation();
-  return checked(__libc_malloc(size == 0 ? 1 : size));
-}
-void* operator new[](std::size_t size) {
-  count_allocation();
-  return checked(__libc_malloc(size == 0 ? 1 : size));
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  count_allocation();
-  return __libc_malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  count_allocation();
-  return __libc_malloc(size == 0 ? 1 : size);
-}
-void* operator new(std::size_t size, std::align_val_t al) {
-  count_allocation();
-  return checked(aligned(size, al));
-}
-void* operator new[](std::size_t size, std::align_val_t al) {
-  count_allocation();
-  return checked(aligned(size, al));
-}
+// Every form the language lets a program replace, each one line over the counted helpers above.
+// clang-format off
+void* operator new(std::size_t size) { return checked(counted_new(size)); }
+void* operator new[](std::size_t size) { return checked(counted_new(size)); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return counted_new(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return counted_new(size); }
+void* operator new(std::size_t size, std::align_val_t al) { return checked(counted_aligned_new(size, al)); }
+void* operator new[](std::size_t size, std::align_val_t al) { return checked(counted_aligned_new(size, al)); }
 void* operator new(std::size_t size, std::align_val_t al, const std::nothrow_t&) noexcept {
-  count_allocation();
-  return aligned(size, al);
+  return counted_aligned_new(size, al);
 }
 void* operator new[](std::size_t size, std::align_val_t al, const std::nothrow_t&) noexcept {
-  count_allocation();
-  return aligned(size, al);
+  return counted_aligned_new(size, al);
 }
-void operator delete(void* p) noexcept {
-  count_deallocation(p);
-  __libc_free(p);
-}
-void operator delete[](void* p) noexcept {
-  count_deallocation(p);
-  __libc_free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  count_deallocation(p);
-  __libc_free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  count_deallocation(p);
-  __libc_free(p);
-}
-void operator delete(void* p, const std::nothrow_t&) noexcept {
-  count_deallocation(p);
-  __libc_free(p);
-}
-void operator delete[](void* p, const std::nothrow_t&) noexcept {
-  count_deallocation(p);
-  __libc_free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  count_deallocation(p);
-  __libc_free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  count_deallocation(p);
-  __libc_free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  count_deallocation(p);
-  __libc_free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  count_deallocation(p);
-  __libc_free(p);
-}
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept {
-  count_deallocation(p);
-  __libc_free(p);
-}
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
-  count_deallocation(p);
-  __libc_free(p);
-}
+void operator delete(void* p) noexcept { counted_delete(p); }
+void operator delete[](void* p) noexcept { counted_delete(p); }
+void operator delete(void* p, std::size_t) noexcept { counted_delete(p); }
+void operator delete[](void* p, std::size_t) noexcept { counted_delete(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { counted_delete(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { counted_delete(p); }
+void operator delete(void* p, std::align_val_t) noexcept { counted_delete(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { counted_delete(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { counted_delete(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { counted_delete(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { counted_delete(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { counted_delete(p); }
+// clang-format on
 
 namespace sams::test {
 namespace {
