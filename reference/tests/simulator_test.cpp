@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -408,33 +409,45 @@ void expect_holds(const char* what, const SimVehicle& veh) {
   }
 }
 
+/// A brake layout of bm3_grid.hpp under a name for the messages.
+struct Layout {
+  const char* what;
+  const std::vector<BrakeSpec>& brakes;
+};
+
+/// expect_holds for each layout, its brakes all of `kind` and their constants summing to `total`.
+void expect_holds_for(BrakeKind kind, double total, std::initializer_list<Layout> layouts) {
+  for (const Layout& layout : layouts) expect_holds(layout.what, vehicle_with(kind, layout.brakes, total));
+}
+
 // REQ: BM-3
 TEST(BM3, CoulombBrakesOnTheAxleNeverExceedTheModel) {
-  expect_holds("coulomb axle (0, +-0.25)", vehicle_with(BrakeKind::coulomb, kAxle, 240));
-  expect_holds("coulomb wide axle (0, +-0.3)", vehicle_with(BrakeKind::coulomb, kWideAxle, 240));
+  expect_holds_for(BrakeKind::coulomb, 240,
+                   {{"coulomb axle (0, +-0.25)", kAxle}, {"coulomb wide axle (0, +-0.3)", kWideAxle}});
 }
 
 // REQ: BM-3
 TEST(BM3, CoulombFrontBackAndCornerBrakesNeverExceedTheModel) {
-  expect_holds("coulomb front/back (0.3, 0), (-0.2, 0)", vehicle_with(BrakeKind::coulomb, kFrontBack, 240));
-  expect_holds("coulomb four corners", vehicle_with(BrakeKind::coulomb, kCorners, 240));
-  expect_holds("coulomb front axle (0.35, +-0.25)", vehicle_with(BrakeKind::coulomb, kFrontAxle, 240));
+  expect_holds_for(BrakeKind::coulomb, 240,
+                   {{"coulomb front/back (0.3, 0), (-0.2, 0)", kFrontBack},
+                    {"coulomb four corners", kCorners},
+                    {"coulomb front axle (0.35, +-0.25)", kFrontAxle}});
 }
 
 // REQ: BM-3
 TEST(BM3, PowerBrakesNeverExceedTheModelWhenTheMassIsCentredOnTheXAxis) {
-  expect_holds("power axle", vehicle_with(BrakeKind::power, kAxle, 600));
-  expect_holds("power front/back", vehicle_with(BrakeKind::power, kFrontBack, 600));
-  expect_holds("power four corners", vehicle_with(BrakeKind::power, kCorners, 600));
+  expect_holds_for(BrakeKind::power, 600,
+                   {{"power axle", kAxle}, {"power front/back", kFrontBack}, {"power four corners", kCorners}});
 }
 
 // REQ: BM-3
 TEST(BM3, ProportionalBrakesOutsideTheRadiusOfGyrationNeverExceedTheModel) {
   // Holds when sum k_i |b_i|^2 / K >= mean |p|^2 (0.0808 m^2 here) and the brakes' k-weighted
   // centroid has the footprint centroid's y (see BM3Finding.A3a_ProportionalBrakes...).
-  expect_holds("proportional wide axle (0, +-0.3)", vehicle_with(BrakeKind::proportional, kWideAxle, 96));
-  expect_holds("proportional four corners", vehicle_with(BrakeKind::proportional, kCorners, 96));
-  expect_holds("proportional front axle (0.35, +-0.25)", vehicle_with(BrakeKind::proportional, kFrontAxle, 96));
+  expect_holds_for(BrakeKind::proportional, 96,
+                   {{"proportional wide axle (0, +-0.3)", kWideAxle},
+                    {"proportional four corners", kCorners},
+                    {"proportional front axle (0.35, +-0.25)", kFrontAxle}});
 }
 
 // ---------------------------------------------------------------------------------------------
