@@ -190,10 +190,11 @@ def main(argv: list[str]) -> int:
         return 2
     roots = {name: DEFAULT_ROOTS.get(name, name) for name in argv[3:]} or None
     try:
-        print(json.dumps(bounds(Path(argv[1]), Path(argv[2]), roots), indent=2))
+        by_function = bounds(Path(argv[1]), Path(argv[2]), roots)
     except StackError as e:
         print(f"stack_bound: {e}", file=sys.stderr)
         return 1
+    print(json.dumps(by_function, indent=2))
     return 0
 
 
