@@ -44,6 +44,14 @@ void put_value(TextSink& out, const char* scene, const char* what, float value) 
   out.put('\n');
 }
 
+/// Prints `<scene> <call> <status>`; true when the call returned safe.
+bool put_status(TextSink& out, const char* scene, const char* call, Status status) {
+  put_label(out, scene, call);
+  out.put(status_name(status));
+  out.put('\n');
+  return status == Status::safe;
+}
+
 void put_points(TextSink& out, const char* scene, const char* what, std::span<const Vec2> points) {
   put_label(out, scene, what);
   out.put(".count ");
@@ -150,10 +158,7 @@ int run_fixed_scenes() {
     config.scanner = scene.scanner;
     PrepareCall prepare{&config, Status::safe};
     const std::uint32_t prepare_stack = board_measure_stack(sams_target_run_prepare, &prepare);
-    put_label(out, name, "prepare ");
-    out.put(status_name(prepare.status));
-    out.put('\n');
-    if (prepare.status != Status::safe) {
+    if (!put_status(out, name, "prepare ", prepare.status)) {
       ++failures;
       continue;
     }
@@ -161,10 +166,7 @@ int run_fixed_scenes() {
     const std::uint32_t zone_stack = board_measure_stack(sams_target_run_zone, &zone);
     // Instructions of one cycle: the same call again.
     const std::uint64_t cycle = instructions_of([&] { sams_target_run_zone(&zone); });
-    put_label(out, name, "compute ");
-    out.put(status_name(zone.status));
-    out.put('\n');
-    if (zone.status != Status::safe) {
+    if (!put_status(out, name, "compute ", zone.status)) {
       ++failures;
       continue;
     }
