@@ -91,6 +91,20 @@ sams_status unprepared(sams_diagnostic* why) {
   return finish(sams::detail::reject(&d, sams::Status::shape_empty, "vehicle", -1, nullptr, 0.0, 1.0), d, why);
 }
 
+// The frame of every call on a prepared vehicle: an unprepared one is rejected before the core
+// is called; otherwise step(vehicle, &diagnostic) calls it (and copies its results out on
+// safe), and its status and diagnostic are returned.
+template <class Step>
+sams_status on_prepared(const sams_vehicle* vehicle, sams_diagnostic* why, Step step) {
+  const sams::Vehicle* v = vehicle_of(vehicle);
+  if (v == nullptr) {
+    return unprepared(why);
+  }
+  sams::Diagnostic d;
+  const sams::Status st = step(*v, &d);
+  return finish(st, d, why);
+}
+
 sams::VehicleConfig to_cpp(const sams_vehicle_config& c) {
   sams::VehicleConfig out;
   out.shape = view<const sams::Vec2>(c.shape, c.shape_count);
@@ -109,6 +123,7 @@ sams::VehicleConfig to_cpp(const sams_vehicle_config& c) {
 
 sams_braking_box to_c(const sams::BrakingBox& b) { return {b.s_min, b.s_max, b.alpha_min, b.alpha_max}; }
 sams::BrakingBox to_cpp(const sams_braking_box& b) { return {b.s_min, b.s_max, b.alpha_min, b.alpha_max}; }
+sams::VelocityBox to_cpp(const sams_velocity_box& b) { return {b.v_min, b.v_max, b.w_min, b.w_max}; }
 sams_buffer_radius to_c(const sams::BufferRadius& r) { return {r.q_a, r.q_b, r.q_num, r.q}; }
 
 }  // namespace
@@ -149,69 +164,53 @@ sams_status sams_prepare_vehicle(const sams_vehicle_config* config, sams_vehicle
 sams_status sams_compute_zone(const sams_vehicle* vehicle, const sams_velocity_box* velocity,
                               const sams_zone_buffers* buffers, sams_zone* zone, sams_diagnostic* why) {
   *zone = sams_zone{};
-  const sams::Vehicle* v = vehicle_of(vehicle);
-  if (v == nullptr) {
-    return unprepared(why);
-  }
-  const sams::ZoneBuffers b{points_view(buffers->points, buffers->points_capacity),
-                            points_view(buffers->scratch, buffers->scratch_capacity),
-                            points_view(buffers->hull, buffers->hull_capacity),
-                            view<sams::SamplingVertexOf<float>>(buffers->sampling, buffers->sampling_capacity),
-                            std::span<std::int32_t>(buffers->scan, count_of(buffers->scan_capacity))};
-  sams::Zone z;
-  sams::Diagnostic d;
-  const sams::Status st = sams::compute_zone(
-      *v, sams::VelocityBox{velocity->v_min, velocity->v_max, velocity->w_min, velocity->w_max}, b, &z, &d);
-  if (st == sams::Status::safe) {
-    *zone = sams_zone{to_c(z.box), to_c(z.radius), z.point_count, z.hull_count, z.scan_count};
-  }
-  return finish(st, d, why);
+  return on_prepared(vehicle, why, [&](const sams::Vehicle& v, sams::Diagnostic* d) {
+    const sams::ZoneBuffers b{points_view(buffers->points, buffers->points_capacity),
+                              points_view(buffers->scratch, buffers->scratch_capacity),
+                              points_view(buffers->hull, buffers->hull_capacity),
+                              view<sams::SamplingVertexOf<float>>(buffers->sampling, buffers->sampling_capacity),
+                              std::span<std::int32_t>(buffers->scan, count_of(buffers->scan_capacity))};
+    sams::Zone z;
+    const sams::Status st = sams::compute_zone(v, to_cpp(*velocity), b, &z, d);
+    if (st == sams::Status::safe) {
+      *zone = sams_zone{to_c(z.box), to_c(z.radius), z.point_count, z.hull_count, z.scan_count};
+    }
+    return st;
+  });
 }
 
 sams_status sams_braking_model(const sams_vehicle* vehicle, float v, float w, sams_braking_config* out,
                                sams_diagnostic* why) {
   *out = sams_braking_config{};
-  const sams::Vehicle* veh = vehicle_of(vehicle);
-  if (veh == nullptr) {
-    return unprepared(why);
-  }
-  sams::BrakingConfig c;
-  sams::Diagnostic d;
-  const sams::Status st = sams::braking_model(*veh, v, w, &c, &d);
-  if (st == sams::Status::safe) {
-    *out = sams_braking_config{c.s, c.alpha};
-  }
-  return finish(st, d, why);
+  return on_prepared(vehicle, why, [&](const sams::Vehicle& veh, sams::Diagnostic* d) {
+    sams::BrakingConfig c;
+    const sams::Status st = sams::braking_model(veh, v, w, &c, d);
+    if (st == sams::Status::safe) {
+      *out = sams_braking_config{c.s, c.alpha};
+    }
+    return st;
+  });
 }
 
 sams_status sams_braking_model_interval(const sams_vehicle* vehicle, const sams_velocity_box* velocity,
                                         sams_braking_box* out, sams_diagnostic* why) {
   *out = sams_braking_box{};
-  const sams::Vehicle* v = vehicle_of(vehicle);
-  if (v == nullptr) {
-    return unprepared(why);
-  }
-  sams::BrakingBox box;
-  sams::Diagnostic d;
-  const sams::Status st = sams::braking_model_interval(
-      *v, sams::VelocityBox{velocity->v_min, velocity->v_max, velocity->w_min, velocity->w_max}, &box, &d);
-  if (st == sams::Status::safe) {
-    *out = to_c(box);
-  }
-  return finish(st, d, why);
+  return on_prepared(vehicle, why, [&](const sams::Vehicle& v, sams::Diagnostic* d) {
+    sams::BrakingBox box;
+    const sams::Status st = sams::braking_model_interval(v, to_cpp(*velocity), &box, d);
+    if (st == sams::Status::safe) {
+      *out = to_c(box);
+    }
+    return st;
+  });
 }
 
 sams_status sams_safety_zone(const sams_vehicle* vehicle, const sams_braking_config* config,
                              sams_vec2* out, int32_t capacity, int32_t* count, sams_diagnostic* why) {
   *count = 0;
-  const sams::Vehicle* v = vehicle_of(vehicle);
-  if (v == nullptr) {
-    return unprepared(why);
-  }
-  sams::Diagnostic d;
-  const sams::Status st =
-      sams::safety_zone(*v, sams::BrakingConfig{config->s, config->alpha}, points_view(out, capacity), count, &d);
-  return finish(st, d, why);
+  return on_prepared(vehicle, why, [&](const sams::Vehicle& v, sams::Diagnostic* d) {
+    return sams::safety_zone(v, sams::BrakingConfig{config->s, config->alpha}, points_view(out, capacity), count, d);
+  });
 }
 
 sams_status sams_safety_zone_interval(const sams_vehicle* vehicle, const sams_braking_box* box,
@@ -219,17 +218,14 @@ sams_status sams_safety_zone_interval(const sams_vehicle* vehicle, const sams_br
                                       sams_buffer_radius* radius, sams_diagnostic* why) {
   *count = 0;
   *radius = sams_buffer_radius{};
-  const sams::Vehicle* v = vehicle_of(vehicle);
-  if (v == nullptr) {
-    return unprepared(why);
-  }
-  sams::BufferRadius r;
-  sams::Diagnostic d;
-  const sams::Status st = sams::safety_zone_interval(*v, to_cpp(*box), points_view(out, capacity), count, &r, &d);
-  if (st == sams::Status::safe) {
-    *radius = to_c(r);
-  }
-  return finish(st, d, why);
+  return on_prepared(vehicle, why, [&](const sams::Vehicle& v, sams::Diagnostic* d) {
+    sams::BufferRadius r;
+    const sams::Status st = sams::safety_zone_interval(v, to_cpp(*box), points_view(out, capacity), count, &r, d);
+    if (st == sams::Status::safe) {
+      *radius = to_c(r);
+    }
+    return st;
+  });
 }
 
 sams_status sams_convex_hull(const sams_vec2* points, int32_t count, sams_vec2* scratch,
@@ -255,22 +251,15 @@ sams_status sams_convex_hull(const sams_vec2* points, int32_t count, sams_vec2* 
 sams_status sams_sampling(const sams_vehicle* vehicle, const sams_vec2* hull, int32_t hull_count, float q,
                           sams_sampling_vertex* work, int32_t work_capacity, int32_t* scan,
                           int32_t scan_capacity, sams_diagnostic* why) {
-  const sams::Vehicle* v = vehicle_of(vehicle);
-  if (v == nullptr) {
-    return unprepared(why);
-  }
-  sams::Diagnostic d;
-  if (!v->has_scanner) {
-    // Without a scanner N = 0, outside the scanner rule [1, kMaxSectors].
-    return finish(sams::detail::reject(&d, sams::Status::scanner_sectors_out_of_range, "scanner", -1, "sectors",
-                                       0.0, 1.0),
-                  d, why);
-  }
-  const sams::Status st =
-      sams::sampling(v->scanner, view<const sams::Vec2>(hull, hull_count), q,
-                     view<sams::SamplingVertexOf<float>>(work, work_capacity),
-                     std::span<std::int32_t>(scan, count_of(scan_capacity)), &d);
-  return finish(st, d, why);
+  return on_prepared(vehicle, why, [&](const sams::Vehicle& v, sams::Diagnostic* d) {
+    if (!v.has_scanner) {
+      // Without a scanner N = 0, outside the scanner rule [1, kMaxSectors].
+      return sams::detail::reject(d, sams::Status::scanner_sectors_out_of_range, "scanner", -1, "sectors", 0.0, 1.0);
+    }
+    return sams::sampling(v.scanner, view<const sams::Vec2>(hull, hull_count), q,
+                          view<sams::SamplingVertexOf<float>>(work, work_capacity),
+                          std::span<std::int32_t>(scan, count_of(scan_capacity)), d);
+  });
 }
 
 }  // extern "C"
