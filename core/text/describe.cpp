@@ -12,6 +12,8 @@ namespace sams {
 namespace {
 
 // What the rule demands, completed by the limit: "<where> = <value> <rule> <limit>".
+// One row per status, however long its sentence, so that the switch reads as the table it is.
+// clang-format off
 const char* rule_text(Status status) noexcept {
   switch (status) {
     case Status::safe: return "is accepted";
@@ -26,17 +28,14 @@ const char* rule_text(Status status) noexcept {
     case Status::braking_speed_too_high: return "is above the highest table speed";
     case Status::braking_distance_out_of_range: return "must be in (0, 1000] m, limit";
     case Status::braking_time_too_long: return "s is above the characteristic-time limit";
-    case Status::braking_table_not_convex:
-      return "is below the previous slope (the table must be convex, assumption A3b), which is";
+    case Status::braking_table_not_convex: return "is below the previous slope (the table must be convex, assumption A3b), which is";
     case Status::latency_out_of_range: return "s must be in [0, 10] s, limit";
     case Status::arc_segments_out_of_range: return "must be in [5, " SAMS_CAPACITY_TEXT(SAMS_MAX_ARC_SEGMENTS) "], limit";
     case Status::velocity_interval_reversed: return "is below the lower end";
     case Status::speed_out_of_range: return "m/s is beyond the speed limit of +/-";
     case Status::turn_rate_out_of_range: return "rad/s is beyond the turn-rate limit of +/-";
-    case Status::speed_beyond_braking_table:
-      return "m/s (equivalent straight speed) is beyond 1.5 v_m of the braking table =";
-    case Status::arc_segments_too_few:
-      return "rad needs more arc segments: |alpha| must stay below L pi/2 =";
+    case Status::speed_beyond_braking_table: return "m/s (equivalent straight speed) is beyond 1.5 v_m of the braking table =";
+    case Status::arc_segments_too_few: return "rad needs more arc segments: |alpha| must stay below L pi/2 =";
     case Status::scanner_unit_out_of_range: return "m must be in [1e-6, 1] m, limit";
     case Status::scanner_sectors_out_of_range: return "must be in [1, " SAMS_CAPACITY_TEXT(SAMS_MAX_SECTORS) "], limit";
     case Status::scanner_fov_out_of_range: return "rad is outside [-pi, pi], limit";
@@ -44,27 +43,23 @@ const char* rule_text(Status status) noexcept {
     case Status::scanner_outside_shape: return "is outside the convex hull of the shape";
     case Status::scan_overflow: return "units is beyond the scan's range (float32 resolution), limit";
     case Status::capacity_exceeded: return "is the capacity given, but it needs";
-    case Status::braking_angle_range_too_wide:
-      return "rad of heading range is more than one turn (the zone would be meaningless), limit";
+    case Status::braking_angle_range_too_wide: return "rad of heading range is more than one turn (the zone would be meaningless), limit";
     case Status::buffer_radius_negative: return "m is negative: a buffer radius must be at least";
-    case Status::shape_too_small:
-      return "m is the vehicle's size D = max |R_i|, below the smallest vehicle radius (1 mm), limit";
+    case Status::shape_too_small: return "m is the vehicle's size D = max |R_i|, below the smallest vehicle radius (1 mm), limit";
     case Status::braking_speed_too_low: return "m/s is below the lowest first table speed (1 mm/s), limit";
     case Status::physics_mass_out_of_range: return "kg must be in (0, 1e6] kg, limit";
     case Status::physics_brakes_empty: return "brakes; physics needs at least";
     case Status::physics_brakes_too_many: return "brakes is more than the maximum";
     case Status::physics_brake_kind_invalid: return "is not a brake kind (0 coulomb, 1 proportional, 2 power, 3 viscous); at most";
-    case Status::physics_brake_viscous:
-      return "is a viscous brake, which assumption A3b excludes (braking by c w^2 alone never ends); allowed kinds below";
+    case Status::physics_brake_viscous: return "is a viscous brake, which assumption A3b excludes (braking by c w^2 alone never ends); allowed kinds below";
     case Status::physics_brake_coefficient_out_of_range: return "must be in (0, 1e7], limit";
     case Status::physics_coordinate_out_of_range: return "m is beyond the coordinate limit of +/-";
-    case Status::physics_inertia_out_of_range:
-      return "kg m^2 must exceed m |centroid|^2 (the inertia about the mass centre must be positive) =";
-    case Status::physics_dissipation_ratio_too_large:
-      return "is the largest ratio of straight to curved dissipation at equal energy (brakes of one kind at one point of the y axis let the vehicle turn almost without braking), limit";
+    case Status::physics_inertia_out_of_range: return "kg m^2 must exceed m |centroid|^2 (the inertia about the mass centre must be positive) =";
+    case Status::physics_dissipation_ratio_too_large: return "is the largest ratio of straight to curved dissipation at equal energy (brakes of one kind at one point of the y axis let the vehicle turn almost without braking), limit";
   }
   return "is invalid";
 }
+// clang-format on
 
 }  // namespace
 
