@@ -12,10 +12,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${SAMS_MCDC_BUILD:-build-mcdc}"
 llvm=/usr/lib/llvm-19/bin
-targets=(sams_unit_tests properties_in1 properties_ovf1 properties_det1 properties_hull replay_braking replay_hull)
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-19 -DCMAKE_C_COMPILER=clang-19 \
-  -DSAMS_MCDC=ON -DCMAKE_CXX_FLAGS=-Wno-enum-constexpr-conversion -DCMAKE_EXE_LINKER_FLAGS= >"$build.configure.log" 2>&1 \
-  || { tail -30 "$build.configure.log"; exit 1; }
+targets=(sams_unit_tests toolchain_slp_float_roundtrip properties_in1 properties_ovf1 properties_det1 properties_hull replay_braking replay_hull)
+mkdir -p "$build"
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER=clang++-19 -DCMAKE_C_COMPILER=clang-19 \
+  -DSAMS_MCDC=ON -DCMAKE_CXX_FLAGS=-Wno-enum-constexpr-conversion -DCMAKE_EXE_LINKER_FLAGS= >"$build/configure.log" 2>&1 \
+  || { tail -30 "$build/configure.log"; exit 1; }
 cmake --build "$build" -j2 --target "${targets[@]}" >"$build/build.log" 2>&1 || { tail -40 "$build/build.log"; exit 1; }
 rm -rf "$build/profiles" && mkdir -p "$build/profiles"
 # %m: one file per binary, %p: per process (ctest runs tests in parallel). The unit tests, the

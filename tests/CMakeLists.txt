@@ -10,7 +10,9 @@ set(SAMS_UNIT_TESTS
   test_invalid_input
   test_determinism
   test_no_allocation
-  test_c_api)
+  test_c_api
+  test_bm_star_domain
+  test_mcdc_premises)
 
 foreach(name IN LISTS SAMS_UNIT_TESTS)
   # watchdog.cpp: a case that hangs fails after 10 s, naming itself.

@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: MIT
+// BM*'s physics rules (SPEC §5 `physics`) and step 1* with physics, on the core alone: the range
+// rules' upper ends, the dissipation ratio's two refusals, and a velocity box that touches v = 0
+// with w strictly negative. Each case shows one condition's independent effect (COV-1,
+// scripts/mcdc.sh); the expected values are hand formulas, not the core's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "sams/braking_model.hpp"
+#include "sams/limits.hpp"
+#include "test_util.hpp"
+
+namespace sams::test {
+namespace {
+
+/// table_vehicle() with two Coulomb brakes at (0, +-0.25), the mass centre at the reference point
+/// and J = 320 kg m^2 (J / m = 4): u* = sqrt(v^2 + 4 w^2), and with the brakes on the y axis
+/// D = c (|v - w/4| + |v + w/4|) = 2 c max(|v|, |w|/4), so rho = u* / max(|v|, |w| / 4).
+VehicleSpec physics_vehicle() {
+  VehicleSpec v = table_vehicle();
+  v.has_physics = true;
+  v.mass = 80.0f;
+  v.brakes = {Brake{{0.0f, 0.25f}, BrakeKind::coulomb, 120.0f}, Brake{{0.0f, -0.25f}, BrakeKind::coulomb, 120.0f}};
+  v.inertia = 320.0f;
+  v.centroid = {0.0f, 0.0f};
+  return v;
+}
+
+Status check(const VehicleSpec& spec, Diagnostic* d) { return validate_vehicle(spec.config(), d); }
+
+// REQ: IN-1
+TEST(PhysicsDomain, massAboveItsLimitIsRefused) {
+  VehicleSpec spec = physics_vehicle();
+  Diagnostic d;
+  spec.mass = kMaxMass;
+  spec.inertia = 2.0e6f;  // J / m stays 2, far inside the inertia rule
+  EXPECT_EQ(check(spec, &d), Status::safe);
+  spec.mass = 2.0f * kMaxMass;
+  spec.inertia = 4.0e6f;
+  EXPECT_EQ(check(spec, &d), Status::physics_mass_out_of_range);
+  EXPECT_STREQ(d.field, "physics.mass");
+  EXPECT_EQ(d.limit, static_cast<double>(kMaxMass));
+}
+
+// REQ: IN-1
+TEST(PhysicsDomain, brakeCoefficientOutsideItsRangeIsRefused) {
+  for (const float c : {0.0f, -1.0f, 2.0f * kMaxBrakeCoefficient}) {
+    VehicleSpec spec = physics_vehicle();
+    spec.brakes[1].c = c;
+    Diagnostic d;
+    EXPECT_EQ(check(spec, &d), Status::physics_brake_coefficient_out_of_range) << c;
+    EXPECT_EQ(d.index, 1) << c;
+    EXPECT_STREQ(d.member, "c");
+    EXPECT_EQ(d.limit, c > 0.0f ? static_cast<double>(kMaxBrakeCoefficient) : 0.0) << c;
+  }
+  VehicleSpec spec = physics_vehicle();
+  spec.brakes[1].c = kMaxBrakeCoefficient;  // the upper end itself is in the domain
+  spec.brakes[0].c = kMaxBrakeCoefficient;
+  EXPECT_EQ(check(spec, nullptr), Status::safe);
+}
+
+// REQ: IN-1
+TEST(PhysicsDomain, inertiaAboveItsLimitIsRefused) {
+  // The limit is kMaxMass * 2 * kMaxCoordinate^2 = 2e10 kg m^2 (a mass at the largest radius).
+  VehicleSpec spec = physics_vehicle();
+  spec.inertia = 3.0e10f;
+  Diagnostic d;
+  EXPECT_EQ(check(spec, &d), Status::physics_inertia_out_of_range);
+  EXPECT_STREQ(d.field, "physics.inertia");
+}
+
+// REQ: IN-1
+TEST(PhysicsDomain, aPivotThatDissipatesNothingIsRefusedAsUnbounded) {
+  // One Coulomb brake on the y axis: turning about it (v = 0.25 w) does no work, rho is infinite;
+  // the diagnostic reports float's largest for an unbounded ratio.
+  VehicleSpec spec = physics_vehicle();
+  spec.brakes = {Brake{{0.0f, 0.25f}, BrakeKind::coulomb, 120.0f}};
+  Diagnostic d;
+  EXPECT_EQ(check(spec, &d), Status::physics_dissipation_ratio_too_large);
+  EXPECT_EQ(d.value, static_cast<double>(std::numeric_limits<float>::max()));
+  EXPECT_EQ(d.limit, static_cast<double>(kMaxDissipationRatio));
+}
+
+// REQ: IN-1
+TEST(PhysicsDomain, aFiniteRatioAboveItsLimitIsRefusedWithItsBound) {
+  // One Coulomb brake at (x, 0.25), x = 1e-4, mass centre at the origin, J / m = 4: turning about
+  // (0, 0.25) moves the brake at x |w|, so rho = u* / (x |w|) = sqrt(0.25^2 + 4) / 1e-4 = 20016 there:
+  // a bounded ratio above kMaxDissipationRatio; the value reported encloses it.
+  VehicleSpec spec = physics_vehicle();
+  const float x = 1.0e-4f;
+  spec.brakes = {Brake{{x, 0.25f}, BrakeKind::coulomb, 120.0f}};
+  const double rho_pivot = std::sqrt(0.25 * 0.25 + 4.0) / static_cast<double>(x);
+  Diagnostic d;
+  EXPECT_EQ(check(spec, &d), Status::physics_dissipation_ratio_too_large);
+  EXPECT_GE(d.value, rho_pivot * (1.0 - 1e-6));
+  EXPECT_LT(d.value, static_cast<double>(std::numeric_limits<float>::max()));
+  // A brake 1000 times farther off the axis: rho about 20 there, accepted.
+  spec.brakes[0].at.x = 0.1f;
+  EXPECT_EQ(check(spec, &d), Status::safe);
+}
+
+// ----- step 1* with physics ----------------------------------------------------------------------
+
+/// tau of table_vehicle(): (0, 0), (1, 0.5), (2, 1.5), (4, 5); latency 0.25.
+double tau_table(double u) {
+  if (u <= 1.0) return 0.5;
+  if (u <= 2.0) return (0.5 + (u - 1.0)) / u;
+  if (u <= 4.0) return (1.5 + 1.75 * (u - 2.0)) / u;
+  return 5.0 * u * u / 64.0;
+}
+
+/// BM*(v, w) = (rho tau(u*) + latency) (v, w) of physics_vehicle() in double.
+BrakingConfigT<double> bm_star_hand(double v, double w) {
+  const double u = std::sqrt(v * v + 4.0 * w * w);
+  const double rho = (v == 0.0 && w == 0.0) ? 1.0 : u / std::max(std::abs(v), std::abs(w) / 4.0);
+  const double t = rho * tau_table(u) + 0.25;
+  return {t * v, t * w};
+}
+
+// REQ: BM-2
+TEST(BmStarBox, aBoxOnTheVAxisWithNegativeTurnEnclosesBmStarAndStaysOffTheOrigin) {
+  // v in [-0.01, 0.01], w in [-1, -0.75]: the parts of quadrants 2 and 3 touch v = 0 but not the
+  // origin, so u* >= 1.5 on the box and tau >= tau(1.5) = 2/3, and |v| <= |w| / 4 gives
+  // rho = 4 sqrt(4 + v^2 / w^2) >= 8: every alpha is at most -0.75 (8 * 2/3 + 0.25) = -4.19. A part
+  // taken to hold the origin would use tau(0) = 1/2 and could reach -0.75 (8 / 2 + 0.25) = -3.19.
+  const auto vehicle = prepare(physics_vehicle());
+  ASSERT_NE(vehicle, nullptr);
+  for (const bool touches_origin : {false, true}) {
+    const float w_max = touches_origin ? 0.0f : -0.75f;
+    const VelocityBox vb{-0.01f, 0.01f, -1.0f, w_max};
+    BrakingBox box;
+    ASSERT_EQ(braking_model_interval(*vehicle, vb, &box), Status::safe);
+    double alpha_top = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= 20; ++i) {
+      for (int j = 0; j <= 20; ++j) {
+        const double v = -0.01 + 0.02 * i / 20.0;
+        const double w = -1.0 + (static_cast<double>(w_max) + 1.0) * j / 20.0;
+        const BrakingConfigT<double> bm = bm_star_hand(v, w);
+        const double tol = 1e-6 * (std::abs(bm.s) + std::abs(bm.alpha)) + 1e-12;
+        EXPECT_LE(box.s_min, bm.s + tol) << v << ", " << w;
+        EXPECT_GE(box.s_max, bm.s - tol) << v << ", " << w;
+        EXPECT_LE(box.alpha_min, bm.alpha + tol) << v << ", " << w;
+        EXPECT_GE(box.alpha_max, bm.alpha - tol) << v << ", " << w;
+        alpha_top = std::max(alpha_top, bm.alpha);
+      }
+    }
+    if (touches_origin) {
+      EXPECT_GE(box.alpha_max, 0.0f);  // (0, 0) is in the box
+    } else {
+      EXPECT_LT(box.alpha_max, -0.75 * (8.0 / 2.0 + 0.25));
+      EXPECT_GE(box.alpha_max, alpha_top - 1e-6);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sams::test
