@@ -12,6 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${SAMS_MCDC_BUILD:-build-mcdc}"
 llvm=/usr/lib/llvm-19/bin
+command -v clang++-19 >/dev/null && [ -x "$llvm/llvm-cov" ] || { echo "mcdc: clang 19 / llvm-19 not installed"; exit 77; }
 targets=(sams_unit_tests toolchain_slp_float_roundtrip properties_in1 properties_ovf1 properties_det1 properties_hull replay_braking replay_hull)
 mkdir -p "$build"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER=clang++-19 -DCMAKE_C_COMPILER=clang-19 \

@@ -14,6 +14,7 @@ defect has been planted, to show that the analysis catches it (exit 1 is then th
 from __future__ import annotations
 
 import argparse
+import fnmatch
 import concurrent.futures as cf
 import hashlib
 import json
@@ -161,6 +162,78 @@ def suppressions(root: Path) -> list[dict]:
     return out
 
 
+RULE_TABLE = ROOT / "docs" / "static-analysis.md"
+# A clang-tidy check name or glob as the rule table writes it (`clang-analyzer-core.*`); a cppcheck
+# id is one camel-case word (`arrayIndexOutOfBounds`).
+TIDY_NAME_RE = re.compile(r"^[a-z][a-z0-9]*(-[a-z0-9*]+)+(\.[A-Za-z0-9*.]+)?$")
+CPPCHECK_ID_RE = re.compile(r"^[a-z][A-Za-z]*$")
+
+
+def enabled_checks(tidy: str, directory: Path) -> list[str]:
+    """The clang-tidy checks that the .clang-tidy governing `directory` enables (--list-checks)."""
+    out = subprocess.run([tidy, "--list-checks", str(directory / "x.cpp"), "--"], capture_output=True, text=True,
+                         cwd=directory).stdout
+    return [line.strip() for line in out.splitlines() if line.startswith("    ") and line.strip()]
+
+
+def rule_rows(path: Path = RULE_TABLE) -> list[dict]:
+    """The MISRA / AUTOSAR table of docs/static-analysis.md: per row the rule and the backticked
+    names of its "checks that stand for it" column (clang-tidy names or globs, cppcheck ids)."""
+    rows = []
+    for line in path.read_text().splitlines() if path.exists() else []:
+        cells = [c.strip() for c in line.strip().strip("|").split("|")] if line.startswith("|") else []
+        if len(cells) != 4 or cells[0].startswith("rule") or set(cells[0]) <= {"-", " "}:
+            continue
+        rows.append({"rule": cells[0], "names": re.findall(r"`([^`]+)`", cells[2])})
+    return rows
+
+
+def rule_map(tidy: str | None, cppcheck: str | None, supp: list[dict]) -> tuple[dict, list[str]]:
+    """The figures of the rule table, measured: the checks enabled in core/ and judge/, per rule how
+    many enabled checks each clang-tidy name of the table matches, its cppcheck ids, and the in-code
+    suppressions of them. A name that matches no enabled check is a problem: the table would claim
+    a check that does not run."""
+    problems = []
+    core = enabled_checks(tidy, ROOT / "core" / "src") if tidy else []
+    judge = enabled_checks(tidy, ROOT / "judge") if tidy else []
+    known_ids = set()
+    if cppcheck:
+        errorlist = subprocess.run([cppcheck, "--errorlist"], capture_output=True, text=True).stdout
+        known_ids = set(re.findall(r'<error id="([^"]+)"', errorlist))
+    rows = []
+    for row in rule_rows():
+        # One word is a cppcheck id, a dashed name a clang-tidy check; other backticked text
+        # (`[[nodiscard]]`) is no check.
+        row["cppcheck"] = [n for n in row["names"] if CPPCHECK_ID_RE.match(n)]
+        row["tidy"] = [n for n in row["names"] if TIDY_NAME_RE.match(n)]
+        checks = {}
+        for name in row["tidy"]:
+            matched = [c for c in core if fnmatch.fnmatchcase(c, name)]
+            checks[name] = len(matched)
+            if tidy and not matched:
+                problems.append(f"docs/static-analysis.md, rule {row['rule']}: `{name}` matches no check enabled by .clang-tidy")
+        suppressed = [s for s in supp if any(fnmatch.fnmatchcase(c.strip(), n) for c in s["check"].split(",")
+                                             for n in row["tidy"] + row["cppcheck"])]
+        # cppcheck --errorlist omits some ids of its value-flow checkers (uninitvar): listed, not required.
+        rows.append({"rule": row["rule"], "checks": checks, "cppcheck": row["cppcheck"],
+                     "cppcheck_not_in_errorlist": [c for c in row["cppcheck"] if known_ids and c not in known_ids],
+                     "suppressions": len(suppressed),
+                     "suppressed_in": sorted({s["file"] for s in suppressed})})
+    return {"enabled_checks": {"core": len(core), "judge": len(judge)}, "rules": rows,
+            "command": "clang-tidy-19 --list-checks (the repo's .clang-tidy, core/ and judge/), cppcheck --errorlist, "
+                       "the in-code suppressions; python3 scripts/static_analysis.py --rules"}, problems
+
+
+def print_rule_map(rules: dict) -> None:
+    e = rules["enabled_checks"]
+    print(f"enabled clang-tidy checks: core/ {e['core']}, judge/ {e['judge']}")
+    for r in rules["rules"]:
+        checks = ", ".join(f"{n} ({k})" for n, k in r["checks"].items())
+        where = f" in {', '.join(r['suppressed_in'])}" if r["suppressed_in"] else ""
+        print(f"  {r['rule']}: {checks or '-'}; cppcheck {', '.join(r['cppcheck']) or '-'}; "
+              f"{r['suppressions']} suppressions{where}")
+
+
 def plant(scratch: Path) -> Path:
     """A copy of the analysed tree with two planted defects in core/src/status.cpp: an index past
     the end of an array and a read of an uninitialised variable."""
@@ -194,9 +267,16 @@ def main() -> int:
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--plant", action="store_true", help="analyse a copy with planted defects; exit 0 only if both are found")
     ap.add_argument("--no-cache", action="store_true", help="analyse even when nothing it reads has changed")
+    ap.add_argument("--rules", action="store_true", help="only the figures of docs/static-analysis.md's rule table")
     a = ap.parse_args()
     build = Path(a.build).resolve()
     tidy, cppcheck = tool(CLANG_TIDY), tool(["cppcheck"])
+    if a.rules:
+        rules, rule_problems = rule_map(tidy, cppcheck, suppressions(ROOT))
+        print_rule_map(rules)
+        for p in rule_problems:
+            print(f"static analysis: {p}")
+        return 1 if rule_problems or not tidy else 0
     out = Path(a.json) if a.json else build / "static-analysis.json"
     key = None if a.plant else cache_key(build, tidy, cppcheck)
     if key and not a.no_cache and out.exists():
@@ -241,6 +321,9 @@ def main() -> int:
         summary["suppression_list"] = supp
         unreasoned = [s for s in supp if len(s["reason"]) < 8]
         summary["unreasoned_suppressions"] = len(unreasoned)
+        if not a.plant:
+            summary["rule_map"], rule_problems = rule_map(tidy, cppcheck, supp)
+            problems += rule_problems
     if a.plant:
         found = {f["check"] for t in ("clang_tidy", "cppcheck") for f in (summary[t] or {}).get("list", [])
                  if f["file"] == "core/src/status.cpp"}
@@ -269,7 +352,8 @@ def cache_key(build: Path, tidy: str | None, cppcheck: str | None) -> str:
     for d in (build / "core" / "include", build / "scenes"):  # generated headers (version.h, the demo vehicle)
         for f in sorted(d.rglob("*.h*")) if d.exists() else []:
             h.update(str(f).encode() + b"\0" + f.read_bytes() + b"\0")
-    for f in (ROOT / ".clang-tidy", ROOT / "judge" / ".clang-tidy", Path(__file__).resolve(), build / "compile_commands.json"):
+    for f in (ROOT / ".clang-tidy", ROOT / "judge" / ".clang-tidy", Path(__file__).resolve(), build / "compile_commands.json",
+              RULE_TABLE):
         h.update(f.read_bytes() if f.exists() else b"-")
     for exe in (tidy, cppcheck):
         h.update(subprocess.run([exe, "--version"], capture_output=True, text=True).stdout.encode() if exe else b"-")
@@ -296,6 +380,8 @@ def report(summary: dict, out: Path, cached: bool) -> int:
     counts = {t: (summary[t] or {}).get("findings") for t in ("clang_tidy", "cppcheck")}
     pending = sum(len((summary[t] or {}).get("pending", [])) for t in ("clang_tidy", "cppcheck"))
     summary["pending"] = pending
+    if summary.get("rule_map"):
+        print_rule_map(summary["rule_map"])
     if not cached:
         out.write_text(json.dumps(summary, indent=1))
     else:
