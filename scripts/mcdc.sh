@@ -5,6 +5,9 @@
 # condition shown, justified (core/MCDC-JUSTIFICATIONS.md) or unexplained:
 #   bash scripts/mcdc.sh            -> build-mcdc/mcdc.json, build-mcdc/mcdc.txt (llvm-cov show)
 # Re-measures from scratch each run (old profiles are removed), so moved conditions are re-read.
+# Exit status 1 while a condition is unexplained or a justification stale (reports/mcdc.py), 77
+# without clang 19. Cold (no build-mcdc/): 8 min 54 s on the 2-core machine, 1 min 27 s when the
+# build is current, so ctest runs it in the nightly tier (nightly_mcdc).
 # Only the core's own translation units are instrumented (SAMS_MCDC, core/CMakeLists.txt).
 # -Wno-enum-constexpr-conversion: Boost 1.74's MPL (the reference's Boost.Geometry) is an error
 # under clang 19 otherwise; it is not core code.

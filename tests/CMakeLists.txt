@@ -45,9 +45,9 @@ add_test(NAME mcdc_justifications
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/reports/mcdc.py --check-justifications)
 set_tests_properties(mcdc_justifications PROPERTIES LABELS "unit;REQ:COV-1" TIMEOUT 60)
 # The measurement itself: scripts/mcdc.sh builds the core with clang 19 MC/DC in build-mcdc/ and
-# fails on any unexplained condition or stale row. Nightly: a cold run took 8 min 54 s on the
-# 2-core machine (1 min 18 s when the build is current), beyond the fast tier's 6 min.
-# SKIP (77) where clang 19 is not installed.
+# fails on any unexplained condition or stale row. Nightly: a cold run takes longer than the fast
+# tier's 6 min on the 2-core machine (measured in scripts/mcdc.sh's header). SKIP (77) where clang
+# 19 is not installed.
 add_test(NAME nightly_mcdc COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/mcdc.sh)
 set_tests_properties(nightly_mcdc PROPERTIES LABELS "nightly;REQ:COV-1" TIMEOUT 3600 SKIP_RETURN_CODE 77
                      RESOURCE_LOCK sams_mcdc_build)
