@@ -5,6 +5,9 @@
 # condition shown, justified (core/MCDC-JUSTIFICATIONS.md) or unexplained:
 #   bash scripts/mcdc.sh            -> build-mcdc/mcdc.json, build-mcdc/mcdc.txt (llvm-cov show)
 # Re-measures from scratch each run (old profiles are removed), so moved conditions are re-read.
+# Exit status 1 while a condition is unexplained or a justification stale (reports/mcdc.py), 77
+# without clang 19. Cold (no build-mcdc/): 8 min 54 s on the 2-core machine, 1 min 27 s when the
+# build is current, so ctest runs it in the nightly tier (nightly_mcdc).
 # Only the core's own translation units are instrumented (SAMS_MCDC, core/CMakeLists.txt).
 # -Wno-enum-constexpr-conversion: Boost 1.74's MPL (the reference's Boost.Geometry) is an error
 # under clang 19 otherwise; it is not core code.
@@ -12,10 +15,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${SAMS_MCDC_BUILD:-build-mcdc}"
 llvm=/usr/lib/llvm-19/bin
-targets=(sams_unit_tests properties_in1 properties_ovf1 properties_det1 properties_hull replay_braking replay_hull)
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-19 -DCMAKE_C_COMPILER=clang-19 \
-  -DSAMS_MCDC=ON -DCMAKE_CXX_FLAGS=-Wno-enum-constexpr-conversion -DCMAKE_EXE_LINKER_FLAGS= >"$build.configure.log" 2>&1 \
-  || { tail -30 "$build.configure.log"; exit 1; }
+command -v clang++-19 >/dev/null && [ -x "$llvm/llvm-cov" ] || { echo "mcdc: clang 19 / llvm-19 not installed"; exit 77; }
+targets=(sams_unit_tests toolchain_slp_float_roundtrip properties_in1 properties_ovf1 properties_det1 properties_hull replay_braking replay_hull)
+mkdir -p "$build"
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER=clang++-19 -DCMAKE_C_COMPILER=clang-19 \
+  -DSAMS_MCDC=ON -DCMAKE_CXX_FLAGS=-Wno-enum-constexpr-conversion -DCMAKE_EXE_LINKER_FLAGS= >"$build/configure.log" 2>&1 \
+  || { tail -30 "$build/configure.log"; exit 1; }
 cmake --build "$build" -j2 --target "${targets[@]}" >"$build/build.log" 2>&1 || { tail -40 "$build/build.log"; exit 1; }
 rm -rf "$build/profiles" && mkdir -p "$build/profiles"
 # %m: one file per binary, %p: per process (ctest runs tests in parallel). The unit tests, the
