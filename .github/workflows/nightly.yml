@@ -3,8 +3,8 @@
 # batch fuzzing of each target of fuzz/targets.txt with the project's .clusterfuzzlite/ (its corpus
 # kept between nights: the storage repo when the repository variable CFLITE_STORAGE_REPO names one,
 # else ClusterFuzzLite's corpus artifacts), fuzz/nightly's own summaries over the same shards, and
-# a last job that merges the shards and builds the evidence bundle of the night (artifact
-# "evidence"). A shard's failure replays alone: its log prints the command (shard, seed, block).
+# the MC/DC measurement of core/ (scripts/mcdc.sh), and a last job that merges the shards and
+# builds the evidence bundle of the night (artifact "evidence"). A shard's failure replays alone: its log prints the command (shard, seed, block).
 name: Nightly
 on:
   schedule:
@@ -111,6 +111,28 @@ jobs:
             reports/fuzz/shards/
             corpus/open/
           if-no-files-found: error
+  mcdc:
+    name: MC/DC of core/ (clang 19)
+    runs-on: ubuntu-latest
+    container: debian:12
+    timeout-minutes: 120
+    steps:
+      - name: git (the tools record the commit)
+        run: apt-get update -qq && apt-get install -y -qq --no-install-recommends git ca-certificates
+      - uses: actions/checkout@v4
+      - name: Dependencies
+        run: bash scripts/deps.sh
+      - name: MC/DC of the fast tier's core tests
+        # Exit 1 while a condition is unexplained or a justification is stale (scripts/mcdc.sh);
+        # the summary is written either way and the evidence job reports it.
+        run: bash scripts/mcdc.sh || test $? -eq 1
+      - name: MC/DC summary
+        if: always()
+        uses: actions/upload-artifact@v4
+        with:
+          name: mcdc
+          path: build-mcdc/mcdc.json
+          if-no-files-found: error
   clusterfuzzlite-batch:
     name: ClusterFuzzLite batch ${{ matrix.target }}
     runs-on: ubuntu-latest
@@ -149,7 +171,7 @@ jobs:
           storage-repo-branch-coverage: gh-pages
   evidence:
     name: merge the shards, evidence bundle
-    needs: [properties, mutants, fuzz-nightly]
+    needs: [properties, mutants, fuzz-nightly, mcdc]
     if: ${{ !cancelled() }}
     runs-on: ubuntu-latest
     container: debian:12
@@ -177,6 +199,9 @@ jobs:
         run: |
           mkdir -p night/merged/fuzz
           python3 fuzz/nightly --merge night --report night/merged/fuzz/latest.json || test $? -eq 1
+      - name: The night's MC/DC summary where the bundle reads it
+        if: ${{ !cancelled() }}
+        run: mkdir -p build-mcdc && cp night/mcdc/mcdc.json build-mcdc/ || echo "no MC/DC summary tonight"
       - name: Evidence bundle from the merged shards
         if: ${{ !cancelled() }}
         # Exit 1 while a requirement fails (README): the bundle is written either way.
