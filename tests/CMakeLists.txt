@@ -7,6 +7,7 @@ set(SAMS_UNIT_TESTS
   test_safety_zone
   test_convex_hull
   test_sampling
+  test_sampling_filter
   test_invalid_input
   test_determinism
   test_no_allocation

@@ -8,6 +8,7 @@
 #include <span>
 
 #include "sams/detail/common.hpp"
+#include "sams/detail/sampling_filter_impl.hpp"
 #include "sams/detail/sampling_walk_impl.hpp"
 #include "sams/types.hpp"
 
@@ -43,28 +44,6 @@ void prepare_scan_rays(PreparedScannerT<S>* scanner) {
   const S theta = c.theta;
   scanner->cos_theta = cos(static_cast<W>(theta));
   scanner->sin_theta = sin(static_cast<W>(theta));
-}
-
-/// Smallest integer d with d * unit >= extent, as d = ceil(extent * scale) where scale is
-/// (1 + 2^-20) / unit, at most kMaxScanUnits: the extent is raised by 2^-20 relative because the Wide evaluation of a
-/// grazing ray loses up to rho/q * 2^-52 < 2^-40 relative; the allowed excess is 0.2 % + 1 unit.
-/// The ceiling is taken by truncation and one step up (no libm call on the hot path). A NaN
-/// extent (none is known) is refused with the overflow, never clamped to 0: max_of keeps its first
-/// argument when the comparison fails, so the extent comes first (the other order stores d = 0,
-/// a sector with no zone).
-template <class W>
-Status store_sector(const W& extent, const W& scale, std::int32_t sector, std::int32_t* out,
-                    Diagnostic* d) {
-  const W units = max_of(extent, W(0)) * scale;
-  if (!(units <= W(kMaxScanUnits))) {
-    return reject(d, Status::scan_overflow, "scan", sector, nullptr, to_double(units), kMaxScanUnits);
-  }
-  std::int32_t whole = static_cast<std::int32_t>(units);
-  if (W(whole) < units) {
-    ++whole;
-  }
-  *out = whole;
-  return Status::safe;
 }
 
 /// Every sector gets the same covering bound (the coarse path and the one-disk zone).
@@ -216,17 +195,29 @@ Status raise_sectors_to_vertex_peaks(const PreparedScannerT<S>& scanner,
   return Status::safe;
 }
 
+/// After the sweep (either path): the vertex peaks, then success.
+template <class S>
+Status finish_sampling(const PreparedScannerT<S>& scanner, std::span<const SamplingVertexT<WideOf<S>>> v,
+                       const WideOf<S>& q, const WideOf<S>& scale, const WideOf<S>& offset,
+                       std::span<std::int32_t> out, Diagnostic* d) {
+  if (const Status st = raise_sectors_to_vertex_peaks(scanner, v, q, scale, offset, out, d); st != Status::safe) {
+    return st;
+  }
+  return accept(d);
+}
+
 /// Step 3*. `hull` is conv(W) in C0, counter-clockwise (convex_hull's output); q the buffer radius.
 /// For each sector, the largest distance of A(hull; q) inside the sector is attained on a sector
 /// boundary ray or at the far point |P_i| + q of a vertex arc whose direction lies in the sector,
 /// because along an offset edge the distance has no interior maximum. The sweep walks the zone's
 /// boundary features (arc, edge, arc, ...) in angular order together with the rays: O(N + hull).
 /// The scanner lies in conv(R), inside conv(W), so it is at depth >= q inside the zone and every
-/// ray leaves the zone exactly once.
-template <class S>
-Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hull, const S& q_in,
-                std::span<SamplingVertexT<WideOf<S>>> work, std::span<std::int32_t> out,
-                Diagnostic* d) {
+/// ray leaves the zone exactly once. `path` picks the sweep's arithmetic (same d_j either way);
+/// `probe`, for the harness only, records what the float filter did (nullptr: nothing).
+template <ScanPath path, class S>
+Status sampling_by(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hull,
+                   const S& q_in, std::span<SamplingVertexT<WideOf<S>>> work, std::span<std::int32_t> out,
+                   Diagnostic* d, [[maybe_unused]] ScanFilterProbe* probe) {
   using W = WideOf<S>;
   using std::floor;
   const ScannerConfigT<S>& c = scanner.config;
@@ -261,15 +252,28 @@ Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hu
   FeatureWalk<W> walk = begin_feature_walk(cv);
   // Ray pseudo-angles are shifted by whole turns so that ray 0 falls in [start, start + 4).
   const W offset = W(-4) * floor((scanner.rays[0].pseudo - feature_start(cv, walk.first)) / W(4));
+  if constexpr (path == ScanPath::float_filter && kScanFilterFits<S>) {
+    if (scan_filter_applies(q, farthest)) {
+      if (const Status st = sweep_sector_rays_filtered(scanner, cv, q_in, farthest, scale, offset, &walk, out, d, probe);
+          st != Status::safe) {
+        return st;
+      }
+      return finish_sampling(scanner, cv, q, scale, offset, out, d);
+    }
+  }
   if (const Status st = sweep_sector_rays(scanner, cv, q, farthest, scale, offset, &walk, out, d);
       st != Status::safe) {
     return st;
   }
-  if (const Status st = raise_sectors_to_vertex_peaks(scanner, cv, q, scale, offset, out, d);
-      st != Status::safe) {
-    return st;
-  }
-  return accept(d);
+  return finish_sampling(scanner, cv, q, scale, offset, out, d);
+}
+
+/// Step 3* on the platform's path (kScanPath): every d_j is the same on either path.
+template <class S>
+Status sampling(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hull, const S& q_in,
+                std::span<SamplingVertexT<WideOf<S>>> work, std::span<std::int32_t> out,
+                Diagnostic* d) {
+  return sampling_by<kScanPath>(scanner, hull, q_in, work, out, d, nullptr);
 }
 
 }  // namespace sams::detail

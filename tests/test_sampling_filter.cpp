@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: MIT
+// Step 3*'s float filter (core/include/sams/detail/sampling_filter_impl.hpp): on many random
+// zones, (a) every d_j, status and diagnostic of the filtered sweep equals the Wide sweep's, and
+// (b) every certified float extent lies within its stated bound of the Wide extent. The filter's
+// fallback rate is printed and recorded (RecordProperty), and kept low on the demo's zones.
+// REQ-FILE: NUM-1
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sams/convex_hull.hpp"
+#include "sams/detail/sampling_impl.hpp"
+#include "sams/pipeline.hpp"
+#include "scenes/demo_vehicle.hpp"
+#include "test_util.hpp"
+
+namespace sams::test {
+namespace {
+
+using detail::ScanFilterProbe;
+using detail::ScanPath;
+
+constexpr float kPiF = 3.14159265358979323846f;
+
+/// Adds one probe's counts to a total.
+void add(ScanFilterProbe* total, const ScanFilterProbe& p) {
+  total->sectors += p.sectors;
+  total->fallbacks += p.fallbacks;
+  total->rays += p.rays;
+  total->rays_certified += p.rays_certified;
+  total->bound_violations += p.bound_violations;
+  total->worst_ratio = std::max(total->worst_ratio, p.worst_ratio);
+  total->walk_float += p.walk_float;
+  total->walk_wide += p.walk_wide;
+  total->walk_violations += p.walk_violations;
+}
+
+/// Runs both paths on one zone and expects the same scan, status and diagnostic; the probe of
+/// the filtered run goes into `total`. Returns the Wide run's status.
+Status expect_same_scan(const PreparedScannerT<float>& scanner, std::span<const Vec2> hull, float q, ScanFilterProbe* total,
+                        const std::string& what, std::vector<std::int32_t>* filtered_out = nullptr) {
+  const auto n = static_cast<std::size_t>(scanner.config.sectors);
+  std::vector<SamplingVertexOf<float>> work_w(hull.size());
+  std::vector<SamplingVertexOf<float>> work_f(hull.size());
+  std::vector<std::int32_t> wide(n, -7);
+  std::vector<std::int32_t> filtered(n, -7);
+  Diagnostic dw;
+  Diagnostic df;
+  const Status sw = detail::sampling_by<ScanPath::wide, float>(scanner, hull, q, work_w, wide, &dw, nullptr);
+  ScanFilterProbe probe;
+  const Status sf = detail::sampling_by<ScanPath::float_filter, float>(scanner, hull, q, work_f, filtered, &df, &probe);
+  EXPECT_EQ(sw, sf) << what;
+  EXPECT_EQ(describe_string(dw), describe_string(df)) << what;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (wide[j] != filtered[j]) {
+      ADD_FAILURE() << what << ": sector " << j << " wide " << wide[j] << " filtered " << filtered[j];
+      break;
+    }
+  }
+  EXPECT_EQ(probe.bound_violations, 0) << what << ": worst |x_f - x_W| / e = " << probe.worst_ratio;
+  EXPECT_EQ(probe.walk_violations, 0) << what;
+  add(total, probe);
+  if (filtered_out != nullptr) *filtered_out = filtered;
+  return sw;
+}
+
+void report(const char* name, const ScanFilterProbe& t) {
+  const double rate = t.sectors > 0 ? static_cast<double>(t.fallbacks) / static_cast<double>(t.sectors) : 0.0;
+  std::printf("%s: %lld sectors, %lld fallbacks (%.3f %%), %lld of %lld float extents certified, worst |x_f - x_W| / e = %.3g, "
+              "walk comparisons %lld in float, %lld in Wide\n",
+              name, static_cast<long long>(t.sectors), static_cast<long long>(t.fallbacks), 100.0 * rate,
+              static_cast<long long>(t.rays_certified), static_cast<long long>(t.rays), t.worst_ratio,
+              static_cast<long long>(t.walk_float), static_cast<long long>(t.walk_wide));
+  testing::Test::RecordProperty("sectors", std::to_string(t.sectors));
+  testing::Test::RecordProperty("fallbacks", std::to_string(t.fallbacks));
+  testing::Test::RecordProperty("worst_ratio", std::to_string(t.worst_ratio));
+  testing::Test::RecordProperty("walk_wide", std::to_string(t.walk_wide));
+}
+
+// REQ: NUM-1
+TEST(SamplingFilter, DemoZonesOfRandomBoxesAndPolygons) {
+  // The zones compute_zone scans: the demo footprint and regular n-gons, random velocity boxes.
+  Rng rng{0x5a3517u};
+  const auto u = [&] { return static_cast<double>(rng.next() >> 11) * 0x1p-53; };
+  ScanFilterProbe total;
+  int zones = 0;
+  for (int c = 0; c < 600; ++c) {
+    const auto n = static_cast<std::int32_t>(rng.in(0, 16));
+    const scenes::DemoVehicle demo = n < 3 ? scenes::DemoVehicle() : scenes::demo_with_regular_polygon(n);
+    auto vehicle = std::make_unique<Vehicle>();
+    Diagnostic d;
+    ASSERT_EQ(prepare_vehicle(demo.config(), vehicle.get(), &d), Status::safe) << describe_string(d);
+    const auto v0 = static_cast<float>(-1.0 + 3.5 * u());
+    const auto v1 = static_cast<float>(v0 + 0.2 * u());
+    const auto w0 = static_cast<float>(-1.0 + 2.0 * u());
+    const auto w1 = static_cast<float>(w0 + 0.4 * u());
+    OwnedBuffers buf(*vehicle);
+    Zone zone;
+    if (compute_zone(*vehicle, VelocityBox{v0, v1, w0, w1}, buf.buffers(), &zone, &d) != Status::safe) continue;
+    const std::span<const Vec2> hull(buf.hull.data(), static_cast<std::size_t>(zone.hull_count));
+    const std::string what = "case " + std::to_string(c);
+    std::vector<std::int32_t> last_filtered;
+    ASSERT_EQ(expect_same_scan(vehicle->scanner, hull, zone.radius.q, &total, what, &last_filtered), Status::safe)
+        << what;
+    // compute_zone's own scan (the platform's path) is the same too.
+    EXPECT_EQ(last_filtered, buf.scan) << what;
+    if (HasFailure()) return;
+    ++zones;
+  }
+  report("demo zones", total);
+  EXPECT_GT(zones, 300);
+  EXPECT_EQ(total.bound_violations, 0);
+  EXPECT_EQ(total.walk_violations, 0);
+  // The filter must pay on the zones it is for: at most 5 % of the sectors fall back.
+  EXPECT_LT(total.fallbacks * 20, total.sectors);
+}
+
+// REQ: NUM-1
+TEST(SamplingFilter, RandomHullsScannersAndBuffers) {
+  // Direct calls: random convex hulls (some with near-degenerate short edges and vertex
+  // clusters), scanners anywhere inside (at a vertex, on an edge, inside), q from q_num to 60 %
+  // of the zone, 1 to 700 sectors, units from 2^-20 to 2^-10 of the zone.
+  Rng rng{0xf117e7u};
+  const auto u = [&] { return static_cast<double>(rng.next() >> 11) * 0x1p-53; };
+  ScanFilterProbe total;
+  int cases = 0;
+  for (int c = 0; c < 3000; ++c) {
+    const double m = std::ldexp(1.0, static_cast<int>(u() * 12) - 6);
+    std::vector<Vec2> pts;
+    const auto k = static_cast<int>(rng.in(1, 24));
+    for (int i = 0; i < k; ++i) {
+      const double a = u() * 6.283185307179586;
+      const double r = m * (c % 3 == 0 ? 1.0 - 1e-4 * u() : u());
+      pts.push_back({static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a))});
+      if (u() < 0.2) {  // a near copy: an edge far shorter than q
+        const double s = m * std::ldexp(1.0, -(8 + static_cast<int>(u() * 16)));
+        pts.push_back({static_cast<float>(r * std::cos(a) + s * (u() - 0.5)),
+                       static_cast<float>(r * std::sin(a) + s * (u() - 0.5))});
+      }
+    }
+    std::vector<Vec2> scratch(pts.size());
+    std::vector<Vec2> hull(static_cast<std::size_t>(hull_capacity(static_cast<std::int32_t>(pts.size()))));
+    std::int32_t count = 0;
+    ASSERT_EQ(convex_hull<float>(pts, scratch, hull, &count), Status::safe);
+    hull.resize(static_cast<std::size_t>(count));
+    float sx = hull[0].x;
+    float sy = hull[0].y;
+    const double where = u();
+    if (where < 0.2) {
+      const Vec2& h = hull[static_cast<std::size_t>(u() * count)];
+      sx = h.x;
+      sy = h.y;
+    } else if (where < 0.4) {
+      const auto i = static_cast<std::size_t>(u() * count);
+      const Vec2 a = hull[i];
+      const Vec2 b = hull[(i + 1) % hull.size()];
+      const double t = u();
+      sx = static_cast<float>(a.x + t * (b.x - a.x));
+      sy = static_cast<float>(a.y + t * (b.y - a.y));
+    } else {
+      double wsum = 0;
+      double px = 0;
+      double py = 0;
+      for (const Vec2& h : hull) {
+        const double w = u() * u() * u();
+        px += w * h.x;
+        py += w * h.y;
+        wsum += w;
+      }
+      if (wsum > 0) {
+        sx = static_cast<float>(px / wsum);
+        sy = static_cast<float>(py / wsum);
+      }
+    }
+    double largest = 0;
+    for (const Vec2& h : hull) largest = std::max({largest, std::fabs(double{h.x}), std::fabs(double{h.y})});
+    if (!(largest > 0)) continue;
+    const auto q = static_cast<float>(0.001 * largest * std::exp(u() * std::log(600.0)));
+    const auto theta = static_cast<float>(u() * 6.2831853 - 3.14159);
+    float f0 = -kPiF;
+    float f1 = kPiF;
+    if (u() >= 0.3) {
+      f0 = static_cast<float>(-3.14159 + u() * 3);
+      f1 = static_cast<float>(f0 + 0.01 + u() * (3.14159 - f0 - 0.01));
+    }
+    const int sectors = 1 + static_cast<int>(u() * u() * 700);
+    const auto unit = static_cast<float>(largest * std::ldexp(1.0, -10 - static_cast<int>(u() * 11)));
+    const ScannerConfig sc{sx, sy, theta, f0, f1, sectors, unit};
+    VehicleSpec spec = square_vehicle(1.0f);
+    spec.shape = hull;
+    spec.has_scanner = true;
+    spec.scanner = sc;
+    auto vehicle = std::make_unique<Vehicle>();
+    Diagnostic d;
+    if (prepare_vehicle(spec.config(), vehicle.get(), &d) != Status::safe) continue;  // e.g. scanner rounded outside
+    const std::string what = "case " + std::to_string(c);
+    (void)expect_same_scan(vehicle->scanner, hull, q, &total, what);
+    if (HasFailure()) return;
+    ++cases;
+  }
+  report("random hulls", total);
+  EXPECT_GT(cases, 2000);
+  EXPECT_EQ(total.bound_violations, 0);
+  EXPECT_EQ(total.walk_violations, 0);
+  EXPECT_GT(total.rays_certified, 0);
+}
+
+}  // namespace
+}  // namespace sams::test
