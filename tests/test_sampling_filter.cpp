@@ -38,6 +38,9 @@ void add(ScanFilterProbe* total, const ScanFilterProbe& p) {
   total->walk_float += p.walk_float;
   total->walk_wide += p.walk_wide;
   total->walk_violations += p.walk_violations;
+  total->start_violations += p.start_violations;
+  total->first_wide += p.first_wide;
+  total->first_violations += p.first_violations;
 }
 
 /// Runs both paths on one zone and expects the same scan, status and diagnostic; the probe of
@@ -64,6 +67,8 @@ Status expect_same_scan(const PreparedScannerT<float>& scanner, std::span<const 
   }
   EXPECT_EQ(probe.bound_violations, 0) << what << ": worst |x_f - x_W| / e = " << probe.worst_ratio;
   EXPECT_EQ(probe.walk_violations, 0) << what;
+  EXPECT_EQ(probe.start_violations, 0) << what;
+  EXPECT_EQ(probe.first_violations, 0) << what;
   add(total, probe);
   if (filtered_out != nullptr) *filtered_out = filtered;
   return sw;
@@ -72,10 +77,11 @@ Status expect_same_scan(const PreparedScannerT<float>& scanner, std::span<const 
 void report(const char* name, const ScanFilterProbe& t) {
   const double rate = t.sectors > 0 ? static_cast<double>(t.fallbacks) / static_cast<double>(t.sectors) : 0.0;
   std::printf("%s: %lld sectors, %lld fallbacks (%.3f %%), %lld of %lld float extents certified, worst |x_f - x_W| / e = %.3g, "
-              "walk comparisons %lld in float, %lld in Wide\n",
+              "walk comparisons %lld in float, %lld in Wide, first feature chosen in Wide %lld times\n",
               name, static_cast<long long>(t.sectors), static_cast<long long>(t.fallbacks), 100.0 * rate,
               static_cast<long long>(t.rays_certified), static_cast<long long>(t.rays), t.worst_ratio,
-              static_cast<long long>(t.walk_float), static_cast<long long>(t.walk_wide));
+              static_cast<long long>(t.walk_float), static_cast<long long>(t.walk_wide),
+              static_cast<long long>(t.first_wide));
   testing::Test::RecordProperty("sectors", std::to_string(t.sectors));
   testing::Test::RecordProperty("fallbacks", std::to_string(t.fallbacks));
   testing::Test::RecordProperty("worst_ratio", std::to_string(t.worst_ratio));

@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include "sams/detail/common.hpp"
+#include "sams/detail/sampling_filter_walk_impl.hpp"
 #include "sams/detail/sampling_walk_impl.hpp"
 #include "sams/limits.hpp"
 #include "sams/types.hpp"
@@ -57,20 +58,6 @@ inline constexpr ScanPath kScanPath = ScanPath::wide;
 template <class S>
 inline constexpr bool kScanFilterFits = std::is_same_v<S, float> && std::is_same_v<WideOf<S>, double>;
 
-/// What the filtered sweep did, for the harness (tests/test_sampling_filter.cpp). With a probe,
-/// the sweep also evaluates every certified extent in Wide and records how it compares with its
-/// bound; without one (production) it does no extra work.
-struct ScanFilterProbe {
-  std::int64_t sectors = 0;          ///< sectors the sweep stored
-  std::int64_t fallbacks = 0;        ///< of them, stored by the Wide path
-  std::int64_t rays = 0;             ///< ray extents evaluated in float
-  std::int64_t rays_certified = 0;   ///< of them with a bound (the rest go to the Wide path)
-  std::int64_t bound_violations = 0; ///< certified extents with |x_f - x_W| > e (must stay 0)
-  double worst_ratio = 0;            ///< largest |x_f - x_W| / e over the certified extents
-  std::int64_t walk_float = 0;       ///< walk comparisons settled in float
-  std::int64_t walk_wide = 0;        ///< walk comparisons left to Wide
-  std::int64_t walk_violations = 0;  ///< float-settled comparisons that Wide decides otherwise (must stay 0)
-};
 
 /// The error analysis (standard model, u = 2^-24 for float; every Wide (double) operation and
 /// conversion has relative error <= 2^-53):
@@ -305,53 +292,14 @@ void probe_extent(std::span<const SamplingVertexT<W>> v, const ScanRayT<W>& r, c
   probe->worst_ratio = max_of(probe->worst_ratio, ratio);
 }
 
-/// advance_feature_to with its comparisons next_start <= fl(pseudo + offset) decided in float
-/// where the float values settle them, in Wide otherwise: the walk takes the same steps. With
-/// S = |ns_f| + |a_f| + |offset_f|, the float gap ns_f - a_f lies within 3.2 u S of the Wide one
-/// (the conversions of next_start, pseudo and offset, the float sum and difference; the Wide sum
-/// 2^-53); the margin 2^-19 S = 32 u S, plus 2^-100 for underflow, leaves the sign certain.
-/// `next_start_f` is fl32(walk->next_start), kept up to date as the walk advances.
-template <class W>
-void advance_feature_to_filtered(std::span<const SamplingVertexT<W>> v, const ScanRayT<W>& r, const W& offset,
-                                 float offset_f, FeatureWalk<W>* walk, float* next_start_f,
-                                 ScanFilterProbe* probe) {
-  using std::abs;
-  const float at_f = static_cast<float>(r.pseudo) + offset_f;
-  bool has_at = false;
-  W at{};
-  while (walk->steps_left > 0) {
-    const float gap = *next_start_f - at_f;
-    const float margin = 0x1p-19f * (abs(*next_start_f) + abs(at_f) + abs(offset_f)) + 0x1p-100f;
-    bool advance = gap < -margin;
-    const bool settled = advance || gap > margin;
-    if (!settled || probe != nullptr) {
-      if (!has_at) {
-        at = r.pseudo + offset;
-        has_at = true;
-      }
-      const bool wide = walk->next_start <= at;
-      if (probe != nullptr) {
-        ++(settled ? probe->walk_float : probe->walk_wide);
-        probe->walk_violations += settled && wide != advance ? 1 : 0;
-      }
-      advance = wide;
-    }
-    if (!advance) {
-      return;
-    }
-    advance_feature(v, walk);
-    *next_start_f = static_cast<float>(walk->next_start);
-  }
-}
-
-/// sweep_sector_rays with the float filter: the same walk (in Wide), each ray's extent in float,
+/// sweep_sector_rays with the float filter: the same walk (filtered), each ray's extent in float,
 /// a sector stored from the float extents when certify_units certifies its d_j, else from the
 /// Wide extents of its two rays, as sweep_sector_rays stores it.
 template <class S>
 Status sweep_sector_rays_filtered(const PreparedScannerT<S>& scanner,
                                   std::span<const SamplingVertexT<WideOf<S>>> v, const S& q_in,
                                   const WideOf<S>& farthest, const WideOf<S>& scale, const WideOf<S>& offset,
-                                  FeatureWalk<WideOf<S>>* walk, std::span<std::int32_t> out, Diagnostic* d,
+                                  FilteredWalk<WideOf<S>>* w, std::span<std::int32_t> out, Diagnostic* d,
                                   ScanFilterProbe* probe) {
   using W = WideOf<S>;
   const auto& rays = scanner.rays;
@@ -359,18 +307,17 @@ Status sweep_sector_rays_filtered(const PreparedScannerT<S>& scanner,
   const float qf = q_in;
   const auto scale_f = static_cast<float>(scale);
   const auto offset_f = static_cast<float>(offset);
-  auto next_start_f = static_cast<float>(walk->next_start);
   FloatFeature cache;
-  advance_feature_to_filtered(v, rays[0], offset, offset_f, walk, &next_start_f, probe);
-  FilteredRay<W> previous = filtered_ray(v, *walk, rays[0], qf, &cache, probe);
+  advance_filtered_walk_to(v, rays[0], offset, offset_f, q, qf, w, probe);
+  FilteredRay<W> previous = filtered_ray(v, w->walk, rays[0], qf, &cache, probe);
   if (probe != nullptr) {
     probe_extent(v, rays[0], q, farthest, &previous, probe);
   }
   for (std::int32_t j = 0; j < scanner.config.sectors; ++j) {
     const ScanRayT<W>& r0 = rays[static_cast<std::size_t>(j)];
     const ScanRayT<W>& r1 = rays[static_cast<std::size_t>(j) + 1];
-    advance_feature_to_filtered(v, r1, offset, offset_f, walk, &next_start_f, probe);
-    FilteredRay<W> after = filtered_ray(v, *walk, r1, qf, &cache, probe);
+    advance_filtered_walk_to(v, r1, offset, offset_f, q, qf, w, probe);
+    FilteredRay<W> after = filtered_ray(v, w->walk, r1, qf, &cache, probe);
     if (probe != nullptr) {
       probe_extent(v, r1, q, farthest, &after, probe);
     }
@@ -395,6 +342,22 @@ Status sweep_sector_rays_filtered(const PreparedScannerT<S>& scanner,
     previous = after;
   }
   return Status::safe;
+}
+
+/// Step 3*'s sweep on the filtered path, from the normals on (the feature starts in float, Wide
+/// only where needed): the walk, the offset of the ray pseudo-angles (as sampling computes it,
+/// from the Wide start of the first feature) and the sweep. Writes the offset for the peaks.
+template <class S>
+Status sweep_filtered(const PreparedScannerT<S>& scanner, std::span<SamplingVertexT<WideOf<S>>> v, const S& q_in,
+                      const WideOf<S>& farthest, const WideOf<S>& scale, WideOf<S>* offset,
+                      std::span<std::int32_t> out, Diagnostic* d, ScanFilterProbe* probe) {
+  using W = WideOf<S>;
+  using std::floor;
+  const std::span<const SamplingVertexT<W>> cv(v.data(), v.size());
+  const W q = static_cast<W>(q_in);
+  FilteredWalk<W> w = begin_filtered_walk(v, q_in, probe);
+  *offset = W(-4) * floor((scanner.rays[0].pseudo - start_of_feature(cv, w.walk.first, q)) / W(4));
+  return sweep_sector_rays_filtered(scanner, cv, q_in, farthest, scale, *offset, &w, out, d, probe);
 }
 
 }  // namespace sams::detail

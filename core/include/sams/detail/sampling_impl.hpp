@@ -248,19 +248,20 @@ Status sampling_by(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>>
   }
   compute_edge_normals(scanner, v, q);
   inherit_normals_of_zero_length_edges(v, q);
-  compute_feature_starts(v, q);
-  FeatureWalk<W> walk = begin_feature_walk(cv);
-  // Ray pseudo-angles are shifted by whole turns so that ray 0 falls in [start, start + 4).
-  const W offset = W(-4) * floor((scanner.rays[0].pseudo - feature_start(cv, walk.first)) / W(4));
   if constexpr (path == ScanPath::float_filter && kScanFilterFits<S>) {
     if (scan_filter_applies(q, farthest)) {
-      if (const Status st = sweep_sector_rays_filtered(scanner, cv, q_in, farthest, scale, offset, &walk, out, d, probe);
+      W offset{};
+      if (const Status st = sweep_filtered(scanner, v, q_in, farthest, scale, &offset, out, d, probe);
           st != Status::safe) {
         return st;
       }
       return finish_sampling(scanner, cv, q, scale, offset, out, d);
     }
   }
+  compute_feature_starts(v, q);
+  FeatureWalk<W> walk = begin_feature_walk(cv);
+  // Ray pseudo-angles are shifted by whole turns so that ray 0 falls in [start, start + 4).
+  const W offset = W(-4) * floor((scanner.rays[0].pseudo - feature_start(cv, walk.first)) / W(4));
   if (const Status st = sweep_sector_rays(scanner, cv, q, farthest, scale, offset, &walk, out, d);
       st != Status::safe) {
     return st;

@@ -214,6 +214,20 @@ void inherit_normals_of_zero_length_edges(std::span<SamplingVertexT<W>> v, const
   }
 }
 
+/// The pseudo-angle where feature f begins, from the normals: f = 2i the arc around P_i, at
+/// P_i + q n_{i-1}; f = 2i + 1 the offset edge, at P_i + q n_i.
+template <class W>
+W start_at(const SamplingVertexT<W>& p, const SamplingVertexT<W>& n, const W& q) {
+  return pseudo_angle(p.x + q * n.nx, p.y + q * n.ny);  // P_i + q n, n the normal of `n`'s edge
+}
+template <class W>
+W start_of_feature(std::span<const SamplingVertexT<W>> v, std::int32_t f, const W& q) {
+  const auto ng = static_cast<std::int32_t>(v.size());
+  const std::int32_t i = f >> 1;
+  const SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
+  return start_at(p, (f & 1) == 0 ? v[previous_vertex(i, ng)] : p, q);
+}
+
 /// Fills the pseudo-angles where each vertex's arc (P_i + q n_{i-1}) and each offset edge
 /// (P_i + q n_i) begin, from the normals.
 template <class W>
@@ -221,9 +235,8 @@ void compute_feature_starts(std::span<SamplingVertexT<W>> v, const W& q) {
   const auto ng = static_cast<std::int32_t>(v.size());
   for (std::int32_t i = 0; i < ng; ++i) {
     SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
-    const SamplingVertexT<W>& prev = v[previous_vertex(i, ng)];
-    p.arc_start = pseudo_angle(p.x + q * prev.nx, p.y + q * prev.ny);
-    p.edge_start = pseudo_angle(p.x + q * p.nx, p.y + q * p.ny);
+    p.arc_start = start_at(p, v[previous_vertex(i, ng)], q);
+    p.edge_start = start_at(p, p, q);
   }
 }
 
@@ -248,6 +261,25 @@ struct FeatureWalk {
   std::int32_t steps_left = 0;
 };
 
+/// A walk of `count` features on feature `first`, all but next_start.
+template <class W>
+FeatureWalk<W> feature_walk_from(std::int32_t count, std::int32_t first) {
+  FeatureWalk<W> walk;
+  walk.count = count;
+  walk.first = first;
+  walk.f = first;
+  walk.turn = W(0);
+  walk.next = first + 1 < count ? first + 1 : 0;
+  walk.steps_left = 3 * count;  // the rays span one turn; this bounds the walk regardless
+  return walk;
+}
+
+/// The whole turn added to the start of `next` when it is the walk's first feature again.
+template <class W>
+W next_start_extra(const FeatureWalk<W>& walk) {
+  return walk.next == walk.first ? W(4) : W(0);
+}
+
 /// A walk on its first feature. Around the hull the feature starts increase except once, where
 /// the pseudo-angle wraps; the walk starts after that step, so one turn of features from there
 /// increases within [start, start + 4). The wrap is the largest backward step, not
@@ -257,35 +289,38 @@ struct FeatureWalk {
 /// (covering, but loose: SC-1 tightness).
 template <class W>
 FeatureWalk<W> begin_feature_walk(std::span<const SamplingVertexT<W>> v) {
-  FeatureWalk<W> walk;
-  walk.count = 2 * static_cast<std::int32_t>(v.size());
-  const std::int32_t nf = walk.count;
+  const auto nf = 2 * static_cast<std::int32_t>(v.size());
+  std::int32_t first = 0;
   W wrap = feature_start(v, 0) - feature_start(v, nf - 1);
   for (std::int32_t f = 1; f < nf; ++f) {
     const W back = feature_start(v, f) - feature_start(v, f - 1);
     if (back < wrap) {
       wrap = back;
-      walk.first = f;
+      first = f;
     }
   }
-  walk.f = walk.first;
-  walk.turn = W(0);
-  walk.next = walk.first + 1 < nf ? walk.first + 1 : 0;
-  walk.next_start = feature_start(v, walk.next) + (walk.next == walk.first ? W(4) : W(0));
-  walk.steps_left = 3 * nf;  // the rays span one turn; this bounds the walk regardless
+  FeatureWalk<W> walk = feature_walk_from<W>(nf, first);
+  walk.next_start = feature_start(v, walk.next) + next_start_extra(walk);
   return walk;
 }
 
-/// Moves the walk onto its next feature; `turn` adds 4 each time the walk comes round again.
+/// Moves the walk onto its next feature (all but next_start); `turn` adds 4 each time the walk
+/// comes round again.
 template <class W>
-void advance_feature(std::span<const SamplingVertexT<W>> v, FeatureWalk<W>* walk) {
+void step_feature(FeatureWalk<W>* walk) {
   walk->f = walk->next;
   if (walk->f == walk->first) {
     walk->turn += W(4);
   }
   walk->next = walk->f + 1 < walk->count ? walk->f + 1 : 0;
-  walk->next_start = feature_start(v, walk->next) + walk->turn + (walk->next == walk->first ? W(4) : W(0));
   --walk->steps_left;
+}
+
+/// Moves the walk onto its next feature.
+template <class W>
+void advance_feature(std::span<const SamplingVertexT<W>> v, FeatureWalk<W>* walk) {
+  step_feature(walk);
+  walk->next_start = feature_start(v, walk->next) + walk->turn + next_start_extra(*walk);
 }
 
 /// Advances the walk onto the feature that holds pseudo-angle `at` (or until its step bound).
