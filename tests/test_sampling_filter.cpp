@@ -77,7 +77,7 @@ Status expect_same_scan(const PreparedScannerT<float>& scanner, std::span<const 
 void report(const char* name, const ScanFilterProbe& t) {
   const double rate = t.sectors > 0 ? static_cast<double>(t.fallbacks) / static_cast<double>(t.sectors) : 0.0;
   std::printf("%s: %lld sectors, %lld fallbacks (%.3f %%), %lld of %lld float extents certified, worst |x_f - x_W| / e = %.3g, "
-              "walk comparisons %lld in float, %lld in Wide, first feature chosen in Wide %lld times\n",
+              "order comparisons (walk, peak sectors) %lld in float, %lld in Wide, first feature chosen in Wide %lld times\n",
               name, static_cast<long long>(t.sectors), static_cast<long long>(t.fallbacks), 100.0 * rate,
               static_cast<long long>(t.rays_certified), static_cast<long long>(t.rays), t.worst_ratio,
               static_cast<long long>(t.walk_float), static_cast<long long>(t.walk_wide),

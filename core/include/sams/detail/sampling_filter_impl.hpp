@@ -344,6 +344,77 @@ Status sweep_sector_rays_filtered(const PreparedScannerT<S>& scanner,
   return Status::safe;
 }
 
+/// sector_holding with its comparisons fl(pseudo_j + offset) <= at settled in float where they
+/// can be (settled_order), in Wide otherwise: the same sector.
+template <class S>
+std::int32_t sector_holding_filtered(const PreparedScannerT<S>& scanner, const WideOf<S>& offset, float offset_f,
+                                     const WideOf<S>& at, ScanFilterProbe* probe) {
+  const auto at_f = static_cast<float>(at);
+  std::int32_t lo = 0;
+  std::int32_t hi = scanner.config.sectors;
+  while (hi - lo > 1) {
+    const std::int32_t mid = lo + (hi - lo) / 2;
+    const WideOf<S>& pseudo = scanner.rays[static_cast<std::size_t>(mid)].pseudo;
+    const int settled = settled_order(static_cast<float>(pseudo) + offset_f, at_f, 0.0f, offset_f);
+    bool below = settled > 0;
+    if (settled == 0 || probe != nullptr) {
+      const bool wide = pseudo + offset <= at;
+      probe_order(probe, settled, wide);
+      below = wide;
+    }
+    if (below) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+/// raise_sectors_to_vertex_peaks with each peak's sector found by sector_holding_filtered and its
+/// units |P| + q certified in float where they can be: fl(fl32(|P|) + q) is within 2.01 u of the
+/// Wide fl(|P| + q) relative, below the 2.5 u passed to certify_units. The repeats of each peak
+/// are found in Wide, as there.
+template <class S>
+Status raise_sectors_filtered(const PreparedScannerT<S>& scanner, std::span<const SamplingVertexT<WideOf<S>>> v,
+                              const S& q_in, const WideOf<S>& scale, const WideOf<S>& offset,
+                              std::span<std::int32_t> out, Diagnostic* d, ScanFilterProbe* probe) {
+  using W = WideOf<S>;
+  using std::ceil;
+  const W q = static_cast<W>(q_in);
+  const auto offset_f = static_cast<float>(offset);
+  const auto scale_f = static_cast<float>(scale);
+  const W first_ray = scanner.rays[0].pseudo + offset;
+  const W last_ray = scanner.rays[static_cast<std::size_t>(scanner.config.sectors)].pseudo + offset;
+  for (const SamplingVertexT<W>& p : v) {
+    if (!(p.norm > W(0))) {
+      continue;  // as raise_sectors_to_vertex_peaks
+    }
+    const float reach = static_cast<float>(p.norm) + q_in;
+    // NOLINTNEXTLINE(cert-flp30-c,clang-analyzer-security.FloatLoopCounter): as raise_sectors_to_vertex_peaks
+    for (W at = p.peak + W(4) * ceil((first_ray - p.peak) / W(4)); at <= last_ray; at += W(4)) {
+      const std::int32_t lo = sector_holding_filtered(scanner, offset, offset_f, at, probe);
+      std::int32_t units = 0;
+      const bool certified = certify_units(reach, 2.5f * kFilterU * reach, scale_f, &units);
+      if (!certified || probe != nullptr) {
+        std::int32_t wide = 0;
+        if (const Status st = store_sector(p.norm + q, scale, lo, &wide, d); st != Status::safe) {
+          return st;
+        }
+        if (probe != nullptr) {
+          probe->bound_violations += certified && wide != units ? 1 : 0;
+        }
+        units = wide;
+      }
+      std::int32_t& d_lo = out[static_cast<std::size_t>(lo)];
+      if (units > d_lo) {
+        d_lo = units;
+      }
+    }
+  }
+  return accept(d);
+}
+
 /// Step 3*'s sweep on the filtered path, from the normals on (the feature starts in float, Wide
 /// only where needed): the walk, the offset of the ray pseudo-angles (as sampling computes it,
 /// from the Wide start of the first feature) and the sweep. Writes the offset for the peaks.

@@ -29,8 +29,8 @@ struct ScanFilterProbe {
   std::int64_t rays_certified = 0;   ///< of them with a bound (the rest go to the Wide path)
   std::int64_t bound_violations = 0; ///< certified extents with |x_f - x_W| > e (must stay 0)
   double worst_ratio = 0;            ///< largest |x_f - x_W| / e over the certified extents
-  std::int64_t walk_float = 0;       ///< walk comparisons settled in float
-  std::int64_t walk_wide = 0;        ///< walk comparisons left to Wide
+  std::int64_t walk_float = 0;       ///< order comparisons (walk steps, peak sectors) settled in float
+  std::int64_t walk_wide = 0;        ///< order comparisons left to Wide
   std::int64_t walk_violations = 0;  ///< float-settled comparisons that Wide decides otherwise (must stay 0)
   std::int64_t start_violations = 0; ///< float starts beyond their bound of the Wide start (must stay 0)
   std::int64_t first_wide = 0;       ///< walks whose first feature the Wide starts chose
@@ -177,11 +177,34 @@ FilteredWalk<W> begin_filtered_walk(std::span<SamplingVertexT<W>> v, float q, Sc
   return w;
 }
 
-/// advance_feature_to with its comparisons next_start <= fl(pseudo + offset) decided in float
-/// where the float values settle them, in Wide otherwise: the walk takes the same steps. With
-/// S = |ns_f| + |a_f| + |offset_f|, the float gap ns_f - a_f lies within next_err + 3.2 u S of the
-/// Wide one (the conversions of pseudo and offset, the float sum and difference; the Wide sum
-/// 2^-53); the margin next_err + 2^-19 S, plus 2^-100 for underflow, leaves the sign certain.
+/// The order of two Wide values a_W, b_W from float images a, b: 1 when surely a_W < b_W, -1 when
+/// surely a_W > b_W, 0 when the float gap does not settle it. `err` bounds |a - a_W| beyond the
+/// terms here: the images of pseudo-angles shifted by whole turns (fl32 of a Wide value, or
+/// fl(fl32(pseudo) + offset_f) for the Wide fl(pseudo + offset)) are within 3.2 u S of their Wide
+/// values together with the gap's rounding, S = |a| + |b| + |offset_f|; the margin 2^-19 S = 32 u S,
+/// plus 2^-100 for underflow, covers that and its own rounding.
+inline int settled_order(float a, float b, float err, float offset_f) {
+  using std::abs;
+  const float gap = b - a;
+  const float margin = err + 0x1p-19f * (abs(a) + abs(b) + abs(offset_f)) + 0x1p-100f;
+  if (gap > margin) {
+    return 1;
+  }
+  return gap < -margin ? -1 : 0;
+}
+
+/// The probe's record of one order decision: settled in float (and then checked against the
+/// Wide one) or left to Wide.
+inline void probe_order(ScanFilterProbe* probe, int settled, bool wide) {
+  if (probe != nullptr) {
+    ++(settled != 0 ? probe->walk_float : probe->walk_wide);
+    probe->walk_violations += settled != 0 && wide != (settled > 0) ? 1 : 0;
+  }
+}
+
+/// advance_feature_to with its comparisons next_start <= fl(pseudo + offset) settled in float
+/// (settled_order, next_err for the start) where they can be, in Wide otherwise: the walk takes
+/// the same steps.
 template <class W>
 void advance_filtered_walk_to(std::span<const SamplingVertexT<W>> v, const ScanRayT<W>& r, const W& offset,
                               float offset_f, const W& q, float q_f, FilteredWalk<W>* w, ScanFilterProbe* probe) {
@@ -190,11 +213,10 @@ void advance_filtered_walk_to(std::span<const SamplingVertexT<W>> v, const ScanR
   bool has_at = false;
   W at{};
   while (w->walk.steps_left > 0) {
-    const float gap = w->next_start - at_f;
-    const float margin = w->next_err + 0x1p-19f * (abs(w->next_start) + abs(at_f) + abs(offset_f)) + 0x1p-100f;
-    bool advance = w->next_ok && gap < -margin;
-    const bool settled = advance || (w->next_ok && gap > margin);
-    if (!settled || probe != nullptr) {
+    // advance while next_start_W <= at_W; a start without a bound is left to Wide.
+    const int settled = w->next_ok ? settled_order(w->next_start, at_f, w->next_err, offset_f) : 0;
+    bool advance = settled > 0;
+    if (settled == 0 || probe != nullptr) {
       if (!has_at) {
         at = r.pseudo + offset;
         has_at = true;
@@ -204,9 +226,8 @@ void advance_filtered_walk_to(std::span<const SamplingVertexT<W>> v, const ScanR
         using std::abs;
         const double off = abs(static_cast<double>(w->next_start) - to_double(w->walk.next_start));
         probe->start_violations += w->next_ok && !(off <= static_cast<double>(w->next_err)) ? 1 : 0;
-        ++(settled ? probe->walk_float : probe->walk_wide);
-        probe->walk_violations += settled && wide != advance ? 1 : 0;
       }
+      probe_order(probe, settled, wide);
       advance = wide;
     }
     if (!advance) {

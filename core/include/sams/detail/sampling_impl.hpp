@@ -255,7 +255,7 @@ Status sampling_by(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>>
           st != Status::safe) {
         return st;
       }
-      return finish_sampling(scanner, cv, q, scale, offset, out, d);
+      return raise_sectors_filtered(scanner, cv, q_in, scale, offset, out, d, probe);
     }
   }
   compute_feature_starts(v, q);
