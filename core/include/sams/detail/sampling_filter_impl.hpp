@@ -5,6 +5,7 @@
 // saves the Wide arithmetic (software calls on an FPU without double, Cortex-M4F).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -256,23 +257,23 @@ const W& wide_extent_of(std::span<const SamplingVertexT<W>> v, const ScanRayT<W>
 
 /// Evaluates ray r at the walk's current place in float (refreshing the feature cache).
 template <class W>
-FilteredRay<W> filtered_ray(std::span<const SamplingVertexT<W>> v, const FeatureWalk<W>& walk,
-                            const ScanRayT<W>& r, float q, FloatFeature* cache, ScanFilterProbe* probe) {
-  FilteredRay<W> ray;
-  ray.f = walk.f;
-  ray.stuck = walk.steps_left == 0;
-  if (ray.stuck) {
-    return ray;
+void filtered_ray(std::span<const SamplingVertexT<W>> v, const FeatureWalk<W>& walk, const ScanRayT<W>& r, float q,
+                  FloatFeature* cache, FilteredRay<W>* ray, ScanFilterProbe* probe) {
+  ray->f = walk.f;
+  ray->stuck = walk.steps_left == 0;
+  ray->has_wide = false;
+  ray->approx = FloatExtent{};
+  if (ray->stuck) {
+    return;
   }
   if (cache->f != walk.f) {
     *cache = float_feature(v, walk.f, q);
   }
-  ray.approx = float_feature_extent(*cache, static_cast<float>(r.ux), static_cast<float>(r.uy), q);
+  ray->approx = float_feature_extent(*cache, static_cast<float>(r.ux), static_cast<float>(r.uy), q);
   if (probe != nullptr) {
     ++probe->rays;
-    probe->rays_certified += ray.approx.ok ? 1 : 0;
+    probe->rays_certified += ray->approx.ok ? 1 : 0;
   }
-  return ray;
 }
 
 /// The probe's check of a certified extent against the Wide one.
@@ -308,16 +309,25 @@ Status sweep_sector_rays_filtered(const PreparedScannerT<S>& scanner,
   const auto scale_f = static_cast<float>(scale);
   const auto offset_f = static_cast<float>(offset);
   FloatFeature cache;
-  advance_filtered_walk_to(v, rays[0], offset, offset_f, q, qf, w, probe);
-  FilteredRay<W> previous = filtered_ray(v, w->walk, rays[0], qf, &cache, probe);
+  // The two boundary rays of sector j, in turn: ends[j & 1] is ray j (no copy per sector).
+  std::array<FilteredRay<W>, 2> ends{};
+  advance_filtered_walk_to(v, rays[0], static_cast<float>(rays[0].pseudo) + offset_f, offset, offset_f, q, qf, w,
+                           probe);
+  filtered_ray(v, w->walk, rays[0], qf, &cache, &ends[0], probe);
   if (probe != nullptr) {
-    probe_extent(v, rays[0], q, farthest, &previous, probe);
+    probe_extent(v, rays[0], q, farthest, &ends[0], probe);
   }
   for (std::int32_t j = 0; j < scanner.config.sectors; ++j) {
     const ScanRayT<W>& r0 = rays[static_cast<std::size_t>(j)];
     const ScanRayT<W>& r1 = rays[static_cast<std::size_t>(j) + 1];
-    advance_filtered_walk_to(v, r1, offset, offset_f, q, qf, w, probe);
-    FilteredRay<W> after = filtered_ray(v, w->walk, r1, qf, &cache, probe);
+    FilteredRay<W>& previous = ends[j & 1];
+    FilteredRay<W>& after = ends[(j + 1) & 1];
+    // Most rays stay on the walk's feature: that case, settled in float, needs no call.
+    const float at_f = static_cast<float>(r1.pseudo) + offset_f;
+    if (probe != nullptr || !(w->next_ok && settled_order(w->next_start, at_f, w->next_err, offset_f) < 0)) {
+      advance_filtered_walk_to(v, r1, at_f, offset, offset_f, q, qf, w, probe);
+    }
+    filtered_ray(v, w->walk, r1, qf, &cache, &after, probe);
     if (probe != nullptr) {
       probe_extent(v, r1, q, farthest, &after, probe);
     }
@@ -339,7 +349,6 @@ Status sweep_sector_rays_filtered(const PreparedScannerT<S>& scanner,
       ++probe->sectors;
       probe->fallbacks += stored ? 0 : 1;
     }
-    previous = after;
   }
   return Status::safe;
 }

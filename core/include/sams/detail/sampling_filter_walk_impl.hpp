@@ -204,12 +204,10 @@ inline void probe_order(ScanFilterProbe* probe, int settled, bool wide) {
 
 /// advance_feature_to with its comparisons next_start <= fl(pseudo + offset) settled in float
 /// (settled_order, next_err for the start) where they can be, in Wide otherwise: the walk takes
-/// the same steps.
+/// the same steps. at_f = fl(fl32(r.pseudo) + offset_f), the float image of the ray.
 template <class W>
-void advance_filtered_walk_to(std::span<const SamplingVertexT<W>> v, const ScanRayT<W>& r, const W& offset,
+void advance_filtered_walk_to(std::span<const SamplingVertexT<W>> v, const ScanRayT<W>& r, float at_f, const W& offset,
                               float offset_f, const W& q, float q_f, FilteredWalk<W>* w, ScanFilterProbe* probe) {
-  using std::abs;
-  const float at_f = static_cast<float>(r.pseudo) + offset_f;
   bool has_at = false;
   W at{};
   while (w->walk.steps_left > 0) {
