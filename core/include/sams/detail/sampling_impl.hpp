@@ -255,9 +255,10 @@ Status sampling_by(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>>
           st != Status::safe) {
         return st;
       }
-      return raise_sectors_filtered(scanner, cv, q_in, scale, offset, out, d, probe);
+      return raise_sectors_filtered(scanner, v, q_in, scale, offset, out, d, probe);
     }
   }
+  fill_vertex_peaks(v);
   compute_feature_starts(v, q);
   FeatureWalk<W> walk = begin_feature_walk(cv);
   // Ray pseudo-angles are shifted by whole turns so that ray 0 falls in [start, start + 4).

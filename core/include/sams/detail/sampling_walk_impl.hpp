@@ -129,8 +129,8 @@ W edge_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p
   return t;
 }
 
-/// Fills each vertex's C0 position (cx, cy), its scanner-frame position (x, y), distance `norm`
-/// and direction `peak` from the hull; returns the largest distance, `farthest`.
+/// Fills each vertex's C0 position (cx, cy), its scanner-frame position (x, y) and distance
+/// `norm` from the hull; returns the largest distance, `farthest`. (`peak`: fill_vertex_peaks.)
 template <class S>
 WideOf<S> place_in_scanner_frame(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hull,
                                  std::span<SamplingVertexT<WideOf<S>>> v) {
@@ -148,10 +148,18 @@ WideOf<S> place_in_scanner_frame(const PreparedScannerT<S>& scanner, std::span<c
     p.x = scanner.cos_theta * dx + scanner.sin_theta * dy;
     p.y = scanner.cos_theta * dy - scanner.sin_theta * dx;
     p.norm = sqrt(p.x * p.x + p.y * p.y);
-    p.peak = pseudo_angle(p.x, p.y);
     farthest = max_of(farthest, p.norm);
   }
   return farthest;
+}
+
+/// Each vertex's direction `peak` (where its arc is farthest), from (x, y); the float filter
+/// finds the peaks' sectors without it and computes it only where needed.
+template <class W>
+void fill_vertex_peaks(std::span<SamplingVertexT<W>> v) {
+  for (SamplingVertexT<W>& p : v) {
+    p.peak = pseudo_angle(p.x, p.y);
+  }
 }
 
 /// Fills each vertex's outward unit normal (nx, ny) of the edge to the next vertex and its offset
