@@ -232,6 +232,7 @@ void advance_filtered_walk_to(std::span<const SamplingVertexT<W>> v, const ScanR
       return;
     }
     step_feature(&w->walk);
+    --w->walk.steps_left;
     refresh_next_start(v, q_f, w);
   }
 }

@@ -213,9 +213,11 @@ Status finish_sampling(const PreparedScannerT<S>& scanner, std::span<const Sampl
 /// boundary features (arc, edge, arc, ...) in angular order together with the rays: O(N + hull).
 /// The scanner lies in conv(R), inside conv(W), so it is at depth >= q inside the zone and every
 /// ray leaves the zone exactly once. `path` picks the sweep's arithmetic (same d_j either way);
-/// `probe`, for the harness only, records what the float filter did (nullptr: nothing).
+/// `probe`, for the harness only, records what the float filter did (nullptr: nothing). Kept out
+/// of line: inlined into compute_zone (its one caller there) it crowds the inlining of the
+/// sweep's own helpers, which costs more than the call (callgrind, `sams bench --n 8`).
 template <ScanPath path, class S>
-Status sampling_by(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hull,
+[[gnu::noinline]] Status sampling_by(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hull,
                    const S& q_in, std::span<SamplingVertexT<WideOf<S>>> work, std::span<std::int32_t> out,
                    Diagnostic* d, [[maybe_unused]] ScanFilterProbe* probe) {
   using W = WideOf<S>;
@@ -230,7 +232,9 @@ Status sampling_by(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>>
   }
   const std::span<SamplingVertexT<W>> v = work.first(hull.size());
   const std::span<const SamplingVertexT<W>> cv(v.data(), v.size());
-  const W farthest = place_in_scanner_frame(scanner, hull, v);
+  // The filter finds the peaks without the Wide ones (raise_sectors_filtered).
+  constexpr bool filtered = path == ScanPath::float_filter && kScanFilterFits<S>;
+  const W farthest = place_in_scanner_frame<!filtered>(scanner, hull, v);
   const W q = static_cast<W>(q_in);
   const W scale = (W(1) + W(1) / W(1048576)) / static_cast<W>(c.unit);
   // The sweep's rounding bound (a grazing ray loses up to farthest / q * 2^-52 relative, below the
@@ -248,7 +252,7 @@ Status sampling_by(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>>
   }
   compute_edge_normals(scanner, v, q);
   inherit_normals_of_zero_length_edges(v, q);
-  if constexpr (path == ScanPath::float_filter && kScanFilterFits<S>) {
+  if constexpr (filtered) {
     if (scan_filter_applies(q, farthest)) {
       W offset{};
       if (const Status st = sweep_filtered(scanner, v, q_in, farthest, scale, &offset, out, d, probe);
@@ -258,7 +262,9 @@ Status sampling_by(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>>
       return raise_sectors_filtered(scanner, v, q_in, scale, offset, out, d, probe);
     }
   }
-  fill_vertex_peaks(v);
+  if constexpr (filtered) {
+    fill_vertex_peaks(v);
+  }
   compute_feature_starts(v, q);
   FeatureWalk<W> walk = begin_feature_walk(cv);
   // Ray pseudo-angles are shifted by whole turns so that ray 0 falls in [start, start + 4).

@@ -129,9 +129,10 @@ W edge_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p
   return t;
 }
 
-/// Fills each vertex's C0 position (cx, cy), its scanner-frame position (x, y) and distance
-/// `norm` from the hull; returns the largest distance, `farthest`. (`peak`: fill_vertex_peaks.)
-template <class S>
+/// Fills each vertex's C0 position (cx, cy), its scanner-frame position (x, y), distance `norm`
+/// and, `with_peak`, direction `peak` from the hull (else fill_vertex_peaks or the float filter);
+/// returns the largest distance, `farthest`.
+template <bool with_peak, class S>
 WideOf<S> place_in_scanner_frame(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hull,
                                  std::span<SamplingVertexT<WideOf<S>>> v) {
   using W = WideOf<S>;
@@ -148,13 +149,16 @@ WideOf<S> place_in_scanner_frame(const PreparedScannerT<S>& scanner, std::span<c
     p.x = scanner.cos_theta * dx + scanner.sin_theta * dy;
     p.y = scanner.cos_theta * dy - scanner.sin_theta * dx;
     p.norm = sqrt(p.x * p.x + p.y * p.y);
+    if constexpr (with_peak) {
+      p.peak = pseudo_angle(p.x, p.y);
+    }
     farthest = max_of(farthest, p.norm);
   }
   return farthest;
 }
 
-/// Each vertex's direction `peak` (where its arc is farthest), from (x, y); the float filter
-/// finds the peaks' sectors without it and computes it only where needed.
+/// Each vertex's direction `peak` (where its arc is farthest), from (x, y), as
+/// place_in_scanner_frame<true> computes it.
 template <class W>
 void fill_vertex_peaks(std::span<SamplingVertexT<W>> v) {
   for (SamplingVertexT<W>& p : v) {
@@ -312,8 +316,8 @@ FeatureWalk<W> begin_feature_walk(std::span<const SamplingVertexT<W>> v) {
   return walk;
 }
 
-/// Moves the walk onto its next feature (all but next_start); `turn` adds 4 each time the walk
-/// comes round again.
+/// Moves the walk onto its next feature, all but next_start and steps_left; `turn` adds 4 each
+/// time the walk comes round again.
 template <class W>
 void step_feature(FeatureWalk<W>* walk) {
   walk->f = walk->next;
@@ -321,7 +325,6 @@ void step_feature(FeatureWalk<W>* walk) {
     walk->turn += W(4);
   }
   walk->next = walk->f + 1 < walk->count ? walk->f + 1 : 0;
-  --walk->steps_left;
 }
 
 /// Moves the walk onto its next feature.
@@ -329,6 +332,7 @@ template <class W>
 void advance_feature(std::span<const SamplingVertexT<W>> v, FeatureWalk<W>* walk) {
   step_feature(walk);
   walk->next_start = feature_start(v, walk->next) + walk->turn + next_start_extra(*walk);
+  --walk->steps_left;
 }
 
 /// Advances the walk onto the feature that holds pseudo-angle `at` (or until its step bound).
