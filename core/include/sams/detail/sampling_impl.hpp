@@ -9,6 +9,7 @@
 
 #include "sams/detail/common.hpp"
 #include "sams/detail/sampling_filter_impl.hpp"
+#include "sams/detail/sampling_filter_peaks_impl.hpp"
 #include "sams/detail/sampling_walk_impl.hpp"
 #include "sams/types.hpp"
 
