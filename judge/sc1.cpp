@@ -49,10 +49,12 @@ Verdict judge_sc1(ScanGeometry& g, std::span<const std::int32_t> scan, const Sca
   const bool holds = !(worst > 0) && !std::isnan(worst);
   v.outcome = holds ? Outcome::pass : Outcome::fail;
   if (v.cases > 0) {
-    char text[256];
+    char limit[64];
+    std::snprintf(limit, sizeof limit, "above %.3Lg %% + %.3Lg unit by", kSc1ExcessRelative * 100, kSc1ExcessUnits);
+    char text[320];
     std::snprintf(text, sizeof text, "sector %zu: d = %d units of %.9g m, exact extent %.12Lg m (%s %.4Lg units)",
                   worst_j, scan[worst_j], static_cast<double>(scanner.unit), sector_extent(g, worst_j),
-                  worst_short ? "short of it by" : "above 0.2 % + 1 unit by", worst);
+                  worst_short ? "short of it by" : limit, worst);
     v.witness = text;
     if (!holds) {
       v.witness += worst_short ? ": A(W; q) is not covered in that sector" : ": d_j is not tight";
