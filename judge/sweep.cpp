@@ -75,6 +75,7 @@ void sweep(std::span<const P2> footprint, Real s, Real alpha, const FastZone& zo
 std::vector<Real> lambda_grid(const SweepPlan& plan, Rng& rng) {
   std::vector<Real> lambdas;
   const int nl = std::max(plan.lambdas, 2);
+  lambdas.reserve(static_cast<std::size_t>(nl) + static_cast<std::size_t>(std::max(plan.random_lambdas, 0)));
   for (int k = 0; k < nl; ++k) lambdas.push_back(Real(k) / (nl - 1));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int k = 0; k < plan.random_lambdas; ++k) lambdas.push_back(unit(rng));

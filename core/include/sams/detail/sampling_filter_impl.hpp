@@ -162,6 +162,7 @@ inline FloatExtent float_disk_extent(const FloatFeature& g, float ux, float uy, 
   const float e_c = 1.5f * e_d + 5.0f * u * dd + kTinyLength;
   const float c1 = g.bnx * dy - g.bny * dx;
   const float c2 = dx * g.ny - dy * g.nx;
+  // NOLINTNEXTLINE(readability-simplify-boolean-expr): c1 < e_c || c2 < e_c would certify a NaN
   if (!(c1 >= e_c && c2 >= e_c)) {
     return {};
   }

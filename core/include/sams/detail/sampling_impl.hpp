@@ -262,8 +262,6 @@ template <ScanPath path, class S>
       }
       return raise_sectors_filtered(scanner, v, q_in, scale, offset, out, d, probe);
     }
-  }
-  if constexpr (filtered) {
     fill_vertex_peaks(v);
   }
   compute_feature_starts(v, q);
