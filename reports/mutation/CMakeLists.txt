@@ -29,3 +29,7 @@ set_tests_properties(mutation_catalogue PROPERTIES LABELS "nightly;REQ:none" TIM
 add_test(NAME mutation_shard_merge
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_shard_merge.py)
 set_tests_properties(mutation_shard_merge PROPERTIES LABELS "mutation;REQ:none")
+# Every source file of core/ is in the catalogue or excluded with its reason (mutation/project.py).
+add_test(NAME mutation_catalogue_files
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_catalogue.py)
+set_tests_properties(mutation_catalogue_files PROPERTIES LABELS "mutation;REQ:none")

@@ -83,7 +83,11 @@ def compute_sensitivity(opts) -> dict:
 
 # Properties of the fast tier (the properties issue): core-only, then reference-judged.
 CORE_PROPERTIES = ["in1", "ovf1", "det1", "hull"]
-REFERENCE_PROPERTIES = ["bm", "sz", "sc", "num"]
+REFERENCE_PROPERTIES = ["bm", "sz", "sc", "num", "bm3"]
+# gtest executables outside the unit label that judge the float core: executable -> gtest filter.
+# sams_simulator_tests (label reference): its BM* cases check braking_star_impl.hpp and
+# physics_impl.hpp against the paper's closed forms and the §6.2 simulator (BM-3 under BM*).
+REFERENCE_GTESTS = {"sams_simulator_tests": "BmStar.*:BM3Star.*"}
 
 NINJA_OBJECT_RE = re.compile(r"^build (\S+\.o): CXX_COMPILER__(\w+?)_[A-Za-z]+ (\S+)", re.M)
 
@@ -195,7 +199,8 @@ class Job:
         defines one of them could lose it to the unmutated copy at link time)."""
         t0 = time.time()
         text = (self.build / "build.ninja").read_text()
-        core_src = str(self.src / "core/src") + "/"
+        # the core's sources: core/src and the C API (compiled into sams_core too)
+        core_src = tuple(str(self.src / d) + "/" for d in ("core/src", "core/capi"))
         self.core_objects = {}
         others = []
         for obj, target, source in NINJA_OBJECT_RE.findall(text):
@@ -261,6 +266,15 @@ class Job:
         for exe, cwd, env in sorted(unit_exes):
             self.tests.append(TierTest(Path(exe).name, [exe, "--gtest_brief=1"], cwd, env, "gtest"))
             targets.add(Path(exe).name)
+        ref_gtests = []
+        for name, cmd, cwd, env, labels in tests:
+            exe = Path(cmd[0]).name if cmd else ""
+            if exe in REFERENCE_GTESTS and exe not in [t.name for t in ref_gtests]:
+                ref_gtests.append(TierTest(exe, [cmd[0], "--gtest_brief=1", f"--gtest_filter={REFERENCE_GTESTS[exe]}"],
+                                           cwd, env, "gtest"))
+                targets.add(exe)
+            elif name.endswith("_NOT_BUILT") and name[: -len("_NOT_BUILT")] in REFERENCE_GTESTS:
+                targets.add(name[: -len("_NOT_BUILT")])  # gtest_discover_tests lists it once built
         if any(n.endswith("_NOT_BUILT") for n, *_ in tests):
             targets.add("sams_unit_tests")  # tests/CMakeLists.txt: builds every unit test
         if any("replay" in l and not c for n, c, w, e, l in tests):
@@ -306,8 +320,9 @@ class Job:
                     targets.add("sams")
         targets.discard("python3")
         targets.discard(Path(sys.executable).name)
-        # cheapest first: unit, fuzz replay, core properties, property replays, reference properties
-        self.tests = self.tests + fuzz + core_props + other + ref_props
+        # cheapest first: unit, fuzz replay, core properties, property replays, the reference's BM*
+        # gtests, reference properties
+        self.tests = self.tests + fuzz + core_props + other + ref_gtests + ref_props
         self.targets = sorted(t for t in targets if not t.startswith("python"))
         # what each test needs built: the executables of its command line (bin/ of the build)
         bin_dir = (self.build / "bin").resolve()

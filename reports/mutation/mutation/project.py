@@ -14,14 +14,17 @@ REPORT_JSON = HERE / "report.json"
 REPORT_MD = HERE / "report.md"
 DEFAULT_WORKDIR = Path("/tmp/sams-mutants")
 
-# The files of core/ that hold code. types.hpp and status.hpp hold only declarations, an enum and
-# default member initialisers (a mutated enum value is a different status, not a bug in the
-# algorithm); they are left out.
+# The files of core/ that hold code: every file under core/include, core/src, core/capi and
+# core/text is either here or in CORE_EXCLUDED with its reason (tests/test_catalogue.py checks it,
+# so a new core file cannot be left out unnoticed).
 CORE_FILES = [
     "core/include/sams/detail/braking_model_impl.hpp",
+    "core/include/sams/detail/braking_star_impl.hpp",
+    "core/include/sams/detail/physics_impl.hpp",
     "core/include/sams/detail/safety_zone_impl.hpp",
     "core/include/sams/detail/convex_hull_impl.hpp",
     "core/include/sams/detail/sampling_impl.hpp",
+    "core/include/sams/detail/sampling_walk_impl.hpp",
     "core/include/sams/detail/vehicle_impl.hpp",
     "core/include/sams/detail/pipeline_impl.hpp",
     "core/include/sams/detail/common.hpp",
@@ -40,7 +43,27 @@ CORE_FILES = [
     "core/src/sampling.cpp",
     "core/src/pipeline.cpp",
     "core/src/vehicle.cpp",
+    "core/capi/sams_c.cpp",
 ]
+
+# The files of core/ that are not mutated, and why.
+CORE_EXCLUDED = {
+    "core/include/sams/types.hpp": "declarations only: the public structs and their default member initialisers "
+                                   "(array sizes come from capacity.hpp, domain limits from limits.hpp)",
+    "core/include/sams/status.hpp": "declarations only: the Status enum (a mutated enumerator value is a different "
+                                    "status, not a bug of the algorithm) and the Diagnostic struct",
+    "core/include/sams/capacity.hpp": "preprocessor only: the build-time capacities (#define) and their "
+                                      "static_asserts, both of which the tokenizer skips",
+    "core/include/sams/sams.h": "declarations only: the C API's structs, enums and prototypes (the code is "
+                                "core/capi/sams_c.cpp)",
+    "core/text/describe.cpp": "the sentence of a diagnostic (sams_text): status printing, which issue 7 excludes "
+                              "from the kill rate; its objects are not sams_core's, so overlay mode's "
+                              "identical-object check would not see a mutant of it",
+    "core/text/describe_c.cpp": "sams_describe of the C API: status printing in sams_text, as describe.cpp",
+}
+# Where CORE_FILES and CORE_EXCLUDED must between them name every file (of these extensions).
+CORE_DIRS = ("core/include", "core/src", "core/capi", "core/text")
+CORE_SOURCE_SUFFIXES = (".hpp", ".h", ".cpp", ".c", ".ipp", ".inc", ".cc")
 
 # Status printing (describe(), status_name()): run, reported apart, never in the kill rate (issue 7).
 PRINTING_FILES = {
