@@ -260,7 +260,8 @@ class Job:
         # unit: one run of each gtest executable (ctest runs each case as its own process)
         unit_exes = []
         for name, cmd, cwd, env, labels in tests:
-            if "unit" in labels and cmd:
+            # a script of the unit label (mcdc_justifications) checks no code of the core
+            if "unit" in labels and cmd and not Path(cmd[0]).name.startswith("python"):
                 if cmd[0] not in [u[0] for u in unit_exes]:
                     unit_exes.append((cmd[0], cwd, env))
         for exe, cwd, env in sorted(unit_exes):
