@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -100,6 +101,56 @@ TEST(PhysicsDomain, aFiniteRatioAboveItsLimitIsRefusedWithItsBound) {
   // A brake 1000 times farther off the axis: rho about 20 there, accepted.
   spec.brakes[0].at.x = 0.1f;
   EXPECT_EQ(check(spec, &d), Status::safe);
+}
+
+// REQ: IN-1
+TEST(PhysicsDomain, aValueThatIsNotFiniteIsRefusedAsSuchNamingItsField) {
+  // value_not_finite, not a range status: NaN fails every comparison, so each range rule alone
+  // would call a NaN out of range (or let it through), and only the finiteness rule names it.
+  struct Case {
+    void (*set)(VehicleSpec&, float);
+    const char* field;
+    std::int32_t index;
+    const char* member;
+  };
+  const Case cases[] = {
+      {[](VehicleSpec& s, float x) { s.mass = x; }, "physics.mass", -1, nullptr},
+      {[](VehicleSpec& s, float x) { s.brakes[1].at.x = x; }, "physics.brakes", 1, "at.x"},
+      {[](VehicleSpec& s, float x) { s.brakes[1].at.y = x; }, "physics.brakes", 1, "at.y"},
+      {[](VehicleSpec& s, float x) { s.brakes[1].c = x; }, "physics.brakes", 1, "c"},
+      {[](VehicleSpec& s, float x) { s.centroid.x = x; }, "physics.centroid", 0, nullptr},
+      {[](VehicleSpec& s, float x) { s.centroid.y = x; }, "physics.centroid", 1, nullptr},
+      {[](VehicleSpec& s, float x) { s.inertia = x; }, "physics.inertia", -1, nullptr},
+  };
+  for (const Case& c : cases) {
+    for (const float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+      VehicleSpec spec = physics_vehicle();
+      c.set(spec, bad);
+      Diagnostic d;
+      EXPECT_EQ(check(spec, &d), Status::value_not_finite) << c.field << " " << bad;
+      EXPECT_STREQ(d.field, c.field);
+      EXPECT_EQ(d.index, c.index) << c.field;
+      EXPECT_STREQ(d.member, c.member) << c.field;
+      EXPECT_EQ(d.limit, 0.0) << c.field;  // status.hpp: 0 for a rule without a limit
+    }
+  }
+}
+
+// REQ: IN-1
+TEST(PhysicsDomain, aCoordinateAtItsLimitIsAcceptedAndOneUlpBeyondIsRefused) {
+  // The mass centre at x = kMaxCoordinate: J must exceed m |g|^2 = 80 * 100^2 = 8e5, so J = 1.6e6
+  // (J / m = 2e4); brakes at y = +-2.5 keep rho = u* / max(|v|, 2.5 |w|) <= sqrt(2e4) / 2.5 ~ 57.
+  VehicleSpec spec = physics_vehicle();
+  spec.brakes[0].at.y = 2.5f;
+  spec.brakes[1].at.y = -2.5f;
+  spec.inertia = 1.6e6f;
+  spec.centroid.x = kMaxCoordinate;
+  Diagnostic d;
+  EXPECT_EQ(check(spec, &d), Status::safe) << describe_string(d);
+  spec.centroid.x = std::nextafter(kMaxCoordinate, 2.0f * kMaxCoordinate);
+  EXPECT_EQ(check(spec, &d), Status::physics_coordinate_out_of_range);
+  EXPECT_STREQ(d.field, "physics.centroid");
+  EXPECT_EQ(d.limit, static_cast<double>(kMaxCoordinate));
 }
 
 // ----- step 1* with physics ----------------------------------------------------------------------
