@@ -74,6 +74,30 @@ TEST(PhysicsDomain, inertiaAboveItsLimitIsRefused) {
 }
 
 // REQ: IN-1
+TEST(PhysicsDomain, inertiaAtTheEndsOfItsRange) {
+  // J must exceed m |g|^2 (J about the mass centre positive): the centre at (0.5, 0) and m = 80 give
+  // m |g|^2 = 20 exactly, which is refused, the next float above accepted (u*^2 = v^2 + J/m w^2).
+  VehicleSpec spec = physics_vehicle();
+  spec.centroid = {0.5f, 0.0f};
+  spec.inertia = 20.0f;
+  Diagnostic d;
+  EXPECT_EQ(check(spec, &d), Status::physics_inertia_out_of_range);
+  EXPECT_EQ(d.limit, 20.0);
+  spec.inertia = std::nextafter(20.0f, 40.0f);
+  EXPECT_EQ(check(spec, &d), Status::safe) << describe_string(d);
+  // The upper end kMaxMass * 2 * kMaxCoordinate^2 = 2e10 (a float) is in the domain; brakes at
+  // y = +-2.5 keep rho = u* / max(|v|, 2.5 |w|) <= sqrt(J / m) / 2.5 ~ 57 for J / m = 2e4.
+  spec = physics_vehicle();
+  spec.brakes[0].at.y = 2.5f;
+  spec.brakes[1].at.y = -2.5f;
+  spec.mass = kMaxMass;
+  spec.inertia = 2.0e10f;
+  EXPECT_EQ(check(spec, &d), Status::safe) << describe_string(d);
+  spec.inertia = std::nextafter(2.0e10f, 3.0e10f);
+  EXPECT_EQ(check(spec, &d), Status::physics_inertia_out_of_range);
+}
+
+// REQ: IN-1
 TEST(PhysicsDomain, aPivotThatDissipatesNothingIsRefusedAsUnbounded) {
   // One Coulomb brake on the y axis: turning about it (v = 0.25 w) does no work, rho is infinite;
   // the diagnostic reports float's largest for an unbounded ratio.
