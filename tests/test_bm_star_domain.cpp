@@ -195,6 +195,29 @@ BrakingConfigT<double> bm_star_hand(double v, double w) {
   return {t * v, t * w};
 }
 
+// REQ: BM-1
+TEST(BmStarPoint, aFullBrakeArrayIsItsSumAndBmStarIsTheHandFormula) {
+  // kMaxBrakes brakes: physics_vehicle()'s two split into eight of c = 15 each, so rho and BM* are
+  // bm_star_hand's; the mass centre off the origin changes neither (u* depends on y_g only).
+  VehicleSpec spec = physics_vehicle();
+  spec.brakes.clear();
+  for (std::int32_t k = 0; k < kMaxBrakes; ++k) {
+    spec.brakes.push_back(Brake{{0.0f, k % 2 == 0 ? 0.25f : -0.25f}, BrakeKind::coulomb, 240.0f / kMaxBrakes});
+  }
+  spec.centroid = {0.5f, 0.0f};
+  const auto vehicle = prepare(spec);
+  ASSERT_NE(vehicle, nullptr);
+  for (const float v : {-1.5f, -0.2f, 0.0f, 0.3f, 2.0f}) {
+    for (const float w : {-2.0f, -0.5f, 0.0f, 0.1f, 1.0f}) {
+      BrakingConfig bm;
+      ASSERT_EQ(braking_model(*vehicle, v, w, &bm), Status::safe) << v << ", " << w;
+      const BrakingConfigT<double> hand = bm_star_hand(v, w);
+      EXPECT_NEAR(bm.s, hand.s, 1e-5 * (std::abs(hand.s) + 1.0)) << v << ", " << w;
+      EXPECT_NEAR(bm.alpha, hand.alpha, 1e-5 * (std::abs(hand.alpha) + 1.0)) << v << ", " << w;
+    }
+  }
+}
+
 // REQ: BM-2
 TEST(BmStarBox, aBoxOnTheVAxisWithNegativeTurnEnclosesBmStarAndStaysOffTheOrigin) {
   // v in [-0.01, 0.01], w in [-1, -0.75]: the parts of quadrants 2 and 3 touch v = 0 but not the
