@@ -413,6 +413,10 @@ TEST(InvalidInput, ShapeTooSmall) {
     expect_config_accepted(s, "D = 0.001f on x");
     s.shape = {{0.0f, -limit}};
     expect_config_accepted(s, "D = 0.001f on y");
+    // Just above the limit by less than the rounding of |R|^2 in double: x^2 + y^2 rounds onto
+    // the limit squared, and only the sign of the sum's exact error (TwoSum) says "above".
+    s.shape = {{limit, 1.0e-12f}};
+    expect_config_accepted(s, "D^2 rounds onto 1 mm squared from above");
     // One float ulp below: rejected, naming the farthest point.
     s.shape = {{down(limit), 0.0f}};
     const Diagnostic d = expect_config_rejected(s, Status::shape_too_small, "shape", 0, "radius");
