@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -73,6 +74,30 @@ TEST(PhysicsDomain, inertiaAboveItsLimitIsRefused) {
 }
 
 // REQ: IN-1
+TEST(PhysicsDomain, inertiaAtTheEndsOfItsRange) {
+  // J must exceed m |g|^2 (J about the mass centre positive): the centre at (0.5, 0) and m = 80 give
+  // m |g|^2 = 20 exactly, which is refused, the next float above accepted (u*^2 = v^2 + J/m w^2).
+  VehicleSpec spec = physics_vehicle();
+  spec.centroid = {0.5f, 0.0f};
+  spec.inertia = 20.0f;
+  Diagnostic d;
+  EXPECT_EQ(check(spec, &d), Status::physics_inertia_out_of_range);
+  EXPECT_EQ(d.limit, 20.0);
+  spec.inertia = std::nextafter(20.0f, 40.0f);
+  EXPECT_EQ(check(spec, &d), Status::safe) << describe_string(d);
+  // The upper end kMaxMass * 2 * kMaxCoordinate^2 = 2e10 (a float) is in the domain; brakes at
+  // y = +-2.5 keep rho = u* / max(|v|, 2.5 |w|) <= sqrt(J / m) / 2.5 ~ 57 for J / m = 2e4.
+  spec = physics_vehicle();
+  spec.brakes[0].at.y = 2.5f;
+  spec.brakes[1].at.y = -2.5f;
+  spec.mass = kMaxMass;
+  spec.inertia = 2.0e10f;
+  EXPECT_EQ(check(spec, &d), Status::safe) << describe_string(d);
+  spec.inertia = std::nextafter(2.0e10f, 3.0e10f);
+  EXPECT_EQ(check(spec, &d), Status::physics_inertia_out_of_range);
+}
+
+// REQ: IN-1
 TEST(PhysicsDomain, aPivotThatDissipatesNothingIsRefusedAsUnbounded) {
   // One Coulomb brake on the y axis: turning about it (v = 0.25 w) does no work, rho is infinite;
   // the diagnostic reports float's largest for an unbounded ratio.
@@ -102,6 +127,56 @@ TEST(PhysicsDomain, aFiniteRatioAboveItsLimitIsRefusedWithItsBound) {
   EXPECT_EQ(check(spec, &d), Status::safe);
 }
 
+// REQ: IN-1
+TEST(PhysicsDomain, aValueThatIsNotFiniteIsRefusedAsSuchNamingItsField) {
+  // value_not_finite, not a range status: NaN fails every comparison, so each range rule alone
+  // would call a NaN out of range (or let it through), and only the finiteness rule names it.
+  struct Case {
+    void (*set)(VehicleSpec&, float);
+    const char* field;
+    std::int32_t index;
+    const char* member;
+  };
+  const Case cases[] = {
+      {[](VehicleSpec& s, float x) { s.mass = x; }, "physics.mass", -1, nullptr},
+      {[](VehicleSpec& s, float x) { s.brakes[1].at.x = x; }, "physics.brakes", 1, "at.x"},
+      {[](VehicleSpec& s, float x) { s.brakes[1].at.y = x; }, "physics.brakes", 1, "at.y"},
+      {[](VehicleSpec& s, float x) { s.brakes[1].c = x; }, "physics.brakes", 1, "c"},
+      {[](VehicleSpec& s, float x) { s.centroid.x = x; }, "physics.centroid", 0, nullptr},
+      {[](VehicleSpec& s, float x) { s.centroid.y = x; }, "physics.centroid", 1, nullptr},
+      {[](VehicleSpec& s, float x) { s.inertia = x; }, "physics.inertia", -1, nullptr},
+  };
+  for (const Case& c : cases) {
+    for (const float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+      VehicleSpec spec = physics_vehicle();
+      c.set(spec, bad);
+      Diagnostic d;
+      EXPECT_EQ(check(spec, &d), Status::value_not_finite) << c.field << " " << bad;
+      EXPECT_STREQ(d.field, c.field);
+      EXPECT_EQ(d.index, c.index) << c.field;
+      EXPECT_STREQ(d.member, c.member) << c.field;
+      EXPECT_EQ(d.limit, 0.0) << c.field;  // status.hpp: 0 for a rule without a limit
+    }
+  }
+}
+
+// REQ: IN-1
+TEST(PhysicsDomain, aCoordinateAtItsLimitIsAcceptedAndOneUlpBeyondIsRefused) {
+  // The mass centre at x = kMaxCoordinate: J must exceed m |g|^2 = 80 * 100^2 = 8e5, so J = 1.6e6
+  // (J / m = 2e4); brakes at y = +-2.5 keep rho = u* / max(|v|, 2.5 |w|) <= sqrt(2e4) / 2.5 ~ 57.
+  VehicleSpec spec = physics_vehicle();
+  spec.brakes[0].at.y = 2.5f;
+  spec.brakes[1].at.y = -2.5f;
+  spec.inertia = 1.6e6f;
+  spec.centroid.x = kMaxCoordinate;
+  Diagnostic d;
+  EXPECT_EQ(check(spec, &d), Status::safe) << describe_string(d);
+  spec.centroid.x = std::nextafter(kMaxCoordinate, 2.0f * kMaxCoordinate);
+  EXPECT_EQ(check(spec, &d), Status::physics_coordinate_out_of_range);
+  EXPECT_STREQ(d.field, "physics.centroid");
+  EXPECT_EQ(d.limit, static_cast<double>(kMaxCoordinate));
+}
+
 // ----- step 1* with physics ----------------------------------------------------------------------
 
 /// tau of table_vehicle(): (0, 0), (1, 0.5), (2, 1.5), (4, 5); latency 0.25.
@@ -118,6 +193,29 @@ BrakingConfigT<double> bm_star_hand(double v, double w) {
   const double rho = (v == 0.0 && w == 0.0) ? 1.0 : u / std::max(std::abs(v), std::abs(w) / 4.0);
   const double t = rho * tau_table(u) + 0.25;
   return {t * v, t * w};
+}
+
+// REQ: BM-1
+TEST(BmStarPoint, aFullBrakeArrayIsItsSumAndBmStarIsTheHandFormula) {
+  // kMaxBrakes brakes: physics_vehicle()'s two split into eight of c = 15 each, so rho and BM* are
+  // bm_star_hand's; the mass centre off the origin changes neither (u* depends on y_g only).
+  VehicleSpec spec = physics_vehicle();
+  spec.brakes.clear();
+  for (std::int32_t k = 0; k < kMaxBrakes; ++k) {
+    spec.brakes.push_back(Brake{{0.0f, k % 2 == 0 ? 0.25f : -0.25f}, BrakeKind::coulomb, 240.0f / kMaxBrakes});
+  }
+  spec.centroid = {0.5f, 0.0f};
+  const auto vehicle = prepare(spec);
+  ASSERT_NE(vehicle, nullptr);
+  for (const float v : {-1.5f, -0.2f, 0.0f, 0.3f, 2.0f}) {
+    for (const float w : {-2.0f, -0.5f, 0.0f, 0.1f, 1.0f}) {
+      BrakingConfig bm;
+      ASSERT_EQ(braking_model(*vehicle, v, w, &bm), Status::safe) << v << ", " << w;
+      const BrakingConfigT<double> hand = bm_star_hand(v, w);
+      EXPECT_NEAR(bm.s, hand.s, 1e-5 * (std::abs(hand.s) + 1.0)) << v << ", " << w;
+      EXPECT_NEAR(bm.alpha, hand.alpha, 1e-5 * (std::abs(hand.alpha) + 1.0)) << v << ", " << w;
+    }
+  }
 }
 
 // REQ: BM-2
