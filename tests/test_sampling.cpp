@@ -411,7 +411,7 @@ TEST(Sampling, ShortEdgesBesideNearlyStraightVerticesRandomised) {
   // (nearly straight vertices), the scanner on a vertex, on an edge or inside, q from q_num to
   // 600 q_num; also mirrored in x = y. Before the fix 26 of 18,000 such cases failed SC-1.
   Rng rng{20261212};
-  const auto u = [&rng] { return static_cast<double>(rng.next() >> 11) * 0x1p-53; };
+  const auto u = [&rng] { return rng.unit(); };
   int cases = 0;
   for (int c = 0; c < 3000; ++c) {
     const double m = std::ldexp(1.0, static_cast<int>(u() * 6) - 2);
@@ -429,58 +429,14 @@ TEST(Sampling, ShortEdgesBesideNearlyStraightVerticesRandomised) {
     if (c % 2 == 1) {
       for (Vec2& p : pts) std::swap(p.x, p.y);
     }
-    std::vector<Vec2> scratch(pts.size());
-    std::vector<Vec2> hull(static_cast<std::size_t>(hull_capacity(static_cast<std::int32_t>(pts.size()))));
-    std::int32_t count = 0;
-    ASSERT_EQ(convex_hull<float>(pts, scratch, hull, &count), Status::safe);
-    hull.resize(static_cast<std::size_t>(count));
-    float sx;
-    float sy;
-    const double where = u();
-    if (where < 0.25) {
-      const Vec2& h = hull[static_cast<std::size_t>(u() * count)];
-      sx = h.x;
-      sy = h.y;
-    } else if (where < 0.5) {
-      const auto i = static_cast<std::size_t>(u() * count);
-      const Vec2 a = hull[i];
-      const Vec2 b = hull[(i + 1) % hull.size()];
-      const double t = u();
-      sx = static_cast<float>(a.x + t * (b.x - a.x));
-      sy = static_cast<float>(a.y + t * (b.y - a.y));
-    } else {
-      double wsum = 0;
-      double px = 0;
-      double py = 0;
-      for (const Vec2& h : hull) {
-        const double w = u() * u() * u();
-        px += w * h.x;
-        py += w * h.y;
-        wsum += w;
-      }
-      sx = static_cast<float>(px / wsum);
-      sy = static_cast<float>(py / wsum);
-    }
-    double largest = 0;
-    for (const Vec2& h : hull) largest = std::max({largest, std::fabs(double{h.x}), std::fabs(double{h.y})});
-    const auto q = static_cast<float>(0.001 * largest * std::exp(u() * std::log(600.0)));
-    const auto theta = static_cast<float>(u() * 6.2831853 - 3.14159);
-    float f0 = -kPiF;
-    float f1 = kPiF;
-    if (u() >= 0.3) {
-      f0 = static_cast<float>(-3.14159 + u() * 3);
-      f1 = static_cast<float>(f0 + 0.01 + u() * (3.14159 - f0 - 0.01));
-    }
-    const int sectors = 1 + static_cast<int>(u() * u() * 700);
-    const auto unit = static_cast<float>(std::min(1.0, std::max(1e-6, largest * std::ldexp(1.0, -10 - static_cast<int>(u() * 10)))));
-    const ScannerConfig sc{sx, sy, theta, f0, f1, sectors, unit};
-    VehicleSpec spec = square_vehicle(1.0f);
-    spec.shape = hull;
-    spec.has_scanner = true;
-    spec.scanner = sc;
-    auto vehicle = std::make_unique<Vehicle>();
-    Diagnostic d;
-    if (prepare_vehicle(spec.config(), vehicle.get(), &d) != Status::safe) continue;  // e.g. the scanner rounded outside
+    const std::vector<Vec2> hull = hull_of(pts);
+    if (HasFailure()) return;
+    const RandomScan scan = random_scan(hull, 0.25, 0.5, 10, true, u);
+    if (!scan.vehicle) continue;  // e.g. the scanner rounded outside
+    const ScannerConfig& sc = scan.scanner;
+    const float q = scan.q;
+    const int sectors = sc.sectors;
+    const auto& vehicle = scan.vehicle;
     std::vector<SamplingVertexOf<float>> work(hull.size());
     std::vector<std::int32_t> out(static_cast<std::size_t>(sectors), -1);
     if (sampling<float>(vehicle->scanner, hull, q, work, out) != Status::safe) continue;  // scan_overflow

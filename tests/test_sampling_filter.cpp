@@ -92,7 +92,7 @@ void report(const char* name, const ScanFilterProbe& t) {
 TEST(SamplingFilter, DemoZonesOfRandomBoxesAndPolygons) {
   // The zones compute_zone scans: the demo footprint and regular n-gons, random velocity boxes.
   Rng rng{0x5a3517u};
-  const auto u = [&] { return static_cast<double>(rng.next() >> 11) * 0x1p-53; };
+  const auto u = [&] { return rng.unit(); };
   ScanFilterProbe total;
   int zones = 0;
   for (int c = 0; c < 600; ++c) {
@@ -132,7 +132,7 @@ TEST(SamplingFilter, RandomHullsScannersAndBuffers) {
   // clusters), scanners anywhere inside (at a vertex, on an edge, inside), q from q_num to 60 %
   // of the zone, 1 to 700 sectors, units from 2^-20 to 2^-10 of the zone.
   Rng rng{0xf117e7u};
-  const auto u = [&] { return static_cast<double>(rng.next() >> 11) * 0x1p-53; };
+  const auto u = [&] { return rng.unit(); };
   ScanFilterProbe total;
   int cases = 0;
   for (int c = 0; c < 3000; ++c) {
@@ -149,61 +149,12 @@ TEST(SamplingFilter, RandomHullsScannersAndBuffers) {
                        static_cast<float>(r * std::sin(a) + s * (u() - 0.5))});
       }
     }
-    std::vector<Vec2> scratch(pts.size());
-    std::vector<Vec2> hull(static_cast<std::size_t>(hull_capacity(static_cast<std::int32_t>(pts.size()))));
-    std::int32_t count = 0;
-    ASSERT_EQ(convex_hull<float>(pts, scratch, hull, &count), Status::safe);
-    hull.resize(static_cast<std::size_t>(count));
-    float sx = hull[0].x;
-    float sy = hull[0].y;
-    const double where = u();
-    if (where < 0.2) {
-      const Vec2& h = hull[static_cast<std::size_t>(u() * count)];
-      sx = h.x;
-      sy = h.y;
-    } else if (where < 0.4) {
-      const auto i = static_cast<std::size_t>(u() * count);
-      const Vec2 a = hull[i];
-      const Vec2 b = hull[(i + 1) % hull.size()];
-      const double t = u();
-      sx = static_cast<float>(a.x + t * (b.x - a.x));
-      sy = static_cast<float>(a.y + t * (b.y - a.y));
-    } else {
-      double wsum = 0;
-      double px = 0;
-      double py = 0;
-      for (const Vec2& h : hull) {
-        const double w = u() * u() * u();
-        px += w * h.x;
-        py += w * h.y;
-        wsum += w;
-      }
-      if (wsum > 0) {
-        sx = static_cast<float>(px / wsum);
-        sy = static_cast<float>(py / wsum);
-      }
-    }
-    double largest = 0;
-    for (const Vec2& h : hull) largest = std::max({largest, std::fabs(double{h.x}), std::fabs(double{h.y})});
-    if (!(largest > 0)) continue;
-    const auto q = static_cast<float>(0.001 * largest * std::exp(u() * std::log(600.0)));
-    const auto theta = static_cast<float>(u() * 6.2831853 - 3.14159);
-    float f0 = -kPiF;
-    float f1 = kPiF;
-    if (u() >= 0.3) {
-      f0 = static_cast<float>(-3.14159 + u() * 3);
-      f1 = static_cast<float>(f0 + 0.01 + u() * (3.14159 - f0 - 0.01));
-    }
-    const int sectors = 1 + static_cast<int>(u() * u() * 700);
-    const auto unit = static_cast<float>(largest * std::ldexp(1.0, -10 - static_cast<int>(u() * 11)));
-    const ScannerConfig sc{sx, sy, theta, f0, f1, sectors, unit};
-    VehicleSpec spec = square_vehicle(1.0f);
-    spec.shape = hull;
-    spec.has_scanner = true;
-    spec.scanner = sc;
-    auto vehicle = std::make_unique<Vehicle>();
-    Diagnostic d;
-    if (prepare_vehicle(spec.config(), vehicle.get(), &d) != Status::safe) continue;  // e.g. scanner rounded outside
+    const std::vector<Vec2> hull = hull_of(pts);
+    if (HasFailure()) return;
+    const RandomScan scan = random_scan(hull, 0.2, 0.4, 11, false, u);
+    if (!(scan.largest > 0) || !scan.vehicle) continue;  // a point hull, or a scanner rounded outside
+    const float q = scan.q;
+    const auto& vehicle = scan.vehicle;
     const std::string what = "case " + std::to_string(c);
     (void)expect_same_scan(vehicle->scanner, hull, q, &total, what);
     if (HasFailure()) return;

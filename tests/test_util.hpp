@@ -49,6 +49,7 @@ struct Rng {
   std::int64_t in(std::int64_t lo, std::int64_t hi) {  // uniform in [lo, hi]
     return lo + static_cast<std::int64_t>(next() % static_cast<std::uint64_t>(hi - lo + 1));
   }
+  double unit() { return static_cast<double>(next() >> 11) * 0x1p-53; }  // uniform in [0, 1)
 };
 
 /// prepare_vehicle on the heap (a Vehicle is ~100 kB because of the scanner rays). Returns nullptr
@@ -340,5 +341,88 @@ struct Fnv1a {
     }
   }
 };
+
+/// A scanner position for a hull of random tests (test_sampling, test_sampling_filter): a vertex
+/// when the first draw is below `vertex`, a point on an edge below `edge`, else a convex
+/// combination of the vertices with random weights (the hull itself where they sum to 0).
+template <class Uniform>
+Vec2 scanner_in_hull(const std::vector<Vec2>& hull, double vertex, double edge, Uniform& u) {
+  const auto count = static_cast<double>(hull.size());
+  const double where = u();
+  if (where < vertex) {
+    return hull[static_cast<std::size_t>(u() * count)];
+  }
+  if (where < edge) {
+    const auto i = static_cast<std::size_t>(u() * count);
+    const Vec2 a = hull[i];
+    const Vec2 b = hull[(i + 1) % hull.size()];
+    const double t = u();
+    return {static_cast<float>(a.x + t * (b.x - a.x)), static_cast<float>(a.y + t * (b.y - a.y))};
+  }
+  double wsum = 0;
+  double px = 0;
+  double py = 0;
+  for (const Vec2& h : hull) {
+    const double w = u() * u() * u();
+    px += w * h.x;
+    py += w * h.y;
+    wsum += w;
+  }
+  if (!(wsum > 0)) return hull[0];
+  return {static_cast<float>(px / wsum), static_cast<float>(py / wsum)};
+}
+
+
+/// The core's hull of `pts` (convex_hull must accept them).
+inline std::vector<Vec2> hull_of(const std::vector<Vec2>& pts) {
+  std::vector<Vec2> scratch(pts.size());
+  std::vector<Vec2> hull(static_cast<std::size_t>(hull_capacity(static_cast<std::int32_t>(pts.size()))));
+  std::int32_t count = 0;
+  EXPECT_EQ(convex_hull<float>(pts, scratch, hull, &count), Status::safe);
+  hull.resize(static_cast<std::size_t>(count));
+  return hull;
+}
+
+/// One random scan case of a hull (test_sampling, test_sampling_filter): the scanner at
+/// scanner_in_hull(hull, vertex, edge), q from 0.1 % to 60 % of the largest coordinate, a random
+/// heading, the whole circle or a random field of view, 1 to 700 sectors, a unit 2^-10 to
+/// 2^-(10 + unit_octaves - 1) of the largest coordinate (clamped to the domain's [1e-6, 1] m
+/// when `clamp_unit`), and the vehicle prepared with it (nullptr where prepare_vehicle refuses,
+/// e.g. a scanner that rounded outside the hull).
+struct RandomScan {
+  ScannerConfig scanner{};
+  float q = 0;
+  double largest = 0;
+  std::unique_ptr<Vehicle> vehicle;
+};
+
+template <class Uniform>
+RandomScan random_scan(const std::vector<Vec2>& hull, double vertex, double edge, int unit_octaves, bool clamp_unit,
+                       Uniform& u) {
+  constexpr float kPi = 3.14159265358979323846f;
+  RandomScan r;
+  const Vec2 at = scanner_in_hull(hull, vertex, edge, u);
+  for (const Vec2& h : hull) r.largest = std::max({r.largest, std::fabs(double{h.x}), std::fabs(double{h.y})});
+  r.q = static_cast<float>(0.001 * r.largest * std::exp(u() * std::log(600.0)));
+  const auto theta = static_cast<float>(u() * 6.2831853 - 3.14159);
+  float f0 = -kPi;
+  float f1 = kPi;
+  if (u() >= 0.3) {
+    f0 = static_cast<float>(-3.14159 + u() * 3);
+    f1 = static_cast<float>(f0 + 0.01 + u() * (3.14159 - f0 - 0.01));
+  }
+  const int sectors = 1 + static_cast<int>(u() * u() * 700);
+  double unit = r.largest * std::ldexp(1.0, -10 - static_cast<int>(u() * unit_octaves));
+  if (clamp_unit) unit = std::min(1.0, std::max(1e-6, unit));
+  r.scanner = ScannerConfig{at.x, at.y, theta, f0, f1, sectors, static_cast<float>(unit)};
+  VehicleSpec spec = square_vehicle(1.0f);
+  spec.shape = hull;
+  spec.has_scanner = true;
+  spec.scanner = r.scanner;
+  r.vehicle = std::make_unique<Vehicle>();
+  Diagnostic d;
+  if (prepare_vehicle(spec.config(), r.vehicle.get(), &d) != Status::safe) r.vehicle.reset();
+  return r;
+}
 
 }  // namespace sams::test
