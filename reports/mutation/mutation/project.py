@@ -60,6 +60,9 @@ CORE_EXCLUDED = {
                               "from the kill rate; its objects are not sams_core's, so overlay mode's "
                               "identical-object check would not see a mutant of it",
     "core/text/describe_c.cpp": "sams_describe of the C API: status printing in sams_text, as describe.cpp",
+    "core/include/sams/detail/sampling_filter_impl.hpp": "step 3*'s float filter, compiled into sams_core only for FPUs without double (__ARM_FP without bit 3, the Cortex-M4F): the host's core objects hold none of it, so every mutant would be 'identical code'; its tests (tests/test_sampling_filter.cpp) instantiate it in their own TU, which overlay mode does not mutate. Mutating it needs a run on the M4F build (target/)",
+    "core/include/sams/detail/sampling_filter_peaks_impl.hpp": "step 3*'s float filter, compiled into sams_core only for FPUs without double (__ARM_FP without bit 3, the Cortex-M4F): the host's core objects hold none of it, so every mutant would be 'identical code'; its tests (tests/test_sampling_filter.cpp) instantiate it in their own TU, which overlay mode does not mutate. Mutating it needs a run on the M4F build (target/)",
+    "core/include/sams/detail/sampling_filter_walk_impl.hpp": "step 3*'s float filter, compiled into sams_core only for FPUs without double (__ARM_FP without bit 3, the Cortex-M4F): the host's core objects hold none of it, so every mutant would be 'identical code'; its tests (tests/test_sampling_filter.cpp) instantiate it in their own TU, which overlay mode does not mutate. Mutating it needs a run on the M4F build (target/)",
 }
 # Where CORE_FILES and CORE_EXCLUDED must between them name every file (of these extensions).
 CORE_DIRS = ("core/include", "core/src", "core/capi", "core/text")
