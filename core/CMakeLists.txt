@@ -77,7 +77,9 @@ target_compile_options(sams_text_sanitized PRIVATE ${SAMS_SANITIZE} -fno-excepti
 # MC/DC of the core (COV-1, scripts/mcdc.sh, clang 19): only the core's own translation units are
 # instrumented, so that the measure is the production float path and not the reference's or the
 # tests' instantiations of the same templates; their namespace detail is renamed (as in the
-# mutation build below) so that the linker cannot pick an uninstrumented copy of a helper.
+# mutation build below) so that the linker cannot pick an uninstrumented copy of a helper. One
+# test file joins them (tests/CMakeLists.txt): the fallbacks' unit tests, which instantiate the
+# helpers only for the float core's own W = double.
 # clang's -Wdouble-promotion is wider than g++'s: a warning here, the g++ build is the gate.
 option(SAMS_MCDC "Instrument core/ for clang source-based coverage with MC/DC" OFF)
 if(SAMS_MCDC)

@@ -8,7 +8,9 @@
 # Exit status 1 while a condition is unexplained or a justification stale (reports/mcdc.py), 77
 # without clang 19. Cold (no build-mcdc/): 8 min 54 s on the 2-core machine, 1 min 27 s when the
 # build is current, so ctest runs it in the nightly tier (nightly_mcdc).
-# Only the core's own translation units are instrumented (SAMS_MCDC, core/CMakeLists.txt).
+# Only the core's own translation units are instrumented (SAMS_MCDC, core/CMakeLists.txt), and
+# the unit tests of step 3*'s fallbacks, which instantiate the core's helpers only as the core does
+# (tests/CMakeLists.txt).
 # -Wno-enum-constexpr-conversion: Boost 1.74's MPL (the reference's Boost.Geometry) is an error
 # under clang 19 otherwise; it is not core code.
 set -euo pipefail
@@ -22,6 +24,11 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=
   -DSAMS_MCDC=ON -DCMAKE_CXX_FLAGS=-Wno-enum-constexpr-conversion -DCMAKE_EXE_LINKER_FLAGS= >"$build/configure.log" 2>&1 \
   || { tail -30 "$build/configure.log"; exit 1; }
 cmake --build "$build" -j2 --target "${targets[@]}" >"$build/build.log" 2>&1 || { tail -40 "$build/build.log"; exit 1; }
+# The fallbacks' test object may instantiate the core's helpers for W = double only (the float
+# core's own instantiation): another type's copy would count for the core's lines.
+other=$(nm -C "$build/tests/CMakeFiles/test_sampling_fallback.dir/test_sampling_fallback.cpp.o" |
+  grep -o 'sams_mcdc_detail::[A-Za-z_]*<[^>]*>' | grep -v '<double>$' | sort -u || true)
+[ -z "$other" ] || { echo "mcdc: test_sampling_fallback instantiates core helpers for another type: $other"; exit 1; }
 rm -rf "$build/profiles" && mkdir -p "$build/profiles"
 # %m: one file per binary, %p: per process (ctest runs tests in parallel). The unit tests, the
 # corpus replays of the core's fuzz targets, and the core-only property groups at the fast tier's

@@ -8,6 +8,7 @@ set(SAMS_UNIT_TESTS
   test_convex_hull
   test_sampling
   test_sampling_filter
+  test_sampling_fallback
   test_invalid_input
   test_determinism
   test_no_allocation
@@ -28,6 +29,16 @@ foreach(name IN LISTS SAMS_UNIT_TESTS)
     PROPERTIES LABELS unit)
   sams_trace_gtest(${name} LABELS unit SOURCES ${name}.cpp)  # REQ:<ID> labels from the marks
 endforeach()
+
+# The MC/DC build instruments the fallbacks' unit tests like the core's own objects (the same
+# flags and the same renamed namespace detail, core/CMakeLists.txt): the file instantiates the
+# core's helpers only for W = double, the float core's own instantiation, so its calls run the
+# instrumented copies and its tests show the conditions of those helpers (COV-1, unit level).
+if(SAMS_MCDC)
+  target_compile_options(test_sampling_fallback PRIVATE -fprofile-instr-generate -fcoverage-mapping
+                         -fcoverage-mcdc -Wno-error=double-promotion)
+  target_compile_definitions(test_sampling_fallback PRIVATE detail=sams_mcdc_detail)
+endif()
 
 # One target that builds every unit test: cmake --build <build> --target sams_unit_tests
 add_custom_target(sams_unit_tests DEPENDS ${SAMS_UNIT_TESTS})

@@ -59,6 +59,11 @@ inline constexpr ScanPath kScanPath = ScanPath::wide;
 template <class S>
 inline constexpr bool kScanFilterFits = std::is_same_v<S, float> && std::is_same_v<WideOf<S>, double>;
 
+/// Whether sampling_by<path, S> sweeps with the float filter: a constant of the build (the path
+/// and the scalar are template arguments), settled by the compiler, with no branch at run time.
+template <ScanPath path, class S>
+inline constexpr bool kFilteredScan = path == ScanPath::float_filter && kScanFilterFits<S>;
+
 
 /// The error analysis (standard model, u = 2^-24 for float; every Wide (double) operation and
 /// conversion has relative error <= 2^-53):

@@ -234,7 +234,7 @@ template <ScanPath path, class S>
   const std::span<SamplingVertexT<W>> v = work.first(hull.size());
   const std::span<const SamplingVertexT<W>> cv(v.data(), v.size());
   // The filter finds the peaks without the Wide ones (raise_sectors_filtered).
-  constexpr bool filtered = path == ScanPath::float_filter && kScanFilterFits<S>;
+  constexpr bool filtered = kFilteredScan<path, S>;
   const W farthest = place_in_scanner_frame<!filtered>(scanner, hull, v);
   const W q = static_cast<W>(q_in);
   const W scale = (W(1) + W(1) / W(1048576)) / static_cast<W>(c.unit);
