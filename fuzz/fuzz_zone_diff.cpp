@@ -11,7 +11,7 @@
 //   input is borderline), or an output beyond judge/num1.hpp's bounds (the one definition; d_j
 //   against the exact scan of the float32 zone);
 // - NUM-2 against the double reference: A(W_d; q_A,d + q_B,d) not inside A(W_f32; q_f32);
-// - BM-2 (long double BM on a grid), SZ-2 (braking box sweep), SZ-3 (velocity grid through the
+// - BM-2 (the MPFR BM on a grid), SZ-2 (braking box sweep), SZ-3 (velocity grid through the
 //   long double BM), SC-1 (exact sector extents) on the float zone; on a big zone each of them
 //   on an input-dependent subset (kBudget).
 // The double reference shares the core's algorithm (the same templates), so NUM-1 here checks

@@ -15,6 +15,10 @@ FastZone::FastZone(std::span<const P2> points, Real q) : hull_(oracle::exact_hul
   const std::size_t h = hull_.size();
   if (h >= 3) {
     normals_.reserve(h);
+    hx_.reserve(h);
+    hy_.reserve(h);
+    nx_.reserve(h);
+    ny_.reserve(h);
     for (std::size_t i = 0; i < h; ++i) {
       const P2 e = hull_[(i + 1) % h] - hull_[i];
       const Real len = oracle::norm(e);
@@ -94,8 +98,10 @@ Real FastZone::excess(P2 x) const {
 }
 
 FastZone float_zone(const reference::ReferenceZone<float>& zone) {
-  std::vector<P2> w;
-  w.reserve(zone.points.size());
+  // W's long double copy is K x 32 bytes (534 KB at the largest K): reused per thread, because a
+  // fresh one per call is fresh pages per fuzz execution under ASan (its quarantine).
+  thread_local std::vector<P2> w;
+  w.clear();
   for (const Vec2& p : zone.points) w.push_back({p.x, p.y});
   return FastZone(w, zone.radius.q);
 }

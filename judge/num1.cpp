@@ -56,6 +56,8 @@ void judge_scan(Comparison* c, const reference::ReferenceZone<float>& f32, const
   }
   const Real unit = scanner.unit;
   const std::size_t stride = o.depth == Depth::fast ? scan_stride(g.sectors(), g.hull.size(), o.scan_budget) : 1;
+  c->exact_scan.reserve(f32.scan.size() / stride + 1);
+  c->scan_errors.reserve(f32.scan.size() / stride + 1);
   for (std::size_t j = o.offset % stride; j < f32.scan.size(); j += stride) {
     const Real extent = sector_extent(g, j);
     const Real tol = oracle::kRelativeTolerance * std::max(Real(1), extent);
@@ -115,6 +117,7 @@ Comparison compare_zones(const reference::ReferenceZone<float>& f32, const refer
   if (f32.points.size() != ref.points.size()) {
     consider(&c, "W.size", -1, "", std::numeric_limits<double>::infinity());
   } else {
+    c.point_errors.reserve(ref.points.size());
     for (std::size_t k = 0; k < ref.points.size(); ++k) {
       const double ex = normalised(f32.points[k].x, ref.points[k].x, point_bound);
       const double ey = normalised(f32.points[k].y, ref.points[k].y, point_bound);
@@ -126,8 +129,8 @@ Comparison compare_zones(const reference::ReferenceZone<float>& f32, const refer
   if (config.has_scanner) judge_scan(&c, f32, config.scanner, options);
   c.num1_holds = c.worst_error <= 1.0;  // false for NaN
   // NUM-2: the reference zone without q_num inside the float zone.
-  std::vector<P2> inner;
-  inner.reserve(ref.points.size());
+  thread_local std::vector<P2> inner;  // K x 32 bytes, reused per thread as in float_zone
+  inner.clear();
   for (const Vec2T<R>& p : ref.points) inner.push_back({static_cast<Real>(p.x), static_cast<Real>(p.y)});
   const Real inner_q = static_cast<Real>(R(ref.radius.q_a + ref.radius.q_b));
   Num2Options o2;

@@ -23,9 +23,16 @@ namespace sams::reference {
 /// sample; 40 digits need a third limb (+12 % time) and buy nothing measurable.
 inline constexpr unsigned kReferenceDigits = 30;
 
+/// A fixed precision keeps its limbs inside the number (allocate_stack): the reference makes and
+/// drops millions of temporaries, and a heap allocation for each was a seventh of the zone_diff
+/// target's time under ASan (BM-2's oracle, perf). Digits = 0 (a runtime precision) must allocate.
 template <unsigned Digits>
-using MpfrNumber = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<Digits>,
-                                                 boost::multiprecision::et_off>;
+inline constexpr boost::multiprecision::mpfr_allocation_type kMpfrAllocation =
+    Digits == 0 ? boost::multiprecision::allocate_dynamic : boost::multiprecision::allocate_stack;
+
+template <unsigned Digits>
+using MpfrNumber = boost::multiprecision::number<
+    boost::multiprecision::mpfr_float_backend<Digits, kMpfrAllocation<Digits>>, boost::multiprecision::et_off>;
 
 /// The reference scalar: expression templates off (NOTES.md), so `auto` is safe.
 using Mp = MpfrNumber<kReferenceDigits>;

@@ -111,7 +111,10 @@ int orientation_sign(const P2& a, const P2& b, const P2& c) {
 std::vector<P2> exact_hull(std::span<const P2> points) {
   const auto less = [](const P2& a, const P2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); };
   const auto same = [](const P2& a, const P2& b) { return a.x == b.x && a.y == b.y; };
-  std::vector<P2> pts;
+  // The candidates, reused per thread: up to K x 32 bytes (534 KB at the largest K), and a fresh
+  // buffer per call is fresh pages per fuzz execution under ASan (its quarantine).
+  thread_local std::vector<P2> pts;
+  pts.clear();
   if (points.size() > 64) {
     // Octagon filter: the extreme points in 8 directions span a convex polygon; a point strictly
     // inside it (exact orientation > 0 against every edge) is no hull vertex. Keeps the chain
@@ -151,7 +154,6 @@ std::vector<P2> exact_hull(std::span<const P2> points) {
       ox[i] = static_cast<double>(octagon[i].x);
       oy[i] = static_cast<double>(octagon[i].y);
     }
-    pts.reserve(points.size() / 8 + 16);
     for (const P2& p : points) {
       bool inside = m >= 3;
       const double px = static_cast<double>(p.x), py = static_cast<double>(p.y);
@@ -167,7 +169,7 @@ std::vector<P2> exact_hull(std::span<const P2> points) {
   }
   std::sort(pts.begin(), pts.end(), less);
   pts.erase(std::unique(pts.begin(), pts.end(), same), pts.end());
-  if (pts.size() <= 2) return pts;
+  if (pts.size() <= 2) return std::vector<P2>(pts.begin(), pts.end());
   return monotone_chain(pts, [](const P2& a, const P2& b, const P2& c) { return orientation_sign(a, b, c); });
 }
 

@@ -72,6 +72,29 @@ VehicleT<T>& scratch_vehicle() {
   return *vehicle;
 }
 
+/// compute_zone's five buffers, grown to the sizes asked for and never shrunk.
+template <class T>
+struct ZoneWork {
+  std::vector<Vec2T<T>> points, scratch, hull;
+  std::vector<SamplingVertexOf<T>> sampling;
+  std::vector<std::int32_t> scan;
+
+  ZoneBuffersT<T> buffers(std::size_t k, std::size_t hull_size, std::size_t sampling_size, std::size_t sectors) {
+    const auto grow = [](auto& v, std::size_t n) {
+      if (v.size() < n) v.resize(n);
+    };
+    grow(points, k);
+    grow(scratch, k);
+    grow(hull, hull_size);
+    grow(sampling, sampling_size);
+    grow(scan, sectors);
+    return ZoneBuffersT<T>{std::span<Vec2T<T>>(points.data(), k), std::span<Vec2T<T>>(scratch.data(), k),
+                           std::span<Vec2T<T>>(hull.data(), hull_size),
+                           std::span<SamplingVertexOf<T>>(sampling.data(), sampling_size),
+                           std::span<std::int32_t>(scan.data(), sectors)};
+  }
+};
+
 template <class T>
 ReferenceZone<T> run_zone(const VehicleConfig& config, const VelocityBox& velocity,
                           VehicleT<T>& vehicle_storage = scratch_vehicle<T>()) {
@@ -84,28 +107,20 @@ ReferenceZone<T> run_zone(const VehicleConfig& config, const VelocityBox& veloci
   }
   const std::int32_t k = zone_point_count(vehicle->shape_count, vehicle->arc_segments);
   const std::int32_t sectors = vehicle->has_scanner ? vehicle->scanner.config.sectors : 0;
-  std::vector<Vec2T<T>> points(static_cast<std::size_t>(k));
-  std::vector<Vec2T<T>> hull(static_cast<std::size_t>(hull_capacity(k)));
-  std::vector<std::int32_t> scan(static_cast<std::size_t>(sectors));
-  // The work buffers are not part of the result: a builtin T reuses them per thread (compute_zone
-  // writes every element before it reads it; the sampling work is ~90 bytes a point, and
-  // allocating and clearing it per call was a twentieth of the zone_diff target's time). A
+  // The buffers compute_zone writes are not the result: a builtin T reuses them per thread
+  // (compute_zone writes every element before it reads it), and the result keeps copies of the
+  // counts it returns (the hull's capacity is 2 K, its count a few dozen). Allocating and
+  // clearing them per call was a seventh of the zone_diff target's time under ASan (perf). A
   // runtime-precision T gets fresh ones, as with the vehicle.
-  std::vector<Vec2T<T>> own_scratch;
-  std::vector<SamplingVertexOf<T>> own_sampling;
-  std::vector<Vec2T<T>>* scratch = &own_scratch;
-  std::vector<SamplingVertexOf<T>>* sampling = &own_sampling;
+  ZoneWork<T> own;
+  ZoneWork<T>* work = &own;
   if constexpr (std::is_floating_point_v<T>) {
-    thread_local std::vector<Vec2T<T>> kept_scratch;
-    thread_local std::vector<SamplingVertexOf<T>> kept_sampling;
-    scratch = &kept_scratch;
-    sampling = &kept_sampling;
+    thread_local ZoneWork<T> kept;
+    work = &kept;
   }
   const std::size_t sampling_size = vehicle->has_scanner ? static_cast<std::size_t>(k) : 0U;
-  if (scratch->size() < static_cast<std::size_t>(k)) scratch->resize(static_cast<std::size_t>(k));
-  if (sampling->size() < sampling_size) sampling->resize(sampling_size);
-  const ZoneBuffersT<T> buffers{points, std::span<Vec2T<T>>(scratch->data(), static_cast<std::size_t>(k)), hull,
-                                std::span<SamplingVertexOf<T>>(sampling->data(), sampling_size), scan};
+  const ZoneBuffersT<T> buffers = work->buffers(static_cast<std::size_t>(k), static_cast<std::size_t>(hull_capacity(k)),
+                                                sampling_size, static_cast<std::size_t>(sectors));
   ZoneT<T> zone;
   result.status = sams::compute_zone<T>(*vehicle, convert_box<T>(velocity), buffers, &zone,
                                         &result.diagnostic);
@@ -114,12 +129,9 @@ ReferenceZone<T> run_zone(const VehicleConfig& config, const VelocityBox& veloci
   }
   result.box = zone.box;
   result.radius = zone.radius;
-  points.resize(static_cast<std::size_t>(zone.point_count));
-  hull.resize(static_cast<std::size_t>(zone.hull_count));
-  scan.resize(static_cast<std::size_t>(zone.scan_count));
-  result.points = std::move(points);
-  result.hull = std::move(hull);
-  result.scan = std::move(scan);
+  result.points.assign(buffers.points.begin(), buffers.points.begin() + zone.point_count);
+  result.hull.assign(buffers.hull.begin(), buffers.hull.begin() + zone.hull_count);
+  result.scan.assign(buffers.scan.begin(), buffers.scan.begin() + zone.scan_count);
   return result;
 }
 
