@@ -14,8 +14,8 @@
 #include <string>
 
 #include "fuzz/zone_run.hpp"
-#include "judge/containment.hpp"
 #include "judge/suite.hpp"
+#include "reference/oracle_geometry.hpp"
 #include "reference/oracle_points.hpp"
 #ifdef SAMS_LIBFUZZER
 #include "fuzz/zone_mutator.hpp"
@@ -23,9 +23,11 @@
 
 namespace {
 
-/// A failure of the oracle suite is a finding when its own worst witness fails on the harness's
-/// zone too (judge::FastZone: other membership code on the same exact hull); a witness that holds there is a disagreement between two oracles, reported on
-/// stderr only (it was how the old gift-wrapping hull's dropped vertices showed).
+/// A failure of the oracle suite is a finding when its own worst witness fails on the oracle's
+/// zone too (oracle::ConvexZone: the distance to the same exact hull by segment distances, the
+/// membership code the suite's sweeps (judge::FastZone) do not share; excess > 0, no tolerance, as
+/// the suite). A witness that holds there is a disagreement between the two, reported on stderr
+/// only (it was how the old gift-wrapping hull's dropped vertices showed).
 void confirm_suite(const sams::VehicleConfig& config, const sams::reference::ReferenceZone<float>& zone,
                    const sams::reference::ReferenceZone<sams::reference::Mp>& ref, const sams::judge::SuiteReport& suite) {
   using namespace sams;
@@ -37,7 +39,7 @@ void confirm_suite(const sams::VehicleConfig& config, const sams::reference::Ref
     std::fprintf(stderr, "%s witness: s=%.12Lg alpha=%.12Lg lambda=%.6Lg p=(%.9Lg, %.9Lg) -> (%.12Lg, %.12Lg)\n", what, r.s,
                  r.alpha, r.lambda, r.footprint_point.x, r.footprint_point.y, r.image.x, r.image.y);
   };
-  const judge::FastZone a = judge::float_zone(zone);
+  const oracle::ConvexZone a(oracle::to_oracle_points(zone.points), zone.radius.q);
   const std::vector<P2> w_ref = oracle::to_oracle_points(ref.points);
   if (!suite.sz1.holds) {
     witness("SZ-1", suite.sz1);
@@ -66,7 +68,7 @@ void confirm_suite(const sams::VehicleConfig& config, const sams::reference::Ref
       const std::vector<P2> m = oracle::to_oracle_points(mid);
       points.insert(points.end(), m.begin(), m.end());
     }
-    if (judge::FastZone(points, 0).excess(suite.sz1.image) > 0) fuzz::report_finding("SZ-1", "a motion leaves conv(R u its step-2 points)");
+    if (oracle::ConvexZone(points, 0).excess(suite.sz1.image) > 0) fuzz::report_finding("SZ-1", "a motion leaves conv(R u its step-2 points)");
   }
   if (!suite.sz2.holds) {
     witness("SZ-2", suite.sz2);
@@ -74,7 +76,7 @@ void confirm_suite(const sams::VehicleConfig& config, const sams::reference::Ref
   }
   if (!suite.sz2_margin_free.holds) {
     witness("SZ-2 (margin-free)", suite.sz2_margin_free);
-    const judge::FastZone mf(w_ref, static_cast<Real>(Mp(ref.radius.q_a + ref.radius.q_b)));
+    const oracle::ConvexZone mf(w_ref, static_cast<Real>(Mp(ref.radius.q_a + ref.radius.q_b)));
     if (mf.excess(suite.sz2_margin_free.image) > 0) {
       fuzz::report_finding("SZ-2", "a motion of the reference box leaves the margin-free reference zone A(W_ref; q_A + q_B)");
     }
