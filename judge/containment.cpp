@@ -100,7 +100,7 @@ Real FastZone::excess(P2 x) const {
 FastZone float_zone(const reference::ReferenceZone<float>& zone) {
   // W's long double copy is K x 32 bytes (534 KB at the largest K): reused per thread, because a
   // fresh one per call is fresh pages per fuzz execution under ASan (its quarantine).
-  thread_local std::vector<P2> w;
+  static thread_local std::vector<P2> w;
   w.clear();
   for (const Vec2& p : zone.points) w.push_back({p.x, p.y});
   return FastZone(w, zone.radius.q);

@@ -129,7 +129,7 @@ Comparison compare_zones(const reference::ReferenceZone<float>& f32, const refer
   if (config.has_scanner) judge_scan(&c, f32, config.scanner, options);
   c.num1_holds = c.worst_error <= 1.0;  // false for NaN
   // NUM-2: the reference zone without q_num inside the float zone.
-  thread_local std::vector<P2> inner;  // K x 32 bytes, reused per thread as in float_zone
+  static thread_local std::vector<P2> inner;  // K x 32 bytes, reused per thread as in float_zone
   inner.clear();
   for (const Vec2T<R>& p : ref.points) inner.push_back({static_cast<Real>(p.x), static_cast<Real>(p.y)});
   const Real inner_q = static_cast<Real>(R(ref.radius.q_a + ref.radius.q_b));

@@ -113,7 +113,7 @@ std::vector<P2> exact_hull(std::span<const P2> points) {
   const auto same = [](const P2& a, const P2& b) { return a.x == b.x && a.y == b.y; };
   // The candidates, reused per thread: up to K x 32 bytes (534 KB at the largest K), and a fresh
   // buffer per call is fresh pages per fuzz execution under ASan (its quarantine).
-  thread_local std::vector<P2> pts;
+  static thread_local std::vector<P2> pts;
   pts.clear();
   if (points.size() > 64) {
     // Octagon filter: the extreme points in 8 directions span a convex polygon; a point strictly
