@@ -18,9 +18,8 @@ using num = DomainText;
 
 std::string interval(float lo, float hi) { return "[" + num(lo) + ", " + num(hi) + "]"; }
 
-}  // namespace
-
-Domain velocity_in_domain(const VehicleConfig& c, const VelocityBox& b, DomainLog* log) {
+/// velocity_in_domain with the shape's and table's verdicts given (u <= 1.5 v_m needs both valid).
+Domain velocity_rules(const VehicleConfig& c, const VelocityBox& b, Domain shape, Domain table, DomainLog* log) {
   if (note(log, outside_if(!finite_box(b)), [] { return std::string("the velocity box is not finite"); },
            {S::value_not_finite, S::speed_out_of_range, S::turn_rate_out_of_range, S::velocity_interval_reversed,
             S::speed_beyond_braking_table}) == Domain::outside) {
@@ -33,7 +32,7 @@ Domain velocity_in_domain(const VehicleConfig& c, const VelocityBox& b, DomainLo
                       [&] { return "v " + interval(b.v_min, b.v_max) + " is beyond 30 m/s"; }, {S::speed_out_of_range}));
   v = combine(v, note(log, outside_if(std::fabs(b.w_min) > 20 || std::fabs(b.w_max) > 20),
                       [&] { return "w " + interval(b.w_min, b.w_max) + " is beyond 20 rad/s"; }, {S::turn_rate_out_of_range}));
-  if (v == Domain::outside || shape_in_domain(c) == Domain::outside || table_in_domain(c) == Domain::outside) {
+  if (v == Domain::outside || shape == Domain::outside || table == Domain::outside) {
     not_evaluated(log, "u <= 1.5 v_m (needs a valid footprint, table and box)");
     return v;
   }
@@ -54,6 +53,12 @@ Domain velocity_in_domain(const VehicleConfig& c, const VelocityBox& b, DomainLo
                          [&] { return std::string(star ? "u*" : "u") + " = " + num(worst) +
                                       " m/s at a corner of the box is above 1.5 v_m = " + num(limit); },
                          {S::speed_beyond_braking_table}));
+}
+
+}  // namespace
+
+Domain velocity_in_domain(const VehicleConfig& c, const VelocityBox& b, DomainLog* log) {
+  return velocity_rules(c, b, shape_in_domain(c), table_in_domain(c), log);
 }
 
 Domain braking_box_in_domain(const VehicleConfig& c, const VelocityBox& b, DomainLog* log) {
@@ -93,8 +98,9 @@ Domain braking_box_in_domain(const VehicleConfig& c, const VelocityBox& b, Domai
 }
 
 Domain input_domain(const VehicleConfig& config, const VelocityBox& velocity, DomainLog* log) {
-  const Domain c = config_in_domain(config, log);
-  const Domain v = velocity_in_domain(config, velocity, log);
+  const ConfigDomain d = config_domain(config, log);
+  const Domain c = d.all;
+  const Domain v = velocity_rules(config, velocity, d.shape, d.table, log);
   if (config.has_scanner) not_evaluated(log, "every d_j fits 2^20 units: needs the zone (SC-1 and NUM-1 judge the scan)");
   if (c == Domain::outside || v == Domain::outside) {
     not_evaluated(log, "|alpha| / L < pi/2 and alpha_max - alpha_min <= 2 pi (need every other rule)");

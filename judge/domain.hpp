@@ -144,6 +144,16 @@ Domain physics_in_domain(const VehicleConfig& c, DomainLog* log = nullptr);
 /// The configuration as a whole: shape, table, latency, L, scanner, physics.
 Domain config_in_domain(const VehicleConfig& c, DomainLog* log = nullptr);
 
+/// config_in_domain's verdict with the two that later rules need as their prerequisites: each
+/// rule is judged once per input (the scanner's and physics' rules need the shape, the velocity
+/// box's the shape and the table).
+struct ConfigDomain {
+  Domain shape = Domain::inside;
+  Domain table = Domain::inside;
+  Domain all = Domain::inside;
+};
+ConfigDomain config_domain(const VehicleConfig& c, DomainLog* log = nullptr);
+
 /// The velocity box: finite, not reversed, |v| <= 30 m/s, |w| <= 20 rad/s, and u <= 1.5 v_m at
 /// every corner (u convex in (v, w)): u^2 = v^2 + D^2 w^2, for BM* the energy-equivalent speed
 /// u*^2 = v^2 - 2 y_g v w + (J / m) w^2 (docs/braking-model.md (3.1)); within 1e-5 relative of the

@@ -200,7 +200,10 @@ Domain timing_in_domain(const VehicleConfig& c, DomainLog* log) {
                          {S::arc_segments_out_of_range}));
 }
 
-Domain scanner_in_domain(const VehicleConfig& c, DomainLog* log) {
+namespace {
+
+/// scanner_in_domain with the shape's verdict given (the position rule needs a valid footprint).
+Domain scanner_rules(const VehicleConfig& c, Domain shape, DomainLog* log) {
   if (!c.has_scanner) return Domain::inside;
   const ScannerConfig& s = c.scanner;
   const struct {
@@ -231,7 +234,7 @@ Domain scanner_in_domain(const VehicleConfig& c, DomainLog* log) {
   v = combine(v, note(log, outside_if(fov_finite && !(s.fov_min < s.fov_max)),
                       [&] { return "scanner.fov = [" + num(s.fov_min) + ", " + num(s.fov_max) + "] is not increasing"; },
                       {S::scanner_fov_reversed}));
-  if (!std::isfinite(s.x) || !std::isfinite(s.y) || shape_in_domain(c) == Domain::outside) {
+  if (!std::isfinite(s.x) || !std::isfinite(s.y) || shape == Domain::outside) {
     not_evaluated(log, "the scanner inside conv(shape) (needs a valid footprint and a finite pose)");
     return v;
   }
@@ -240,7 +243,8 @@ Domain scanner_in_domain(const VehicleConfig& c, DomainLog* log) {
                          {S::scanner_outside_shape}));
 }
 
-Domain physics_in_domain(const VehicleConfig& c, DomainLog* log) {
+/// physics_in_domain with the shape's verdict given (rho's rule needs a valid footprint).
+Domain physics_rules(const VehicleConfig& c, Domain shape, DomainLog* log) {
   if (!c.has_physics) return Domain::inside;
   const PhysicsConfig& p = c.physics;
   const auto finite_rule = [&](float value, const std::string& what) {
@@ -309,7 +313,7 @@ Domain physics_in_domain(const VehicleConfig& c, DomainLog* log) {
                                      " stands at one point of the y axis (rho unbounded at the pivot)"; },
                         {S::physics_dissipation_ratio_too_large}));
   }
-  if (v == Domain::outside || shape_in_domain(c) == Domain::outside) {
+  if (v == Domain::outside || shape == Domain::outside) {
     not_evaluated(log, "rho <= 1000 (needs the other physics rules and a valid footprint)");
     return v;
   }
@@ -327,9 +331,25 @@ Domain physics_in_domain(const VehicleConfig& c, DomainLog* log) {
                          {S::physics_dissipation_ratio_too_large}));
 }
 
-Domain config_in_domain(const VehicleConfig& c, DomainLog* log) {
-  const Domain v = combine(combine(shape_in_domain(c, log), table_in_domain(c, log)), timing_in_domain(c, log));
-  return combine(v, combine(scanner_in_domain(c, log), physics_in_domain(c, log)));
+}  // namespace
+
+Domain scanner_in_domain(const VehicleConfig& c, DomainLog* log) {
+  return scanner_rules(c, shape_in_domain(c), log);
 }
+
+Domain physics_in_domain(const VehicleConfig& c, DomainLog* log) {
+  return physics_rules(c, shape_in_domain(c), log);
+}
+
+ConfigDomain config_domain(const VehicleConfig& c, DomainLog* log) {
+  ConfigDomain d;
+  d.shape = shape_in_domain(c, log);
+  d.table = table_in_domain(c, log);
+  const Domain v = combine(combine(d.shape, d.table), timing_in_domain(c, log));
+  d.all = combine(v, combine(scanner_rules(c, d.shape, log), physics_rules(c, d.shape, log)));
+  return d;
+}
+
+Domain config_in_domain(const VehicleConfig& c, DomainLog* log) { return config_domain(c, log).all; }
 
 }  // namespace sams::judge
