@@ -6,9 +6,10 @@ Runs, with progress on stderr: the unit, CLI, reference and corpus-replay tests 
 XML), the property suite at the tier, the numerical-error survey (float32 vs MPFR) with the
 oracle margins, the physics check (BM-3) and the availability study (AV-1) when their tools are
 built, the benchmark (cycle time against n, callgrind instructions per cycle), the last nightly
-fuzz summary if there is one, and line and branch coverage of core/ (gcovr). Writes
-reports/out/<UTC time>/ (index.html, evidence.json, junit.xml, coverage.json, coverage/,
-cases/) and points reports/out/latest at it. Exit status 1 when any requirement fails.
+fuzz summary if there is one, line and branch coverage of core/ (gcovr) and its MC/DC (clang 19,
+scripts/mcdc.sh). Writes reports/out/<UTC time>/ (index.html, evidence.json, junit.xml,
+coverage.json, coverage/, mcdc.json, cases/) and points reports/out/latest at it. Exit status 1
+when any requirement fails.
 
 Only the Python standard library is used.
 """
@@ -272,6 +273,20 @@ def step_coverage(out: Path) -> dict | None:
     return summary
 
 
+def step_mcdc(out: Path) -> Path | None:
+    """MC/DC of core/ (COV-1): scripts/mcdc.sh in build-mcdc/, its summary copied into the bundle
+    (mcdc.json, mcdc.log). None where clang 19 is missing (exit 77) or nothing was written."""
+    log("MC/DC: clang 19 coverage build of core/ (build-mcdc), unit tests, properties, replays")
+    src = ROOT / "build-mcdc" / "mcdc.json"
+    src.unlink(missing_ok=True)  # a summary of an earlier commit must not pass for this one
+    r = run(["bash", str(ROOT / "scripts" / "mcdc.sh")], timeout=3600)
+    (out / "mcdc.log").write_text(r.stdout[-20000:])
+    if r.returncode == 77 or not src.exists():
+        return None
+    shutil.copy(src, out / "mcdc.json")
+    return out / "mcdc.json"
+
+
 def step_zones(build: Path, config: Path, out: Path) -> list[dict]:
     sams = build / "bin" / "sams"
     boxes = [("straight", "1.96:2.04", "-0.08:0.08"), ("curve", "1.96:2.04", "0.34:0.66"),
@@ -353,7 +368,7 @@ def traceability(ct: dict, props: dict) -> dict[str, list[dict]]:
     return matrix
 
 
-def build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed, matrix) -> list[dict]:
+def build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed, matrix, mcdc=None) -> list[dict]:
     """Per requirement: its own tests (the traceability matrix) and the inputs that belong to it
     alone (survey, oracle margins, simulator, availability study); nothing shared across IDs."""
     reqs = []
@@ -422,6 +437,14 @@ def build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed, matrix)
                 entry["note"] = ("largest excess beyond the zone or box over the oracle survey (m or rad; "
                                  "SC-1 in units beyond coverage or beyond 0.2 % + 1 unit); <= 0 holds")
                 parts.append("pass" if m["excess"] <= 0 else "fail")
+        if rid == "COV-1" and isinstance(mcdc, dict):
+            # The measurement itself (scripts/mcdc.sh): 0 unexplained conditions, no stale row.
+            entry["cases"] += mcdc["conditions"]
+            entry["worst"] = mcdc["unexplained"]
+            entry["bound"] = 0
+            entry["note"] = (f"MC/DC of core/: {mcdc['shown']} of {mcdc['conditions']} conditions shown, "
+                             f"{mcdc['justified']} justified, {mcdc['unexplained']} unexplained")
+            parts.append("pass" if mcdc["unexplained"] == 0 and mcdc["stale_justifications"] == 0 else "fail")
         if rid == "OVF-1" and fuzz:
             entry["cases"] += sum(t.get("execs", 0) for t in fuzz.get("targets", {}).values()) if isinstance(
                 fuzz.get("targets"), dict) else 0
@@ -828,16 +851,16 @@ def main() -> int:
     ap.add_argument("--out", default=None, help="bundle folder (default reports/out/<UTC time>)")
     ap.add_argument("--build", default=str(ROOT / "build"))
     ap.add_argument("--seed", type=int, default=None, help="RapidCheck and survey seed (fast: 20261212; nightly: fresh)")
-    ap.add_argument("--skip", default="", help="comma-separated steps to skip: ctest,properties,survey,coverage,bench")
+    ap.add_argument("--skip", default="", help="comma-separated steps to skip: ctest,properties,survey,coverage,mcdc,bench")
     ap.add_argument("--quick", action="store_true",
-                    help="a seconds-long page for the render test: no ctest, properties, coverage or callgrind, a 20-input survey")
+                    help="a seconds-long page for the render test: no ctest, properties, coverage, MC/DC or callgrind, a 20-input survey")
     ap.add_argument("--from", dest="from_dir", default=None,
                     help="a sharded night's results (merged or shard files): properties, fuzz and mutation from DIR")
     a = ap.parse_args()
     build = Path(a.build)
     skip = set(filter(None, a.skip.split(",")))
     if a.quick:
-        skip |= {"ctest", "properties", "coverage", "callgrind"}
+        skip |= {"ctest", "properties", "coverage", "mcdc", "callgrind"}
     stamp = dt.datetime.now(dt.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
     out = Path(a.out) if a.out else ROOT / "reports" / "out" / stamp
     out.mkdir(parents=True, exist_ok=True)
@@ -863,6 +886,8 @@ def main() -> int:
     ttf_file = ROOT / "reports" / "fuzz" / "time_to_find.json"
     time_to_find = json.loads(ttf_file.read_text()) if ttf_file.exists() else None
     coverage = step_coverage(out) if "coverage" not in skip else None
+    # A sharded night measured MC/DC in its own job (build-mcdc/mcdc.json, nightly.yml).
+    mcdc_file = step_mcdc(out) if "mcdc" not in skip and not night else None
     zones = step_zones(build, Path(a.config), out)
     log("export: sams export --format nav2 of the vehicle's velocity bands")
     export = step_export(build / "bin" / "sams", Path(a.config), out)
@@ -882,14 +907,17 @@ def main() -> int:
         "plot-buffer-radius", "Buffer radius q for ±2 % encoder error (paper Fig. 24)",
         *(avail_grid(avail, "buffer_radius")), "v (m/s)", "w (rad/s)", " m")
     matrix = traceability(ct, props)
-    reqs = build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed, matrix)
+    mcdc = mcdc_summary(mcdc_file) if mcdc_file else mcdc_summary()
+    # COV-1's verdict counts a measurement of this run (or of this night's MC/DC job) only.
+    reqs = build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed, matrix,
+                              mcdc if mcdc_file or night else None)
     ev = {"stamp": stamp, "tier": a.tier, "seed": seed, "config_file": a.config, "requirements": reqs,
           "traceability": matrix,
           "ctest": ct, "properties": props, "survey": survey, "physics": sim, "availability": avail,
           "bench": bench, "fuzz": fuzz, "time_to_find": time_to_find, "mutation": mutation, "coverage": coverage, "zones": zones, "export": export, "cases": cases,
           "environment": environment(build), "elapsed_s": None}
     ev["night"] = night["night"] if night else None  # shard counts and seeds of a sharded night
-    ev["coverage"] = dict(coverage or {}, mcdc=mcdc_summary())  # COV-1 (issue 18)
+    ev["coverage"] = dict(coverage or {}, mcdc=mcdc)  # COV-1
     ev["static_analysis"] = static_summary(build)
     ev["hazards"] = hazard_evidence(matrix, reqs)
     ev["target"] = step_target(build)  # TGT-1: build/target/report.json of ctest -L target (reports/target_section.py)
