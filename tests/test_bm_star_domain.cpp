@@ -98,6 +98,31 @@ TEST(PhysicsDomain, inertiaAtTheEndsOfItsRange) {
 }
 
 // REQ: IN-1
+TEST(PhysicsDomain, anEmptyOrOverfullBrakeArrayIsRefusedNamingTheArray) {
+  // The rule is about the array, not one of its elements: the diagnostic's index is -1.
+  VehicleSpec spec = physics_vehicle();
+  spec.brakes.clear();
+  Diagnostic d;
+  EXPECT_EQ(check(spec, &d), Status::physics_brakes_empty);
+  EXPECT_STREQ(d.field, "physics.brakes");
+  EXPECT_EQ(d.index, -1);
+  EXPECT_EQ(d.value, 0.0);
+  EXPECT_EQ(d.limit, 1.0);
+  // kMaxBrakes brakes (the pair of physics_vehicle, repeated) are in the domain, one more is not.
+  spec = physics_vehicle();
+  const std::vector<Brake> pair = spec.brakes;
+  spec.brakes.clear();
+  for (std::int32_t i = 0; i < kMaxBrakes; ++i) spec.brakes.push_back(pair[static_cast<std::size_t>(i % 2)]);
+  EXPECT_EQ(check(spec, &d), Status::safe) << describe_string(d);
+  spec.brakes.push_back(pair[0]);
+  EXPECT_EQ(check(spec, &d), Status::physics_brakes_too_many);
+  EXPECT_STREQ(d.field, "physics.brakes");
+  EXPECT_EQ(d.index, -1);
+  EXPECT_EQ(d.value, static_cast<double>(kMaxBrakes + 1));
+  EXPECT_EQ(d.limit, static_cast<double>(kMaxBrakes));
+}
+
+// REQ: IN-1
 TEST(PhysicsDomain, aPivotThatDissipatesNothingIsRefusedAsUnbounded) {
   // One Coulomb brake on the y axis: turning about it (v = 0.25 w) does no work, rho is infinite;
   // the diagnostic reports float's largest for an unbounded ratio.
