@@ -88,6 +88,14 @@ void report(const char* name, const ScanFilterProbe& t) {
   testing::Test::RecordProperty("walk_wide", std::to_string(t.walk_wide));
 }
 
+/// Reports the run's figures; every certified extent was within its bound and every float order
+/// decision agreed with Wide.
+void expect_within_bounds(const char* name, const ScanFilterProbe& total) {
+  report(name, total);
+  EXPECT_EQ(total.bound_violations, 0) << name;
+  EXPECT_EQ(total.walk_violations, 0) << name;
+}
+
 // REQ: NUM-1
 TEST(SamplingFilter, DemoZonesOfRandomBoxesAndPolygons) {
   // The zones compute_zone scans: the demo footprint and regular n-gons, random velocity boxes.
@@ -118,10 +126,8 @@ TEST(SamplingFilter, DemoZonesOfRandomBoxesAndPolygons) {
     if (HasFailure()) return;
     ++zones;
   }
-  report("demo zones", total);
+  expect_within_bounds("demo zones", total);
   EXPECT_GT(zones, 300);
-  EXPECT_EQ(total.bound_violations, 0);
-  EXPECT_EQ(total.walk_violations, 0);
   // The filter must pay on the zones it is for: at most 5 % of the sectors fall back.
   EXPECT_LT(total.fallbacks * 20, total.sectors);
 }
@@ -160,10 +166,8 @@ TEST(SamplingFilter, RandomHullsScannersAndBuffers) {
     if (HasFailure()) return;
     ++cases;
   }
-  report("random hulls", total);
+  expect_within_bounds("random hulls", total);
   EXPECT_GT(cases, 2000);
-  EXPECT_EQ(total.bound_violations, 0);
-  EXPECT_EQ(total.walk_violations, 0);
   EXPECT_GT(total.rays_certified, 0);
 }
 
