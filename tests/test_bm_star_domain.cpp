@@ -5,9 +5,11 @@
 // scripts/mcdc.sh); the expected values are hand formulas, not the core's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "sams/braking_model.hpp"
@@ -212,9 +214,11 @@ double tau_table(double u) {
   return 5.0 * u * u / 64.0;
 }
 
-/// BM*(v, w) = (rho tau(u*) + latency) (v, w) of physics_vehicle() in double.
-BrakingConfigT<double> bm_star_hand(double v, double w) {
-  const double u = std::sqrt(v * v + 4.0 * w * w);
+/// BM*(v, w) = (rho tau(u*) + latency) (v, w) of physics_vehicle() in double, or of its variant
+/// with the mass centre at (x_g, y_g) and J / m = e_ww: u*^2 = v^2 - 2 y_g v w + e_ww w^2, and rho
+/// is the same (the brakes stay where they are).
+BrakingConfigT<double> bm_star_hand(double v, double w, double y_g = 0.0, double e_ww = 4.0) {
+  const double u = std::sqrt(v * v - 2.0 * y_g * v * w + e_ww * w * w);
   const double rho = (v == 0.0 && w == 0.0) ? 1.0 : u / std::max(std::abs(v), std::abs(w) / 4.0);
   const double t = rho * tau_table(u) + 0.25;
   return {t * v, t * w};
@@ -277,6 +281,49 @@ TEST(BmStarBox, aBoxOnTheVAxisWithNegativeTurnEnclosesBmStarAndStaysOffTheOrigin
       EXPECT_GE(box.alpha_max, alpha_top - 1e-6);
     }
   }
+}
+
+// REQ: BM-2
+TEST(BmStarBox, aMassCentreOffTheAxisEnclosesBmStarWhereUStarIsSmallestInsideAnEdge) {
+  // The mass centre at (0, 0.2) and J / m = 0.25: u*^2 = v^2 - 0.4 v w + 0.25 w^2. Over the box
+  // v in [2, 3], w in [0.5, 3] (one quadrant, off the origin) u*^2 is smallest inside the edge
+  // v = 2, at w = 0.8 v = 1.6, where u*^2 = 3.36 exactly, below every corner (4 - 0.4 + 0.0625 at
+  // (2, 0.5)): the lower end of the box's u* range must come from there, not from a corner or a
+  // wrongly placed edge minimum, or the box misses BM* around (2, 1.6).
+  VehicleSpec spec = physics_vehicle();
+  spec.centroid = {0.0f, 0.2f};
+  spec.inertia = 20.0f;  // m = 80
+  const auto vehicle = prepare(spec);
+  ASSERT_NE(vehicle, nullptr);
+  const VelocityBox vb{2.0f, 3.0f, 0.5f, 3.0f};
+  BrakingBox box;
+  ASSERT_EQ(braking_model_interval(*vehicle, vb, &box), Status::safe);
+  std::vector<std::pair<double, double>> motions = {{2.0, 1.6}, {2.0, 1.5}, {2.0, 1.7}, {3.0, 2.4}};
+  for (int i = 0; i <= 40; ++i) {
+    for (int j = 0; j <= 40; ++j) motions.emplace_back(2.0 + i / 40.0, 0.5 + 2.5 * j / 40.0);
+  }
+  double s_low = std::numeric_limits<double>::infinity();
+  double s_high = -s_low, a_low = s_low, a_high = -s_low;
+  for (const auto& [v, w] : motions) {
+    const BrakingConfigT<double> bm = bm_star_hand(v, w, 0.2, 0.25);
+    const double tol = 1e-6 * (std::abs(bm.s) + std::abs(bm.alpha));
+    EXPECT_LE(box.s_min, bm.s + tol) << v << ", " << w;
+    EXPECT_GE(box.s_max, bm.s - tol) << v << ", " << w;
+    EXPECT_LE(box.alpha_min, bm.alpha + tol) << v << ", " << w;
+    EXPECT_GE(box.alpha_max, bm.alpha - tol) << v << ", " << w;
+    s_low = std::min(s_low, bm.s);
+    s_high = std::max(s_high, bm.s);
+    a_low = std::min(a_low, bm.alpha);
+    a_high = std::max(a_high, bm.alpha);
+  }
+  // An enclosure, and a close one: BM*'s smallest s is at (2, 1.6).
+  const BrakingConfigT<double> at_min = bm_star_hand(2.0, 1.6, 0.2, 0.25);
+  EXPECT_EQ(s_low, at_min.s);
+  EXPECT_GT(box.s_min, 0.9 * s_low);
+  // The 4 x 4 cut keeps the upper ends within 5 % of BM*'s (docs/braking-model.md §6; measured
+  // 0.7 % for s and 2.8 % for alpha, uncut 5.4 % and 12.7 %).
+  EXPECT_LE(box.s_max, 1.05 * s_high);
+  EXPECT_LE(box.alpha_max, 1.05 * a_high);
 }
 
 }  // namespace
