@@ -288,8 +288,8 @@ TEST(BmStarBox, aMassCentreOffTheAxisEnclosesBmStarWhereUStarIsSmallestInsideAnE
   // The mass centre at (0, 0.2) and J / m = 0.25: u*^2 = v^2 - 0.4 v w + 0.25 w^2. Over the box
   // v in [2, 3], w in [0.5, 3] (one quadrant, off the origin) u*^2 is smallest inside the edge
   // v = 2, at w = 0.8 v = 1.6, where u*^2 = 3.36 exactly, below every corner (4 - 0.4 + 0.0625 at
-  // (2, 0.5)): the lower end of the box's u* range must come from there, not from a corner or a
-  // wrongly placed edge minimum, or the box misses BM* around (2, 1.6).
+  // (2, 0.5)): the lower end of the box's u* range must come from there, not from a corner, or
+  // the box misses BM* around (2, 1.6).
   VehicleSpec spec = physics_vehicle();
   spec.centroid = {0.0f, 0.2f};
   spec.inertia = 20.0f;  // m = 80
@@ -324,6 +324,36 @@ TEST(BmStarBox, aMassCentreOffTheAxisEnclosesBmStarWhereUStarIsSmallestInsideAnE
   // 0.7 % for s and 2.8 % for alpha, uncut 5.4 % and 12.7 %).
   EXPECT_LE(box.s_max, 1.05 * s_high);
   EXPECT_LE(box.alpha_max, 1.05 * a_high);
+}
+
+// REQ: BM-2
+TEST(BmStarBox, aPartOnTheVAxisOffTheOriginTakesTauAtItsSlowestSpeed) {
+  // A table that starts at v_1 = 0.1 m/s, so tau(u) rises from tau(0) = s_1 / v_1 = 0.1 to
+  // tau(0.5) = 0.2278 / 0.5: over v in [0.5, 0.9], w in [0, 0.5] (a part touching w = 0 but not the
+  // origin) u* >= 0.5, and the box's s_min must use tau(0.5), not tau(0): BM*'s smallest s there
+  // is at (0.5, 0), (tau(0.5) + 0.25) 0.5 = 0.3528; with tau(0) it would be 0.175.
+  VehicleSpec spec = physics_vehicle();
+  spec.braking = {{0.1f, 0.01f}, {1.0f, 0.5f}, {2.0f, 1.5f}, {4.0f, 5.0f}};
+  const auto vehicle = prepare(spec);
+  ASSERT_NE(vehicle, nullptr);
+  BrakingBox box;
+  ASSERT_EQ(braking_model_interval(*vehicle, VelocityBox{0.5f, 0.9f, 0.0f, 0.5f}, &box), Status::safe);
+  const auto tau = [](double u) {  // the table's tau: s(u) / u, s linear between measurements
+    return u <= 0.1 ? 0.1 : u <= 1.0 ? (0.01 + 0.49 / 0.9 * (u - 0.1)) / u : tau_table(u);
+  };
+  double s_low = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= 20; ++i) {
+    for (int j = 0; j <= 20; ++j) {
+      const double v = 0.5 + 0.4 * i / 20.0;
+      const double w = 0.5 * j / 20.0;
+      const double u = std::sqrt(v * v + 4.0 * w * w);
+      const double t = u / std::max(v, w / 4.0) * tau(u) + 0.25;
+      EXPECT_LE(box.s_min, t * v * (1 + 1e-6)) << v << ", " << w;
+      s_low = std::min(s_low, t * v);
+    }
+  }
+  EXPECT_NEAR(s_low, (tau(0.5) + 0.25) * 0.5, 1e-12);
+  EXPECT_GT(box.s_min, 0.9 * s_low);
 }
 
 }  // namespace

@@ -358,8 +358,11 @@ TEST(CApiVehicle, anUnpreparedVehicleIsTheEmptyConfiguration) {
   std::int32_t count = 3;
   EXPECT_EQ(sams_safety_zone(vehicle.get(), &bm, points, 8, &count, nullptr), SAMS_SHAPE_EMPTY);
   EXPECT_EQ(count, 0);
-  sams_buffer_radius r;
+  sams_buffer_radius r{1.0f, 1.0f, 1.0f, 1.0f};
+  count = 3;  // a refused call writes no points, and says so
   EXPECT_EQ(sams_safety_zone_interval(vehicle.get(), &bb, points, 8, &count, &r, nullptr), SAMS_SHAPE_EMPTY);
+  EXPECT_EQ(count, 0);
+  EXPECT_EQ(r.q, 0.0f);
   std::int32_t scan[4];
   sams_sampling_vertex work[4];
   EXPECT_EQ(sams_sampling(vehicle.get(), points, 4, 0.1f, work, 4, scan, 4, nullptr), SAMS_SHAPE_EMPTY);
