@@ -356,5 +356,55 @@ TEST(BmStarBox, aPartOnTheVAxisOffTheOriginTakesTauAtItsSlowestSpeed) {
   EXPECT_GT(box.s_min, 0.9 * s_low);
 }
 
+// REQ: IN-1
+TEST(BmStarBox, theSpeedRuleTakesUStarAtTheBoxsCornersOnly) {
+  // y_g = 0.2, J / m = 0.25: on v in [2, 6.1], w in [1, 3] u* is largest at the corner (6.1, 1),
+  // 5.918 <= 1.5 v_m = 6 (u* is convex: its largest value over the box is at a corner), so the
+  // box is in the domain, although (6.1, 0), outside it, has u* = 6.1.
+  VehicleSpec spec = physics_vehicle();
+  spec.centroid = {0.0f, 0.2f};
+  spec.inertia = 20.0f;
+  const auto vehicle = prepare(spec);
+  ASSERT_NE(vehicle, nullptr);
+  BrakingBox box;
+  Diagnostic d;
+  EXPECT_EQ(braking_model_interval(*vehicle, VelocityBox{2.0f, 6.1f, 1.0f, 3.0f}, &box, &d), Status::safe)
+      << describe_string(d);
+  EXPECT_EQ(braking_model_interval(*vehicle, VelocityBox{2.0f, 6.1f, 0.5f, 3.0f}, &box, &d),
+            Status::speed_beyond_braking_table);  // (6.1, 0.5): u* = 6.004
+}
+
+// REQ: BM-2
+TEST(BmStarBox, aSmallPartAtTheOriginStaysCloseWhereTauRises) {
+  // v, w in [0, 0.1] with the table from v_1 = 0.1 m/s: every corner has u* < 1, where tau rises
+  // from 0.1 at 0; the box must take tau over u*'s own range there, not over a wider one.
+  VehicleSpec spec = physics_vehicle();
+  spec.braking = {{0.1f, 0.01f}, {1.0f, 0.5f}, {2.0f, 1.5f}, {4.0f, 5.0f}};
+  const auto vehicle = prepare(spec);
+  ASSERT_NE(vehicle, nullptr);
+  BrakingBox box;
+  ASSERT_EQ(braking_model_interval(*vehicle, VelocityBox{0.0f, 0.1f, 0.0f, 0.1f}, &box), Status::safe);
+  const auto tau = [](double u) {
+    return u <= 0.1 ? 0.1 : u <= 1.0 ? (0.01 + 0.49 / 0.9 * (u - 0.1)) / u : tau_table(u);
+  };
+  double s_high = 0.0, a_high = 0.0;
+  for (int i = 0; i <= 20; ++i) {
+    for (int j = 0; j <= 20; ++j) {
+      const double v = 0.1 * i / 20.0;
+      const double w = 0.1 * j / 20.0;
+      const double u = std::sqrt(v * v + 4.0 * w * w);
+      const double rho = (v == 0.0 && w == 0.0) ? 1.0 : u / std::max(v, w / 4.0);
+      const double t = rho * tau(u) + 0.25;
+      EXPECT_GE(box.s_max, t * v * (1 - 1e-6)) << v << ", " << w;
+      EXPECT_GE(box.alpha_max, t * w * (1 - 1e-6)) << v << ", " << w;
+      s_high = std::max(s_high, t * v);
+      a_high = std::max(a_high, t * w);
+    }
+  }
+  // alpha's upper end within 5 % (measured 1.4 %); s's is looser (48 %: rho is largest where v
+  // is small, and the part's product of ranges pairs rho's top with v's).
+  EXPECT_LE(box.alpha_max, 1.05 * a_high);
+}
+
 }  // namespace
 }  // namespace sams::test
