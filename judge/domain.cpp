@@ -154,9 +154,9 @@ Verdict judge_in1(const VehicleConfig& config, const VelocityBox& velocity, cons
     return v;
   };
   char text[320];
-  const Domain config_domain = config_in_domain(config);
+  const Domain config_verdict = config_in_domain(config);
   if (core.prepared != Status::safe) {
-    if (config_domain == Domain::inside) {
+    if (config_verdict == Domain::inside) {
       std::snprintf(text, sizeof text, "prepare_vehicle: %s (field %s, index %d): a configuration inside the domain was rejected",
                     status_name(core.prepared), core.diagnostic.field ? core.diagnostic.field : "-", core.diagnostic.index);
       return fail(text);
@@ -164,7 +164,7 @@ Verdict judge_in1(const VehicleConfig& config, const VelocityBox& velocity, cons
     v.witness = std::string("configuration refused with ") + status_name(core.prepared);
     return v;
   }
-  if (config_domain == Domain::outside) return fail("a configuration outside the domain was accepted");
+  if (config_verdict == Domain::outside) return fail("a configuration outside the domain was accepted");
   if (core.status == Status::safe) {
     if (domain == Domain::outside) return fail("an input outside the domain answered safe");
     v.witness = std::string("inside the domain (") + domain_name(domain) + "), answered safe";
