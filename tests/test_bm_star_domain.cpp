@@ -214,13 +214,25 @@ double tau_table(double u) {
   return 5.0 * u * u / 64.0;
 }
 
+/// tau of low_speed_table(): s(u) / u with s linear between measurements, from tau(0) = 0.1.
+double tau_low_table(double u) {
+  if (u <= 0.1) return 0.1;
+  if (u <= 1.0) return (0.01 + 0.49 / 0.9 * (u - 0.1)) / u;
+  return tau_table(u);
+}
+
+/// table_vehicle()'s braking table with a first measurement at v_1 = 0.1 m/s: tau rises below
+/// 1 m/s (tau_low_table), where table_vehicle()'s is flat.
+std::vector<BrakingMeasurement> low_speed_table() { return {{0.1f, 0.01f}, {1.0f, 0.5f}, {2.0f, 1.5f}, {4.0f, 5.0f}}; }
+
 /// BM*(v, w) = (rho tau(u*) + latency) (v, w) of physics_vehicle() in double, or of its variant
-/// with the mass centre at (x_g, y_g) and J / m = e_ww: u*^2 = v^2 - 2 y_g v w + e_ww w^2, and rho
-/// is the same (the brakes stay where they are).
-BrakingConfigT<double> bm_star_hand(double v, double w, double y_g = 0.0, double e_ww = 4.0) {
+/// with the mass centre at (x_g, y_g), J / m = e_ww and the table of `tau`: u*^2 = v^2 - 2 y_g v w
+/// + e_ww w^2, and rho is the same (the brakes stay where they are).
+BrakingConfigT<double> bm_star_hand(double v, double w, double y_g = 0.0, double e_ww = 4.0,
+                                    double (*tau)(double) = tau_table) {
   const double u = std::sqrt(v * v - 2.0 * y_g * v * w + e_ww * w * w);
   const double rho = (v == 0.0 && w == 0.0) ? 1.0 : u / std::max(std::abs(v), std::abs(w) / 4.0);
-  const double t = rho * tau_table(u) + 0.25;
+  const double t = rho * tau(u) + 0.25;
   return {t * v, t * w};
 }
 
@@ -333,26 +345,22 @@ TEST(BmStarBox, aPartOnTheVAxisOffTheOriginTakesTauAtItsSlowestSpeed) {
   // origin) u* >= 0.5, and the box's s_min must use tau(0.5), not tau(0): BM*'s smallest s there
   // is at (0.5, 0), (tau(0.5) + 0.25) 0.5 = 0.3528; with tau(0) it would be 0.175.
   VehicleSpec spec = physics_vehicle();
-  spec.braking = {{0.1f, 0.01f}, {1.0f, 0.5f}, {2.0f, 1.5f}, {4.0f, 5.0f}};
+  spec.braking = low_speed_table();
   const auto vehicle = prepare(spec);
   ASSERT_NE(vehicle, nullptr);
   BrakingBox box;
   ASSERT_EQ(braking_model_interval(*vehicle, VelocityBox{0.5f, 0.9f, 0.0f, 0.5f}, &box), Status::safe);
-  const auto tau = [](double u) {  // the table's tau: s(u) / u, s linear between measurements
-    return u <= 0.1 ? 0.1 : u <= 1.0 ? (0.01 + 0.49 / 0.9 * (u - 0.1)) / u : tau_table(u);
-  };
   double s_low = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= 20; ++i) {
     for (int j = 0; j <= 20; ++j) {
       const double v = 0.5 + 0.4 * i / 20.0;
       const double w = 0.5 * j / 20.0;
-      const double u = std::sqrt(v * v + 4.0 * w * w);
-      const double t = u / std::max(v, w / 4.0) * tau(u) + 0.25;
-      EXPECT_LE(box.s_min, t * v * (1 + 1e-6)) << v << ", " << w;
-      s_low = std::min(s_low, t * v);
+      const double s_hand = bm_star_hand(v, w, 0.0, 4.0, tau_low_table).s;
+      EXPECT_LE(box.s_min, s_hand * (1 + 1e-6)) << v << ", " << w;
+      s_low = std::min(s_low, s_hand);
     }
   }
-  EXPECT_NEAR(s_low, (tau(0.5) + 0.25) * 0.5, 1e-12);
+  EXPECT_NEAR(s_low, (tau_low_table(0.5) + 0.25) * 0.5, 1e-12);
   EXPECT_GT(box.s_min, 0.9 * s_low);
 }
 
@@ -379,26 +387,20 @@ TEST(BmStarBox, aSmallPartAtTheOriginStaysCloseWhereTauRises) {
   // v, w in [0, 0.1] with the table from v_1 = 0.1 m/s: every corner has u* < 1, where tau rises
   // from 0.1 at 0; the box must take tau over u*'s own range there, not over a wider one.
   VehicleSpec spec = physics_vehicle();
-  spec.braking = {{0.1f, 0.01f}, {1.0f, 0.5f}, {2.0f, 1.5f}, {4.0f, 5.0f}};
+  spec.braking = low_speed_table();
   const auto vehicle = prepare(spec);
   ASSERT_NE(vehicle, nullptr);
   BrakingBox box;
   ASSERT_EQ(braking_model_interval(*vehicle, VelocityBox{0.0f, 0.1f, 0.0f, 0.1f}, &box), Status::safe);
-  const auto tau = [](double u) {
-    return u <= 0.1 ? 0.1 : u <= 1.0 ? (0.01 + 0.49 / 0.9 * (u - 0.1)) / u : tau_table(u);
-  };
-  double s_high = 0.0, a_high = 0.0;
+  double a_high = 0.0;
   for (int i = 0; i <= 20; ++i) {
     for (int j = 0; j <= 20; ++j) {
       const double v = 0.1 * i / 20.0;
       const double w = 0.1 * j / 20.0;
-      const double u = std::sqrt(v * v + 4.0 * w * w);
-      const double rho = (v == 0.0 && w == 0.0) ? 1.0 : u / std::max(v, w / 4.0);
-      const double t = rho * tau(u) + 0.25;
-      EXPECT_GE(box.s_max, t * v * (1 - 1e-6)) << v << ", " << w;
-      EXPECT_GE(box.alpha_max, t * w * (1 - 1e-6)) << v << ", " << w;
-      s_high = std::max(s_high, t * v);
-      a_high = std::max(a_high, t * w);
+      const BrakingConfigT<double> hand = bm_star_hand(v, w, 0.0, 4.0, tau_low_table);
+      EXPECT_GE(box.s_max, hand.s * (1 - 1e-6)) << v << ", " << w;
+      EXPECT_GE(box.alpha_max, hand.alpha * (1 - 1e-6)) << v << ", " << w;
+      a_high = std::max(a_high, hand.alpha);
     }
   }
   // alpha's upper end within 5 % (measured 1.4 %); s's is looser (48 %: rho is largest where v
