@@ -182,12 +182,9 @@ CycleCost measure_cycle(const VehicleConfig& config, const VelocityBox& velocity
   }
   const std::int32_t k = zone_point_count(vehicle->shape_count, vehicle->arc_segments);
   const std::int32_t sectors = vehicle->has_scanner ? vehicle->scanner.config.sectors : 0;
-  std::vector<Vec2T<T>> points(static_cast<std::size_t>(k));
-  std::vector<Vec2T<T>> scratch(static_cast<std::size_t>(k));
-  std::vector<Vec2T<T>> hull(static_cast<std::size_t>(hull_capacity(k)));
-  std::vector<SamplingVertexOf<T>> sampling(static_cast<std::size_t>(k));
-  std::vector<std::int32_t> scan(static_cast<std::size_t>(sectors));
-  const ZoneBuffersT<T> buffers{points, scratch, hull, sampling, scan};
+  ZoneWork<T> work;
+  const ZoneBuffersT<T> buffers = work.buffers(static_cast<std::size_t>(k), static_cast<std::size_t>(hull_capacity(k)),
+                                               static_cast<std::size_t>(k), static_cast<std::size_t>(sectors));
   const VelocityBoxT<T> box = convert_box<T>(velocity);
   for (int r = 0; r < repeats; ++r) {
     ZoneT<T> zone;
