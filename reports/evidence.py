@@ -438,13 +438,13 @@ def build_requirements(ct, props, survey, bench, fuzz, sim, avail, seed, matrix,
                                  "SC-1 in units beyond coverage or beyond 0.2 % + 1 unit); <= 0 holds")
                 parts.append("pass" if m["excess"] <= 0 else "fail")
         if rid == "COV-1" and isinstance(mcdc, dict):
-            # The measurement itself (scripts/mcdc.sh): 0 unexplained conditions, no stale row.
+            # The measurement itself: reports/mcdc.py's verdict (0 unexplained, no stale row).
             entry["cases"] += mcdc["conditions"]
             entry["worst"] = mcdc["unexplained"]
             entry["bound"] = 0
             entry["note"] = (f"MC/DC of core/: {mcdc['shown']} of {mcdc['conditions']} conditions shown, "
                              f"{mcdc['justified']} justified, {mcdc['unexplained']} unexplained")
-            parts.append("pass" if mcdc["unexplained"] == 0 and mcdc["stale_justifications"] == 0 else "fail")
+            parts.append("pass" if mcdc.get("holds") is True else "fail")
         if rid == "OVF-1" and fuzz:
             entry["cases"] += sum(t.get("execs", 0) for t in fuzz.get("targets", {}).values()) if isinstance(
                 fuzz.get("targets"), dict) else 0

@@ -180,8 +180,10 @@ def summarise(export: dict, root: Path = ROOT) -> dict:
     total["branches"] = {"count": branches[0], "covered": branches[1]}
     stale = [j for k, j in enumerate(just) if k not in used]
     stale += [dict(j, problem=p) for k, j in enumerate(just) if k in used and (p := check_row_source(j, root))]
+    # COV-1's criterion, here only: 0 unexplained conditions, and a stale row justifies nothing.
+    holds = total["unexplained"] == 0 and not stale
     return {"tool": "clang 19 -fcoverage-mcdc, llvm-cov-19 export", "command": "bash scripts/mcdc.sh",
-            "total": total, "files": files, "stale_justifications": stale}
+            "total": total, "files": files, "stale_justifications": stale, "holds": holds}
 
 
 def check_justifications() -> int:
@@ -226,8 +228,7 @@ def main() -> int:
     print(f"core/: {t['decisions']} decisions, {t['conditions']} conditions, {t['shown']} shown "
           f"({t['shown_percent']} %), {t['justified']} justified, {t['unexplained']} unexplained; "
           f"{len(summary['stale_justifications'])} stale justifications -> {a.out}")
-    # COV-1's criterion is 0 unexplained; a stale row justifies nothing.
-    return 1 if t["unexplained"] or summary["stale_justifications"] else 0
+    return 0 if summary["holds"] else 1
 
 
 if __name__ == "__main__":

@@ -39,7 +39,8 @@ def mcdc_summary(mcdc_json: Path = ROOT / "build-mcdc" / "mcdc.json") -> dict | 
     t = m["total"]
     return {"conditions": t["conditions"], "shown": t["shown"], "justified": t["justified"],
             "unexplained": t["unexplained"], "decisions": t["decisions"], "shown_percent": t["shown_percent"],
-            "stale_justifications": len(m.get("stale_justifications", [])), "command": m.get("command"),
+            "stale_justifications": len(m.get("stale_justifications", [])), "holds": m.get("holds"),
+            "command": m.get("command"),
             "files": {f: {k: v[k] for k in ("decisions", "conditions", "shown", "justified", "unexplained", "mcdc_percent")}
                       for f, v in m["files"].items() if v["conditions"]}}
 
