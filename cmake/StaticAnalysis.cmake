@@ -8,7 +8,9 @@ set(_sams_static ${PROJECT_SOURCE_DIR}/scripts/static_analysis.py)
 add_test(NAME static_analysis
          COMMAND ${Python3_EXECUTABLE} ${_sams_static} --build ${PROJECT_BINARY_DIR}
                  --json ${PROJECT_BINARY_DIR}/static-analysis.json --jobs 2)
-set_tests_properties(static_analysis PROPERTIES LABELS "static;REQ:COV-1" TIMEOUT 3600)
+# The evidence tests read the summary it writes (RESOURCE_LOCK, reports/CMakeLists.txt).
+set_tests_properties(static_analysis PROPERTIES LABELS "static;REQ:COV-1" TIMEOUT 3600
+                     RESOURCE_LOCK sams_static_report)
 add_test(NAME static_analysis_planted_defect
          COMMAND ${Python3_EXECUTABLE} ${_sams_static} --build ${PROJECT_BINARY_DIR} --plant)
 set_tests_properties(static_analysis_planted_defect PROPERTIES LABELS "static;REQ:COV-1" TIMEOUT 300)

@@ -1,7 +1,9 @@
 # reports/: the certification evidence (reports/evidence.py, run by `sams evidence`) and the
 # tools it runs that are not tests: the NUM-1/NUM-2 survey.
 # The bundle tests read build/target/report.json, which target.qemu deletes and rewrites while it
-# runs: they hold the resource lock sams_target_report with it, so no bundle reads it half-made.
+# runs, and build/static-analysis.json, which static_analysis writes when it ends: they hold the
+# resource locks sams_target_report and sams_static_report with those tests, so that no bundle
+# reads a report half-made, and two bundles built by one test read the same one.
 find_package(nlohmann_json REQUIRED)
 add_executable(sams_num_survey tools/num_survey.cpp)
 target_link_libraries(sams_num_survey PRIVATE sams_judge nlohmann_json::nlohmann_json)
@@ -12,7 +14,7 @@ add_test(NAME evidence_page_renders
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_test.py ${PROJECT_BINARY_DIR})
 # The page that shows every requirement's verdict is no evidence for one of them.
 set_tests_properties(evidence_page_renders PROPERTIES LABELS "evidence;REQ:none" TIMEOUT 900
-                     RESOURCE_LOCK sams_target_report)
+                     RESOURCE_LOCK "sams_target_report;sams_static_report")
 # The findings table of corpus/README.md parses (every row has the header's cell count) and the
 # renderer keeps a `|` in code spans and `\|` escapes inside its cell (label "evidence").
 add_test(NAME evidence_markdown_table
@@ -24,7 +26,7 @@ set_tests_properties(evidence_markdown_table PROPERTIES LABELS "evidence;REQ:non
 add_test(NAME evidence_bundle_checks
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/bundle_test.py ${PROJECT_BINARY_DIR})
 set_tests_properties(evidence_bundle_checks PROPERTIES LABELS "evidence;REQ:none" TIMEOUT 1800
-                     RESOURCE_LOCK sams_target_report)
+                     RESOURCE_LOCK "sams_target_report;sams_static_report")
 
 # Mutation testing of core/ (issue 7): ctest mutation_catalogue, label "nightly" only (the fast
 # tier, scripts/test.sh, runs ctest -LE nightly).
@@ -36,4 +38,4 @@ add_test(NAME evidence_from_shards
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_evidence_from_shards.py ${PROJECT_BINARY_DIR})
 # REQ:none: it checks how the bundle is assembled, not a requirement of the core.
 set_tests_properties(evidence_from_shards PROPERTIES LABELS "evidence;REQ:none" TIMEOUT 900
-                     RESOURCE_LOCK sams_target_report)
+                     RESOURCE_LOCK "sams_target_report;sams_static_report")
