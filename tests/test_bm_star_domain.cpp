@@ -364,6 +364,39 @@ TEST(BmStarBox, aPartOnTheVAxisOffTheOriginTakesTauAtItsSlowestSpeed) {
   EXPECT_GT(box.s_min, 0.9 * s_low);
 }
 
+// REQ: BM-2
+TEST(BmStarBox, whereRhoIsOneTheBoxMeetsBmStarsSmallestSInsideAnEdge) {
+  // Two power brakes at (+-0.5, 0): off the y axis, they move at every motion but (0, 0), so each
+  // dissipates its c and rho = 1 everywhere, and the sector bounds of rho are 1 exactly (a power
+  // brake's lower bound is 1 itself, no chord). The box's s_min then shows u*'s lower end
+  // undiluted. The mass centre at (0, 0.5) and J / m = 25 / 80 = 0.3125 give u*^2 = v^2 - v w +
+  // 0.3125 w^2; over v in [4, 4.25], w in [5, 7] (two sectors: one part, not cut) it is smallest
+  // inside the edge v = 4, at w = 6.4, where it is 3.2, and every corner and the other edges'
+  // minima are at least 3.3, which would lift s_min by 0.5 %.
+  VehicleSpec spec = physics_vehicle();
+  spec.brakes = {Brake{{0.5f, 0.0f}, BrakeKind::power, 60.0f}, Brake{{-0.5f, 0.0f}, BrakeKind::power, 60.0f}};
+  spec.centroid = {0.0f, 0.5f};
+  spec.inertia = 25.0f;  // m = 80
+  const auto vehicle = prepare(spec);
+  ASSERT_NE(vehicle, nullptr);
+  BrakingBox box;
+  ASSERT_EQ(braking_model_interval(*vehicle, VelocityBox{4.0f, 4.25f, 5.0f, 7.0f}, &box), Status::safe);
+  const auto s_hand = [](double v, double w) {
+    return (tau_table(std::sqrt(v * v - v * w + 0.3125 * w * w)) + 0.25) * v;
+  };
+  double s_low = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= 20; ++i) {
+    for (int j = 0; j <= 40; ++j) {
+      const double v = 4.0 + 0.25 * i / 20.0;
+      const double w = 5.0 + 2.0 * j / 40.0;
+      EXPECT_LE(box.s_min, s_hand(v, w) * (1 + 1e-6)) << v << ", " << w;
+      s_low = std::min(s_low, s_hand(v, w));
+    }
+  }
+  EXPECT_EQ(s_low, s_hand(4.0, 6.4));
+  EXPECT_GT(box.s_min, 0.99999 * s_low);  // measured within 1e-7
+}
+
 // REQ: IN-1
 TEST(BmStarBox, theSpeedRuleTakesUStarAtTheBoxsCornersOnly) {
   // y_g = 0.2, J / m = 0.25: on v in [2, 6.1], w in [1, 3] u* is largest at the corner (6.1, 1),

@@ -126,6 +126,33 @@ TEST_F(Determinism, TwoRunsAreBitIdentical) {
   }
 }
 
+TEST_F(Determinism, AVehiclePreparedAgainForgetsItsFormerConfiguration) {
+  // prepare_vehicle writes only the entries the new configuration has: a Vehicle first prepared
+  // with kMaxBrakes brakes, a longer table and more footprint points, then with the demo, must give
+  // the freshly prepared demo's outputs bit for bit, so no cycle may read past a count.
+  scenes::DemoVehicle big;
+  big.brakes.clear();
+  for (std::int32_t k = 0; k < kMaxBrakes; ++k) {
+    const float a = 0.4f * static_cast<float>(k % 4) - 0.6f;
+    big.brakes.push_back(Brake{{a, k < kMaxBrakes / 2 ? 0.3f : -0.3f}, BrakeKind::coulomb, 50.0f + 10.0f * static_cast<float>(k)});
+  }
+  big.braking.push_back({2.0f * big.braking.back().v, 6.0f * big.braking.back().s});
+  big.shape.insert(big.shape.begin() + 1, {0.5f * (big.shape[0].x + big.shape[1].x), 0.5f * (big.shape[0].y + big.shape[1].y) + 0.05f});
+  const scenes::DemoVehicle demo;
+  ASSERT_GT(big.brakes.size(), demo.brakes.size());
+  auto reused = std::make_unique<Vehicle>();
+  Diagnostic d;
+  ASSERT_EQ(prepare_vehicle(big.config(), reused.get(), &d), Status::safe) << describe_string(d);
+  ASSERT_EQ(prepare_vehicle(demo.config(), reused.get(), &d), Status::safe) << describe_string(d);
+  for (const Scene& scene : kStarScenes) {
+    const Output fresh = run(*vehicle_, scene.box);
+    const Output again = run(*reused, scene.box);
+    ASSERT_EQ(fresh.status, Status::safe) << scene.name;
+    EXPECT_EQ(again.status, fresh.status) << scene.name;
+    EXPECT_EQ(output_hash(again), output_hash(fresh)) << scene.name;
+  }
+}
+
 TEST_F(Determinism, GoldenHashes) {
   scenes::DemoVehicle paper;
   paper.paper_braking_model = true;
