@@ -5,10 +5,46 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 
 #include "reference/oracle_scan.hpp"
 
 namespace sams::judge {
+namespace {
+
+/// How far d units of `unit` lie outside SC-1's band around a sector's exact extent, in units:
+/// the shortfall below the extent (less the oracle's rounding) and the excess over the
+/// tightness limit; both <= 0 holds.
+struct SectorViolation {
+  Real shortfall;
+  Real excess;
+};
+
+SectorViolation sector_violation(Real extent, Real given, Real unit) {
+  const Real tol = oracle::kRelativeTolerance * std::max(Real(1), extent);
+  return {(extent - given - tol) / unit, (given - (extent * (1 + kSc1ExcessRelative) + kSc1ExcessUnits * unit)) / unit};
+}
+
+/// The judge on the planted defects of sector j (kSc1Planted*): empty when it sees both, else the
+/// witness of the one it let pass.
+std::string planted_defect_missed(Real extent, Real unit, std::size_t j) {
+  const Real loose = extent * (1 + kSc1PlantedExcessRelative) + kSc1PlantedUnits * unit;
+  const Real shy = extent - kSc1PlantedUnits * unit;
+  const bool sees_loose = sector_violation(extent, loose, unit).excess > 0;
+  const bool sees_shy = sector_violation(extent, shy, unit).shortfall > 0;
+  if (sees_loose && sees_shy) {
+    return {};
+  }
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "SC-1's judge passes a planted defect at sector %zu (exact extent %.12Lg m): d = %.12Lg m, %s; its "
+                "bound is not docs/requirements.md's 0.2 %% + 1 unit",
+                j, extent, sees_loose ? shy : loose,
+                sees_loose ? "2 units short of the extent" : "1 % + 2 units above the extent");
+  return text;
+}
+
+}  // namespace
 
 Verdict judge_sc1(ScanGeometry& g, std::span<const std::int32_t> scan, const ScannerConfig& scanner,
                   const Sc1Options& options) {
@@ -32,12 +68,16 @@ Verdict judge_sc1(ScanGeometry& g, std::span<const std::int32_t> scan, const Sca
   Real worst = -std::numeric_limits<Real>::infinity();
   std::size_t worst_j = 0;
   bool worst_short = false;
+  Real largest = -1;  // the largest extent judged, where the planted defects go
+  std::size_t largest_j = 0;
   for (std::size_t j = first; j < n; j += stride) {
     const Real extent = sector_extent(g, j);
+    if (extent > largest) {
+      largest = extent;
+      largest_j = j;
+    }
     const Real given = static_cast<Real>(scan[j]) * unit;
-    const Real tol = oracle::kRelativeTolerance * std::max(Real(1), extent);
-    const Real shortfall = (extent - given - tol) / unit;
-    const Real excess = (given - (extent * (1 + kSc1ExcessRelative) + kSc1ExcessUnits * unit)) / unit;
+    const auto [shortfall, excess] = sector_violation(extent, given, unit);
     if (!(shortfall <= worst) || !(excess <= worst)) {  // NaN is the worst there is
       worst = std::isnan(shortfall) || shortfall > excess ? shortfall : excess;
       worst_j = j;
@@ -58,6 +98,10 @@ Verdict judge_sc1(ScanGeometry& g, std::span<const std::int32_t> scan, const Sca
     v.witness = text;
     if (!holds) {
       v.witness += worst_short ? ": A(W; q) is not covered in that sector" : ": d_j is not tight";
+    }
+    if (const std::string missed = planted_defect_missed(largest, unit, largest_j); !missed.empty()) {
+      v.outcome = Outcome::fail;
+      v.witness = missed;
     }
   }
   if (holds && options.depth == Depth::exhaustive && options.sampling_per_sector > 0) {

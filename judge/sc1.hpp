@@ -20,6 +20,14 @@ namespace sams::judge {
 inline constexpr Real kSc1ExcessRelative = 0.002L;
 inline constexpr Real kSc1ExcessUnits = 1;
 
+/// The planted defects judge_sc1 checks itself against on every scan it judges: d_j 1 % + 2
+/// units above a sector's exact extent must fail tightness, and d_j 2 units below it must fail
+/// coverage. They are not the bound (that is kSc1Excess* above): they are a scan that
+/// docs/requirements.md's SC-1 forbids, so a bound loosened past them (0.2 % -> 20 %, or a coverage
+/// tolerance of units) makes every consumer of this judge fail, not pass quietly.
+inline constexpr Real kSc1PlantedExcessRelative = 0.01L;
+inline constexpr Real kSc1PlantedUnits = 2;
+
 struct Sc1Options {
   Depth depth = Depth::exhaustive;
   /// fast: ray-feature pairs allowed ((N + 1) x hull); beyond it every stride-th sector from `offset`.
