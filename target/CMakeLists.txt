@@ -65,3 +65,13 @@ add_test(NAME target.qemu
                  --host $<TARGET_FILE:sams_fixed_scenes> --qemu "${SAMS_QEMU_ARM}" ${arm_state})
 set_tests_properties(target.qemu PROPERTIES LABELS "target;REQ:TGT-1" SKIP_RETURN_CODE 77 TIMEOUT 600
                      RESOURCE_LOCK sams_target_report)
+# Where double is software (M4F) the cycle's square roots and divisions are the core's integer
+# ones (docs/soft-double.md), never newlib's bit-by-bit sqrt: a build that lost kWideInSoftware
+# would still be bit-identical, only slower, so this looks at what runs.
+add_test(NAME target.soft_double_paths
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/profile.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/m4f/fixed_scenes.elf --machine mps2-an386 --qemu "${SAMS_QEMU_ARM}"
+                 --under "compute_zone<" --top 10 --expect sqrt_in_integers --expect div_in_integers
+                 --expect-absent __ieee754_sqrt ${arm_state})
+set_tests_properties(target.soft_double_paths PROPERTIES LABELS "target;REQ:TGT-1" SKIP_RETURN_CODE 77
+                     TIMEOUT 600 DEPENDS target.qemu RESOURCE_LOCK sams_target_report)

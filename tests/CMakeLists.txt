@@ -14,7 +14,8 @@ set(SAMS_UNIT_TESTS
   test_no_allocation
   test_c_api
   test_bm_star_domain
-  test_mcdc_premises)
+  test_mcdc_premises
+  test_soft_wide)
 
 foreach(name IN LISTS SAMS_UNIT_TESTS)
   # watchdog.cpp: a case that hangs fails after 10 s, naming itself.

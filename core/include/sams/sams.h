@@ -224,7 +224,12 @@ typedef struct sams_vehicle_config {
 /* A prepared vehicle: the validated configuration and its derived constants. Opaque: only
    sams_prepare_vehicle writes it. An object it has not accepted (e.g. zero-initialised) is
    treated as the empty configuration: every function taking it fails with SAMS_SHAPE_EMPTY. */
+#if defined(__ARM_FP) && !(__ARM_FP & 8)
+/* Double in software (Cortex-M4F): the prepared scanner also keeps its rays rounded to float. */
+#define SAMS_VEHICLE_STORAGE_DOUBLES 18634
+#else
 #define SAMS_VEHICLE_STORAGE_DOUBLES 12488
+#endif
 typedef struct sams_vehicle {
   double storage[SAMS_VEHICLE_STORAGE_DOUBLES];
   uint32_t prepared;

@@ -39,6 +39,18 @@ struct ScalarTraits<double> {
 template <class S>
 using WideOf = typename ScalarTraits<S>::Wide;
 
+/// Whether Wide (double) arithmetic is software on this target: an Arm FPU without double
+/// (__ARM_FP lacks bit 3: Cortex-M4F). Only there do the hull's predicates and step 3* decide in
+/// float first (with a double FPU, x86-64 and Cortex-M7, the float filters are extra work), does
+/// the prepared scanner keep its rays rounded to float as well, and is sqrt computed in integers
+/// (detail/soft_wide.hpp). Every output is the same bit for bit either way (target/, ctest -L
+/// target, compares them).
+#if defined(__ARM_FP) && !(__ARM_FP & 8)
+inline constexpr bool kWideInSoftware = true;
+#else
+inline constexpr bool kWideInSoftware = false;
+#endif
+
 /// x moved up (widen_up) or down (widen_down) by k units of S's epsilon relative to |x|: the
 /// outward rounding that makes a computed bound an enclosure. Zero stays zero.
 template <class S>

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 
 #include "sams/limits.hpp"
 #include "sams/scalar.hpp"
@@ -124,6 +125,13 @@ struct ScanRayT {
   W pseudo{};
 };
 
+/// What a prepared scanner holds in place of rays_f where it keeps no float copy: nothing.
+struct NoFloatRays {};
+
+/// Whether a prepared scanner of scalar S keeps its rays rounded to float (rays_f).
+template <class S>
+inline constexpr bool kScanRaysInFloat = kWideInSoftware && std::is_same_v<S, float>;
+
 template <class S>
 struct PreparedScannerT {
   using Wide = WideOf<S>;
@@ -131,6 +139,11 @@ struct PreparedScannerT {
   Wide cos_theta{};
   Wide sin_theta{};
   std::array<ScanRayT<Wide>, kMaxSectors + 1> rays{};
+  /// Each ray's three values rounded to float once, where step 3*'s float filter runs
+  /// (kWideInSoftware, S = float): the filter reads these instead of converting every ray in
+  /// every cycle. Empty elsewhere.
+  [[no_unique_address]] std::conditional_t<kScanRaysInFloat<S>, std::array<ScanRayT<float>, kMaxSectors + 1>, NoFloatRays>
+      rays_f{};
 };
 
 /// BM*'s prepared physics (docs/braking-model.md): the energy form, the brakes per kind, and per

@@ -48,6 +48,10 @@ CORE_FILES = [
 
 # The files of core/ that are not mutated, and why.
 CORE_EXCLUDED = {
+    "core/include/sams/detail/soft_wide.hpp": "instantiated only where double is software (Cortex-M4F); the host's "
+                                              "float32 core, which overlay mode mutates, never instantiates it, so "
+                                              "every mutant would be identical code. Its evidence: test_soft_wide "
+                                              "(bit for bit against IEEE) and target.qemu (docs/soft-double.md)",
     "core/include/sams/types.hpp": "declarations only: the public structs and their default member initialisers "
                                    "(array sizes come from capacity.hpp, domain limits from limits.hpp)",
     "core/include/sams/status.hpp": "declarations only: the Status enum (a mutated enumerator value is a different "

@@ -9,6 +9,7 @@
 
 #include "sams/detail/braking_star_impl.hpp"
 #include "sams/detail/common.hpp"
+#include "sams/detail/soft_wide.hpp"
 #include "sams/types.hpp"
 
 namespace sams::detail {
@@ -24,7 +25,7 @@ T characteristic_time_as(const VehicleT<S>& vehicle, const T& u) {
   const std::int32_t m = vehicle.braking_count;
   const T v1 = static_cast<T>(table[0].v);
   if (u <= v1) {
-    return static_cast<T>(table[0].s) / v1;
+    return wide_div(static_cast<T>(table[0].s), v1);
   }
   for (std::int32_t j = 1; j < m; ++j) {
     const T lo_v = static_cast<T>(table[static_cast<std::size_t>(j - 1)].v);
@@ -32,16 +33,16 @@ T characteristic_time_as(const VehicleT<S>& vehicle, const T& u) {
     if (u <= hi_v) {
       const T lo_s = static_cast<T>(table[static_cast<std::size_t>(j - 1)].s);
       const T hi_s = static_cast<T>(table[static_cast<std::size_t>(j)].s);
-      T f = (u - lo_v) / (hi_v - lo_v);
+      T f = wide_div(u - lo_v, hi_v - lo_v);
       f = max_of(T(0), min_of(T(1), f));
       const T s_hat = lo_s + (hi_s - lo_s) * f;
-      return s_hat / u;
+      return wide_div(s_hat, u);
     }
   }
   const T last_v = static_cast<T>(table[static_cast<std::size_t>(m - 1)].v);
   const T last_s = static_cast<T>(table[static_cast<std::size_t>(m - 1)].s);
-  const T ratio = u / last_v;  // <= 1.5 in the domain; written so that v_m^3 cannot underflow
-  return (last_s / last_v) * (ratio * ratio);
+  const T ratio = wide_div(u, last_v);  // <= 1.5 in the domain; written so that v_m^3 cannot underflow
+  return wide_div(last_s, last_v) * (ratio * ratio);
 }
 
 template <class S>
@@ -52,7 +53,6 @@ S characteristic_time(const VehicleT<S>& vehicle, const S& u) {
 /// Equivalent straight speed u = sqrt(v^2 + D^2 w^2), paper eq. (10), in the type T.
 template <class S, class T>
 T equivalent_speed_as(const VehicleT<S>& vehicle, const S& v, const S& w) {
-  using std::sqrt;
   const T tv = static_cast<T>(v);
   // D in the precision of the evaluation: the Wide value for an enclosure, float D otherwise.
   T radius;
@@ -62,7 +62,7 @@ T equivalent_speed_as(const VehicleT<S>& vehicle, const S& v, const S& w) {
     radius = static_cast<T>(vehicle.max_radius);
   }
   const T dw = radius * static_cast<T>(w);
-  return sqrt(tv * tv + dw * dw);
+  return wide_sqrt(tv * tv + dw * dw);
 }
 
 /// 1.5 v_m in Wide, where the product of a float and 3/2 is exact, so the limit never exceeds

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "sams/detail/common.hpp"
+#include "sams/detail/soft_wide.hpp"
 #include "sams/detail/physics_impl.hpp"
 #include "sams/types.hpp"
 
@@ -18,9 +19,8 @@ T characteristic_time_as(const VehicleT<S>& vehicle, const T& u);
 /// BM*'s characteristic time rho tau(u*) at one motion, in Wide.
 template <class S>
 WideOf<S> star_time(const VehicleT<S>& vehicle, const WideOf<S>& v, const WideOf<S>& w, WideOf<S>* u) {
-  using std::sqrt;
   const PreparedPhysicsT<S>& p = vehicle.physics;
-  *u = sqrt(energy_speed_squared(p, v, w));
+  *u = wide_sqrt(energy_speed_squared(p, v, w));
   return dissipation_ratio(p, v, w) * characteristic_time_as(vehicle, *u);
 }
 
@@ -42,7 +42,7 @@ void energy_range(const PreparedPhysicsT<S>& p, const WideOf<S> (&v)[2], const W
     bool first = true;
     for (std::int32_t i = 0; i < 2; ++i) {
       // Edge v = v[i]: minimum at w = -e_vw v / e_ww, clamped; edge w = w[i]: at v = -e_vw w.
-      const W ws = max_of(w[0], min_of(w[1], -p.energy_vw * v[i] / p.energy_ww));
+      const W ws = max_of(w[0], min_of(w[1], wide_div(-p.energy_vw * v[i], p.energy_ww)));
       const W vs = max_of(v[0], min_of(v[1], -p.energy_vw * w[i]));
       const W a = energy_speed_squared(p, v[i], ws);
       const W b = energy_speed_squared(p, vs, w[i]);
@@ -72,7 +72,7 @@ void sector_range(const PreparedPhysicsT<S>& p, std::int32_t q, const WideOf<S> 
       if (!(a + b > W(0))) {
         continue;
       }
-      const W t = (q % 2 == 0 ? b : a) / (a + b);
+      const W t = wide_div(q % 2 == 0 ? b : a, a + b);
       t_lo = min_of(t_lo, t);
       t_hi = max_of(t_hi, t);
     }
@@ -137,13 +137,12 @@ template <class S>
 void star_part(const VehicleT<S>& vehicle, std::int32_t q, const WideOf<S> (&v)[2], const WideOf<S> (&w)[2],
                BoxAccumulator<WideOf<S>>* acc) {
   using W = WideOf<S>;
-  using std::sqrt;
   const PreparedPhysicsT<S>& p = vehicle.physics;
   W u2_lo;
   W u2_hi;
   energy_range(p, v, w, &u2_lo, &u2_hi);
-  const W u_hi = widen_up(sqrt(u2_hi), 2);
-  const W u_lo = widen_down(sqrt(u2_lo), 2);
+  const W u_hi = widen_up(wide_sqrt(u2_hi), 2);
+  const W u_lo = widen_down(wide_sqrt(u2_lo), 2);
   std::int32_t first = 0;
   std::int32_t last = 0;
   bool one_direction = false;
@@ -192,11 +191,8 @@ Status braking_star_interval(const VehicleT<S>& vehicle, const VelocityBoxT<S>& 
       u2_max = max_of(u2_max, energy_speed_squared(vehicle.physics, v, w));
     }
   }
-  {
-    using std::sqrt;
-    if (const W u = sqrt(u2_max); u > limit) {
-      return reject(d, Status::speed_beyond_braking_table, "velocity", -1, "u", to_double(u), to_double(limit));
-    }
+  if (const W u = wide_sqrt(u2_max); u > limit) {
+    return reject(d, Status::speed_beyond_braking_table, "velocity", -1, "u", to_double(u), to_double(limit));
   }
   BoxAccumulator<W> acc;
   for (std::int32_t q = 0; q < 4; ++q) {

@@ -30,15 +30,9 @@ inline void two_sum(double a, double b, double& s, double& e) {
   e = (a - (s - bv)) + (b - bv);
 }
 
-/// Whether double arithmetic is software on this target (a single-precision FPU, __ARM_FP
-/// without bit 3: Cortex-M4F). Only there do the hull's predicates decide in float first: with a
-/// double FPU (x86-64, Cortex-M7) the float filter is extra work. Either way every sign is exact,
-/// so the hulls are the same bit for bit (target/, ctest -L target, compares both).
-#if defined(__ARM_FP) && !(__ARM_FP & 8)
-inline constexpr bool kSoftDouble = true;
-#else
-inline constexpr bool kSoftDouble = false;
-#endif
+/// The hull's predicates decide in float first where double is software (kWideInSoftware);
+/// either way every sign is exact, so the hulls are the same bit for bit.
+inline constexpr bool kSoftDouble = kWideInSoftware;
 
 /// orient2d's filter in float (eps = 2^-24) on the two products of a determinant left - right
 /// whose differences and products were rounded in float, (a - c) x (b - c) as Shewchuk writes

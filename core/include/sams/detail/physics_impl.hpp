@@ -16,6 +16,7 @@
 #include <cstdint>
 
 #include "sams/detail/common.hpp"
+#include "sams/detail/soft_wide.hpp"
 #include "sams/scalar.hpp"
 #include "sams/types.hpp"
 
@@ -124,7 +125,6 @@ void brake_velocity(const BrakeT<S>& b, const W& v, const W& w, W* zx, W* zy) {
 /// direction (else rho_max would be infinite and preparation refused), so no division by zero.
 template <class S, class W>
 W dissipation_ratio(const PreparedPhysicsT<S>& p, const W& v, const W& w) {
-  using std::sqrt;
   if (v == W(0) && w == W(0)) {
     return W(1);
   }
@@ -138,7 +138,7 @@ W dissipation_ratio(const PreparedPhysicsT<S>& p, const W& v, const W& w) {
     const W speed2 = zx * zx + zy * zy;
     const W c = static_cast<W>(b.c);
     switch (b.kind) {
-      case BrakeKind::coulomb: dissipation[0] += c * sqrt(speed2); break;
+      case BrakeKind::coulomb: dissipation[0] += c * wide_sqrt(speed2); break;
       case BrakeKind::proportional: dissipation[1] += c * speed2; break;
       case BrakeKind::power:
       case BrakeKind::viscous:  // refused by check_physics; never in a prepared vehicle
@@ -148,7 +148,7 @@ W dissipation_ratio(const PreparedPhysicsT<S>& p, const W& v, const W& w) {
         break;
     }
   }
-  const W straight[kKindCount] = {p.total[0] * sqrt(u2), p.total[1] * u2, p.total[2]};
+  const W straight[kKindCount] = {p.total[0] * wide_sqrt(u2), p.total[1] * u2, p.total[2]};
   W rho(0);
   for (std::int32_t e = 0; e < kKindCount; ++e) {
     if (p.total[static_cast<std::size_t>(e)] > W(0)) {
@@ -201,7 +201,6 @@ template <class S>
 bool sector_ratio_bounds(const PreparedPhysicsT<S>& p, std::int32_t sector, WideOf<S>* lo, WideOf<S>* hi) {
   using W = WideOf<S>;
   using std::abs;
-  using std::sqrt;
   constexpr std::int32_t per_quadrant = kBmStarSectors / 4;
   const std::int32_t q = sector / per_quadrant;
   const std::int32_t j = sector % per_quadrant;
@@ -212,7 +211,7 @@ bool sector_ratio_bounds(const PreparedPhysicsT<S>& p, std::int32_t sector, Wide
     diamond_point(q, W(j + i) / W(per_quadrant), &a, &b);
     const W v = a;
     const W w = b / p.scale;
-    const W norm = sqrt(energy_speed_squared(p, v, w));
+    const W norm = wide_sqrt(energy_speed_squared(p, v, w));
     ends[i][0] = v / norm;
     ends[i][1] = w / norm;
   }
@@ -223,7 +222,7 @@ bool sector_ratio_bounds(const PreparedPhysicsT<S>& p, std::int32_t sector, Wide
   const W e_b = ends[0][0] * dv + p.energy_vw * (ends[0][0] * dw + ends[0][1] * dv) + p.energy_ww * ends[0][1] * dw;
   const W e_c = energy_speed_squared(p, dv, dw);
   const W u2_min = max_of(W(0), quadratic_min(e_a, e_b, e_c));
-  const W u_min = sqrt(u2_min);
+  const W u_min = wide_sqrt(u2_min);
   W f0[kKindCount] = {W(0), W(0), W(0)};  // coulomb sum c |z| at the ends, slopes there
   W f1[kKindCount] = {W(0), W(0), W(0)};
   W g0(0);
@@ -243,9 +242,9 @@ bool sector_ratio_bounds(const PreparedPhysicsT<S>& p, std::int32_t sector, Wide
     brake_velocity(brake, dv, dw, &dzx, &dzy);
     const W z1x = z0x + dzx;
     const W z1y = z0y + dzy;
-    const W n0 = sqrt(z0x * z0x + z0y * z0y);
-    const W n1 = sqrt(z1x * z1x + z1y * z1y);
-    const W nd = sqrt(dzx * dzx + dzy * dzy);
+    const W n0 = wide_sqrt(z0x * z0x + z0y * z0y);
+    const W n1 = wide_sqrt(z1x * z1x + z1y * z1y);
+    const W nd = wide_sqrt(dzx * dzx + dzy * dzy);
     const W dot0 = z0x * dzx + z0y * dzy;
     const W dot1 = z1x * dzx + z1y * dzy;
     switch (brake.kind) {

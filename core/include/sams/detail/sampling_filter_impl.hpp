@@ -19,6 +19,19 @@
 
 namespace sams::detail {
 
+/// Ray j's direction and pseudo-angle rounded to float: the prepared scanner's copy where it keeps
+/// one (rays_f), else rounded here; the same three floats either way.
+template <class S>
+ScanRayT<float> float_ray(const PreparedScannerT<S>& scanner, std::int32_t j) {
+  const auto at = static_cast<std::size_t>(j);
+  if constexpr (kScanRaysInFloat<S>) {
+    return scanner.rays_f[at];
+  } else {
+    const ScanRayT<WideOf<S>>& r = scanner.rays[at];
+    return {static_cast<float>(r.ux), static_cast<float>(r.uy), static_cast<float>(r.pseudo)};
+  }
+}
+
 /// Smallest integer d with d * unit >= extent, as d = ceil(extent * scale) where scale is
 /// (1 + 2^-20) / unit, at most kMaxScanUnits: the extent is raised by 2^-20 relative because the Wide evaluation of a
 /// grazing ray loses up to rho/q * 2^-52 < 2^-40 relative; the allowed excess is 0.2 % + 1 unit.
@@ -46,14 +59,9 @@ Status store_sector(const W& extent, const W& scale, std::int32_t sector, std::i
 /// certified error bound, Wide only where the bound does not fix d_j.
 enum class ScanPath : std::uint8_t { wide, float_filter };
 
-/// The filter pays where Wide (double) arithmetic is software and float is not: an Arm FPU
-/// without double (__ARM_FP lacks bit 3: Cortex-M4F). Elsewhere double costs what float does and
-/// the filter's bounds are extra work.
-#if defined(__ARM_FP) && !(__ARM_FP & 8)
-inline constexpr ScanPath kScanPath = ScanPath::float_filter;
-#else
-inline constexpr ScanPath kScanPath = ScanPath::wide;
-#endif
+/// The filter pays where Wide (double) arithmetic is software and float is not
+/// (kWideInSoftware). Elsewhere double costs what float does and the filter's bounds are extra work.
+inline constexpr ScanPath kScanPath = kWideInSoftware ? ScanPath::float_filter : ScanPath::wide;
 
 /// The analysis below is for float extents beside double ones.
 template <class S>
@@ -263,8 +271,8 @@ const W& wide_extent_of(std::span<const SamplingVertexT<W>> v, const ScanRayT<W>
 
 /// Evaluates ray r at the walk's current place in float (refreshing the feature cache).
 template <class W>
-void filtered_ray(std::span<const SamplingVertexT<W>> v, const FeatureWalk<W>& walk, const ScanRayT<W>& r, float q,
-                  FloatFeature* cache, FilteredRay<W>* ray, ScanFilterProbe* probe) {
+void filtered_ray(std::span<const SamplingVertexT<W>> v, const FeatureWalk<W>& walk, const ScanRayT<float>& r,
+                  float q, FloatFeature* cache, FilteredRay<W>* ray, ScanFilterProbe* probe) {
   ray->f = walk.f;
   ray->stuck = walk.steps_left == 0;
   ray->has_wide = false;
@@ -275,7 +283,7 @@ void filtered_ray(std::span<const SamplingVertexT<W>> v, const FeatureWalk<W>& w
   if (cache->f != walk.f) {
     *cache = float_feature(v, walk.f, q);
   }
-  ray->approx = float_feature_extent(*cache, static_cast<float>(r.ux), static_cast<float>(r.uy), q);
+  ray->approx = float_feature_extent(*cache, r.ux, r.uy, q);
   if (probe != nullptr) {
     ++probe->rays;
     probe->rays_certified += ray->approx.ok ? 1 : 0;
@@ -317,9 +325,9 @@ Status sweep_sector_rays_filtered(const PreparedScannerT<S>& scanner,
   FloatFeature cache;
   // The two boundary rays of sector j, in turn: ends[j & 1] is ray j (no copy per sector).
   std::array<FilteredRay<W>, 2> ends{};
-  advance_filtered_walk_to(v, rays[0], static_cast<float>(rays[0].pseudo) + offset_f, offset, offset_f, q, qf, w,
-                           probe);
-  filtered_ray(v, w->walk, rays[0], qf, &cache, &ends[0], probe);
+  const ScanRayT<float> first = float_ray(scanner, 0);
+  advance_filtered_walk_to(v, rays[0], first.pseudo + offset_f, offset, offset_f, q, qf, w, probe);
+  filtered_ray(v, w->walk, first, qf, &cache, &ends[0], probe);
   if (probe != nullptr) {
     probe_extent(v, rays[0], q, farthest, &ends[0], probe);
   }
@@ -329,11 +337,12 @@ Status sweep_sector_rays_filtered(const PreparedScannerT<S>& scanner,
     FilteredRay<W>& previous = ends[j & 1];
     FilteredRay<W>& after = ends[(j + 1) & 1];
     // Most rays stay on the walk's feature: that case, settled in float, needs no call.
-    const float at_f = static_cast<float>(r1.pseudo) + offset_f;
+    const ScanRayT<float> r1_f = float_ray(scanner, j + 1);
+    const float at_f = r1_f.pseudo + offset_f;
     if (probe != nullptr || !(w->next_ok && settled_order(w->next_start, at_f, w->next_err, offset_f) < 0)) {
       advance_filtered_walk_to(v, r1, at_f, offset, offset_f, q, qf, w, probe);
     }
-    filtered_ray(v, w->walk, r1, qf, &cache, &after, probe);
+    filtered_ray(v, w->walk, r1_f, qf, &cache, &after, probe);
     if (probe != nullptr) {
       probe_extent(v, r1, q, farthest, &after, probe);
     }

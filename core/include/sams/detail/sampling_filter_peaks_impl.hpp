@@ -27,14 +27,13 @@ std::int32_t sector_holding_filtered(const PreparedScannerT<S>& scanner, const W
   std::int32_t hi = scanner.config.sectors;
   while (hi - lo > 1) {
     const std::int32_t mid = lo + (hi - lo) / 2;
-    const WideOf<S>& pseudo = scanner.rays[static_cast<std::size_t>(mid)].pseudo;
-    const int settled = settled_order(static_cast<float>(pseudo) + offset_f, at_f, err, offset_f);
+    const int settled = settled_order(float_ray(scanner, mid).pseudo + offset_f, at_f, err, offset_f);
     bool below = settled > 0;
     if (settled == 0 || (probe != nullptr && at != nullptr)) {
       if (at == nullptr) {
         return -1;
       }
-      const bool wide = pseudo + offset <= *at;
+      const bool wide = scanner.rays[static_cast<std::size_t>(mid)].pseudo + offset <= *at;
       probe_order(probe, settled, wide);
       below = wide;
     }

@@ -42,6 +42,12 @@ void prepare_scan_rays(PreparedScannerT<S>* scanner) {
       ray.pseudo = max_of(ray.pseudo, scanner->rays[static_cast<std::size_t>(j - 1)].pseudo);
     }
   }
+  if constexpr (kScanRaysInFloat<S>) {
+    for (std::size_t j = 0; j <= static_cast<std::size_t>(c.sectors); ++j) {
+      const ScanRayT<W>& r = scanner->rays[j];
+      scanner->rays_f[j] = {static_cast<float>(r.ux), static_cast<float>(r.uy), static_cast<float>(r.pseudo)};
+    }
+  }
   const S theta = c.theta;
   scanner->cos_theta = cos(static_cast<W>(theta));
   scanner->sin_theta = sin(static_cast<W>(theta));

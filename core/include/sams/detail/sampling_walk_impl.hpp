@@ -9,6 +9,7 @@
 #include <span>
 
 #include "sams/detail/common.hpp"
+#include "sams/detail/soft_wide.hpp"
 #include "sams/types.hpp"
 
 namespace sams {
@@ -42,9 +43,9 @@ W pseudo_angle(const W& x, const W& y) {
     return zero;
   }
   if (y >= zero) {
-    return x >= zero ? y / (x + y) : W(1) - x / (y - x);
+    return x >= zero ? wide_div(y, x + y) : W(1) - wide_div(x, y - x);
   }
-  return x < zero ? W(2) - y / (-x - y) : W(3) + x / (x - y);
+  return x < zero ? W(2) - wide_div(y, -x - y) : W(3) + wide_div(x, x - y);
 }
 
 /// The neighbours of vertex i around a hull of ng vertices.
@@ -72,14 +73,13 @@ W support_bound(std::span<const SamplingVertexT<W>> v, const W& ux, const W& uy,
 template <class W>
 W disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p, const W& ux,
               const W& uy, const W& q) {
-  using std::sqrt;
   const W along = p.x * ux + p.y * uy;
   const W across = ux * p.y - uy * p.x;
   const W disc = q * q - across * across;
   if (disc < W(0)) {
     return support_bound(v, ux, uy, q);
   }
-  return along + sqrt(disc);
+  return along + wide_sqrt(disc);
 }
 
 /// The disk extent t of vertex p, kept only when its exit point leaves p within p's normal cone
@@ -100,7 +100,7 @@ W checked_disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVerte
   const auto line = [&](const SamplingVertexT<W>& e) {
     const W facing = e.nx * ux + e.ny * uy;
     if (facing > W(0)) {
-      bound = min_of(bound, e.support / facing);
+      bound = min_of(bound, wide_div(e.support, facing));
     }
   };
   line(before);
@@ -122,7 +122,7 @@ W edge_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p
   if (!(facing > W(0))) {
     return support_bound(v, ux, uy, q);
   }
-  const W t = p.support / facing;
+  const W t = wide_div(p.support, facing);
   if (t > max_of(p.norm, next.norm) + q) {
     return min_of(t, support_bound(v, ux, uy, q));
   }
@@ -136,7 +136,6 @@ template <bool with_peak, class S>
 WideOf<S> place_in_scanner_frame(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hull,
                                  std::span<SamplingVertexT<WideOf<S>>> v) {
   using W = WideOf<S>;
-  using std::sqrt;
   const W sx = static_cast<W>(scanner.config.x);
   const W sy = static_cast<W>(scanner.config.y);
   W farthest(0);
@@ -148,7 +147,7 @@ WideOf<S> place_in_scanner_frame(const PreparedScannerT<S>& scanner, std::span<c
     const W dy = p.cy - sy;
     p.x = scanner.cos_theta * dx + scanner.sin_theta * dy;
     p.y = scanner.cos_theta * dy - scanner.sin_theta * dx;
-    p.norm = sqrt(p.x * p.x + p.y * p.y);
+    p.norm = wide_sqrt(p.x * p.x + p.y * p.y);
     if constexpr (with_peak) {
       p.peak = pseudo_angle(p.x, p.y);
     }
@@ -172,7 +171,6 @@ template <class S>
 void compute_edge_normals(const PreparedScannerT<S>& scanner, std::span<SamplingVertexT<WideOf<S>>> v,
                           const WideOf<S>& q) {
   using W = WideOf<S>;
-  using std::sqrt;
   const auto ng = static_cast<std::int32_t>(v.size());
   for (std::int32_t i = 0; i < ng; ++i) {
     SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
@@ -185,12 +183,12 @@ void compute_edge_normals(const PreparedScannerT<S>& scanner, std::span<Sampling
     const W ecy = next.cy - p.cy;
     const W ex = scanner.cos_theta * ecx + scanner.sin_theta * ecy;
     const W ey = scanner.cos_theta * ecy - scanner.sin_theta * ecx;
-    const W length = sqrt(ex * ex + ey * ey);
+    const W length = wide_sqrt(ex * ex + ey * ey);
     // Distinct float vertices give length >= ~2^-150; a repeated vertex of a direct caller's hull,
     // or wider coordinates 2^-1074 apart, give 0: no division then, and the normal is taken from
     // the edge before (inherit_normals_of_zero_length_edges).
-    p.nx = length > W(0) ? ey / length : W(0);
-    p.ny = length > W(0) ? -ex / length : W(0);
+    p.nx = length > W(0) ? wide_div(ey, length) : W(0);
+    p.ny = length > W(0) ? wide_div(-ex, length) : W(0);
     p.support = p.nx * p.x + p.ny * p.y + q;
   }
 }

@@ -7,6 +7,7 @@
 
 #include "sams/detail/braking_model_impl.hpp"
 #include "sams/detail/common.hpp"
+#include "sams/detail/soft_wide.hpp"
 #include "sams/detail/convex_hull_impl.hpp"
 #include "sams/detail/physics_impl.hpp"
 #include "sams/detail/sampling_impl.hpp"
@@ -215,14 +216,13 @@ Status check_scanner(const ScannerConfigT<S>& sc, std::span<const Vec2T<S>> shap
 template <class S>
 WideOf<S> shape_radius(std::span<const Vec2T<S>> shape) {
   using W = WideOf<S>;
-  using std::sqrt;
   W largest(0);
   for (const Vec2T<S>& p : shape) {
     const W x = static_cast<W>(p.x);
     const W y = static_cast<W>(p.y);
     largest = max_of(largest, x * x + y * y);
   }
-  return sqrt(largest);
+  return wide_sqrt(largest);
 }
 
 template <class S>
@@ -265,7 +265,6 @@ Status validate_vehicle(const VehicleConfigT<S>& config, Diagnostic* d) {
 
 template <class S>
 Status prepare_vehicle(const VehicleConfigT<S>& config, VehicleT<S>* vehicle, Diagnostic* d) {
-  using std::sqrt;
   if (const Status st = detail::validate_vehicle(config, d); st != Status::safe) {
     return st;
   }
