@@ -225,6 +225,20 @@ double tau_low_table(double u) {
 /// 1 m/s (tau_low_table), where table_vehicle()'s is flat.
 std::vector<BrakingMeasurement> low_speed_table() { return {{0.1f, 0.01f}, {1.0f, 0.5f}, {2.0f, 1.5f}, {4.0f, 5.0f}}; }
 
+/// Step 1*'s box over `vb` for physics_vehicle() with low_speed_table(); false (with the failure
+/// reported) when the vehicle or the box is refused.
+bool low_speed_box(const VelocityBox& vb, BrakingBox* box) {
+  VehicleSpec spec = physics_vehicle();
+  spec.braking = low_speed_table();
+  const auto vehicle = prepare(spec);
+  if (vehicle == nullptr) {
+    return false;
+  }
+  const Status st = braking_model_interval(*vehicle, vb, box);
+  EXPECT_EQ(st, Status::safe);
+  return st == Status::safe;
+}
+
 /// BM*(v, w) = (rho tau(u*) + latency) (v, w) of physics_vehicle() in double, or of its variant
 /// with the mass centre at (x_g, y_g), J / m = e_ww and the table of `tau`: u*^2 = v^2 - 2 y_g v w
 /// + e_ww w^2, and rho is the same (the brakes stay where they are).
@@ -344,12 +358,8 @@ TEST(BmStarBox, aPartOnTheVAxisOffTheOriginTakesTauAtItsSlowestSpeed) {
   // tau(0.5) = 0.2278 / 0.5: over v in [0.5, 0.9], w in [0, 0.5] (a part touching w = 0 but not the
   // origin) u* >= 0.5, and the box's s_min must use tau(0.5), not tau(0): BM*'s smallest s there
   // is at (0.5, 0), (tau(0.5) + 0.25) 0.5 = 0.3528; with tau(0) it would be 0.175.
-  VehicleSpec spec = physics_vehicle();
-  spec.braking = low_speed_table();
-  const auto vehicle = prepare(spec);
-  ASSERT_NE(vehicle, nullptr);
   BrakingBox box;
-  ASSERT_EQ(braking_model_interval(*vehicle, VelocityBox{0.5f, 0.9f, 0.0f, 0.5f}, &box), Status::safe);
+  ASSERT_TRUE(low_speed_box(VelocityBox{0.5f, 0.9f, 0.0f, 0.5f}, &box));
   double s_low = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= 20; ++i) {
     for (int j = 0; j <= 20; ++j) {
@@ -419,12 +429,8 @@ TEST(BmStarBox, theSpeedRuleTakesUStarAtTheBoxsCornersOnly) {
 TEST(BmStarBox, aSmallPartAtTheOriginStaysCloseWhereTauRises) {
   // v, w in [0, 0.1] with the table from v_1 = 0.1 m/s: every corner has u* < 1, where tau rises
   // from 0.1 at 0; the box must take tau over u*'s own range there, not over a wider one.
-  VehicleSpec spec = physics_vehicle();
-  spec.braking = low_speed_table();
-  const auto vehicle = prepare(spec);
-  ASSERT_NE(vehicle, nullptr);
   BrakingBox box;
-  ASSERT_EQ(braking_model_interval(*vehicle, VelocityBox{0.0f, 0.1f, 0.0f, 0.1f}, &box), Status::safe);
+  ASSERT_TRUE(low_speed_box(VelocityBox{0.0f, 0.1f, 0.0f, 0.1f}, &box));
   double a_high = 0.0;
   for (int i = 0; i <= 20; ++i) {
     for (int j = 0; j <= 20; ++j) {
