@@ -25,13 +25,21 @@ SectorViolation sector_violation(Real extent, Real given, Real unit) {
   return {(extent - given - tol) / unit, (given - (extent * (1 + kSc1ExcessRelative) + kSc1ExcessUnits * unit)) / unit};
 }
 
-/// The judge on the planted defects of sector j (kSc1Planted*): empty when it sees both, else the
-/// witness of the one it let pass.
-std::string planted_defect_missed(Real extent, Real unit, std::size_t j) {
+/// The judge on the planted defects of sector j (kSc1Planted*): `missed` empty when it sees both,
+/// else the witness of the one it let pass, and `margin` how far inside the judge's band that
+/// defect lay, in units (> 0: the verdict's worst).
+struct PlantedCheck {
+  std::string missed;
+  Real margin = 0;
+};
+
+PlantedCheck planted_defects(Real extent, Real unit, std::size_t j) {
   const Real loose = extent * (1 + kSc1PlantedExcessRelative) + kSc1PlantedUnits * unit;
   const Real shy = extent - kSc1PlantedUnits * unit;
-  const bool sees_loose = sector_violation(extent, loose, unit).excess > 0;
-  const bool sees_shy = sector_violation(extent, shy, unit).shortfall > 0;
+  const Real loose_excess = sector_violation(extent, loose, unit).excess;
+  const Real shy_shortfall = sector_violation(extent, shy, unit).shortfall;
+  const bool sees_loose = loose_excess > 0;
+  const bool sees_shy = shy_shortfall > 0;
   if (sees_loose && sees_shy) {
     return {};
   }
@@ -41,7 +49,9 @@ std::string planted_defect_missed(Real extent, Real unit, std::size_t j) {
                 "bound is not docs/requirements.md's 0.2 %% + 1 unit",
                 j, extent, sees_loose ? shy : loose,
                 sees_loose ? "2 units short of the extent" : "1 % + 2 units above the extent");
-  return text;
+  // NaN (an extent that is not a number) is the worst there is, as in the scan's own check.
+  const Real margin = sees_loose ? -shy_shortfall : -loose_excess;
+  return {text, std::isnan(margin) ? std::numeric_limits<Real>::infinity() : margin};
 }
 
 }  // namespace
@@ -99,9 +109,12 @@ Verdict judge_sc1(ScanGeometry& g, std::span<const std::int32_t> scan, const Sca
     if (!holds) {
       v.witness += worst_short ? ": A(W; q) is not covered in that sector" : ": d_j is not tight";
     }
-    if (const std::string missed = planted_defect_missed(largest, unit, largest_j); !missed.empty()) {
+    if (const PlantedCheck planted = planted_defects(largest, unit, largest_j); !planted.missed.empty()) {
       v.outcome = Outcome::fail;
-      v.witness = missed;
+      // worst > 0 fails wherever a consumer reads the number rather than the outcome.
+      const Real margin = planted.margin > 0 ? planted.margin : std::numeric_limits<Real>::min();
+      v.worst = std::max(v.worst, static_cast<double>(margin));
+      v.witness = planted.missed;
     }
   }
   if (holds && options.depth == Depth::exhaustive && options.sampling_per_sector > 0) {
