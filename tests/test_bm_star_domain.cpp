@@ -421,8 +421,15 @@ TEST(BmStarBox, theSpeedRuleTakesUStarAtTheBoxsCornersOnly) {
   Diagnostic d;
   EXPECT_EQ(braking_model_interval(*vehicle, VelocityBox{2.0f, 6.1f, 1.0f, 3.0f}, &box, &d), Status::safe)
       << describe_string(d);
+  d = Diagnostic{};
+  d.index = 7;  // the refusal must write it: the velocity box is one input, no array element
   EXPECT_EQ(braking_model_interval(*vehicle, VelocityBox{2.0f, 6.1f, 0.5f, 3.0f}, &box, &d),
             Status::speed_beyond_braking_table);  // (6.1, 0.5): u* = 6.004
+  EXPECT_STREQ(d.field, "velocity");
+  EXPECT_EQ(d.index, -1);
+  EXPECT_STREQ(d.member, "u");
+  EXPECT_NEAR(d.value, std::sqrt(6.1 * 6.1 - 0.4 * 6.1 * 0.5 + 0.25 * 0.25), 1e-5);
+  EXPECT_NEAR(d.limit, 6.0, 1e-5);
 }
 
 // REQ: BM-2
