@@ -274,6 +274,23 @@ TEST(BmStarPoint, aFullBrakeArrayIsItsSumAndBmStarIsTheHandFormula) {
 }
 
 // REQ: BM-2
+TEST(BmStarPrepared, rhoMaxIsTheLargestOfTheSectorBounds) {
+  // PreparedPhysics::rho_max is documented as the largest rho_hi (the most the layout stretches a
+  // stop); dissipation_ratio falls back on it. With the brakes on the y axis rho = u* / max(|v|,
+  // |w| / 4) peaks where |v| = |w| / 4, inside the quadrants, so the largest sector is neither the
+  // first nor the last one, and neither the first nor the last sector's bound may stand in for it.
+  const auto vehicle = prepare(physics_vehicle());
+  ASSERT_NE(vehicle, nullptr);
+  const auto& hi = vehicle->physics.rho_hi;
+  const auto top = std::max_element(hi.begin(), hi.end());
+  ASSERT_NE(top, hi.begin());
+  ASSERT_NE(top, hi.end() - 1);
+  EXPECT_GT(*top, hi.front());
+  EXPECT_GT(*top, hi.back());
+  EXPECT_EQ(vehicle->physics.rho_max, *top);
+}
+
+// REQ: BM-2
 TEST(BmStarBox, aBoxOnTheVAxisWithNegativeTurnEnclosesBmStarAndStaysOffTheOrigin) {
   // v in [-0.01, 0.01], w in [-1, -0.75]: the parts of quadrants 2 and 3 touch v = 0 but not the
   // origin, so u* >= 1.5 on the box and tau >= tau(1.5) = 2/3, and |v| <= |w| / 4 gives
