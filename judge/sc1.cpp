@@ -43,12 +43,18 @@ PlantedCheck planted_defects(Real extent, Real unit, std::size_t j) {
   if (sees_loose && sees_shy) {
     return {};
   }
-  char text[320];
+  char defect[96];
+  if (sees_loose) {
+    std::snprintf(defect, sizeof defect, "%.3Lg units short of the extent", kSc1PlantedUnits);
+  } else {
+    std::snprintf(defect, sizeof defect, "%.3Lg %% + %.3Lg units above the extent", kSc1PlantedExcessRelative * 100,
+                  kSc1PlantedUnits);
+  }
+  char text[384];
   std::snprintf(text, sizeof text,
-                "SC-1's judge passes a planted defect at sector %zu (exact extent %.12Lg m): d = %.12Lg m, %s; its "
-                "bound is not docs/requirements.md's 0.2 %% + 1 unit",
-                j, extent, sees_loose ? shy : loose,
-                sees_loose ? "2 units short of the extent" : "1 % + 2 units above the extent");
+                "SC-1's judge passes a planted defect at sector %zu (exact extent %.12Lg m): d = %.12Lg m, %s, which "
+                "docs/requirements.md's SC-1 forbids: the judge's bound, %.3Lg %% + %.3Lg unit, is looser",
+                j, extent, sees_loose ? shy : loose, defect, kSc1ExcessRelative * 100, kSc1ExcessUnits);
   // NaN (an extent that is not a number) is the worst there is, as in the scan's own check.
   const Real margin = sees_loose ? -shy_shortfall : -loose_excess;
   return {text, std::isnan(margin) ? std::numeric_limits<Real>::infinity() : margin};
