@@ -104,7 +104,7 @@ constexpr std::size_t kGuard = 16;
 
 SamplingVertexOf<float> sentinel_vertex() {
   SamplingVertexOf<float> v;
-  v.x = v.y = v.nx = v.ny = v.norm = v.peak = v.arc_start = v.edge_start = -4242.5;
+  v.x = v.y = v.nx = v.ny = v.norm = v.arc_start = v.edge_start = -4242.5;
   return v;
 }
 

@@ -236,7 +236,7 @@ typedef struct sams_vehicle {
 } sams_vehicle;
 
 /* Work space of step 3*, one element per hull vertex. Opaque. */
-#define SAMS_SAMPLING_VERTEX_DOUBLES 11
+#define SAMS_SAMPLING_VERTEX_DOUBLES 8
 typedef struct sams_sampling_vertex {
   double opaque[SAMS_SAMPLING_VERTEX_DOUBLES];
 } sams_sampling_vertex;

@@ -51,6 +51,15 @@ inline constexpr bool kWideInSoftware = true;
 inline constexpr bool kWideInSoftware = false;
 #endif
 
+/// Whether the compiler has 4-lane float vector instructions at the production flags (x86-64's
+/// SSE2, Arm's NEON), so that a fixed loop over 8 floats is two vector steps. Only the hull's
+/// prefilter asks (akl_toussaint_filter): it keeps the same points either way.
+#if defined(__SSE2__) || defined(__ARM_NEON)
+inline constexpr bool kFloatVectors = true;
+#else
+inline constexpr bool kFloatVectors = false;
+#endif
+
 /// x moved up (widen_up) or down (widen_down) by k units of S's epsilon relative to |x|: the
 /// outward rounding that makes a computed bound an enclosure. Zero stays zero.
 template <class S>

@@ -206,6 +206,68 @@ void natural_merge_sort(Vec2T<S>* a, Vec2T<S>* temp, std::int32_t count) {
   }
 }
 
+/// The octagon test of akl_toussaint_filter for float points with |coordinates| <= 2^60, each
+/// edge decided in float where that is certain and by the exact sign elsewhere, so the points it
+/// keeps are exactly the ones the exact test keeps. The edge test is (b - a) x (p - a) > 0 for the
+/// edge a -> b. In float, with u = 2^-24 and M the largest |coordinate|: the edge vector, the two
+/// differences, the two products and their difference are each rounded once, |p - a| <= 2 M, so
+/// the error is at most about 4 u 2 M (|ex| + |ey|) + 2^-140 (underflow, 2^-149 per operation);
+/// `band` = 16 u M (|ex| + |ey|) + 2^-100 covers it with room. M <= 2^60 keeps every product
+/// below 2^122, far from overflow. All eight edges are computed for every point (an octagon of
+/// fewer corners repeats its last edge, which changes no intersection): a fixed, branch-free
+/// loop that the compiler turns into two 4-lane vector steps (kFloatVectors), since most points
+/// of a zone lie inside the octagon and need all eight anyway. Without vector units the early
+/// exit of the other paths is cheaper (qemu -icount: 12,500 more instructions per demo cycle on
+/// Cortex-M4F, 16,000 on M7).
+template <class S>
+std::int32_t octagon_filter_in_float(std::span<const Vec2T<S>> points, const Vec2T<S>* polygon,
+                                     std::int32_t corners, const S& largest, const S& box_x_lo,
+                                     const S& box_x_hi, const S& box_y_lo, const S& box_y_hi, Vec2T<S>* out) {
+  float ax[8];
+  float ay[8];
+  float ex[8];
+  float ey[8];
+  float band[8];
+  for (std::int32_t i = 0; i < 8; ++i) {
+    const std::int32_t e = i < corners ? i : corners - 1;
+    const Vec2& a = polygon[e];
+    const Vec2& b = polygon[e + 1 < corners ? e + 1 : 0];
+    ax[i] = a.x;
+    ay[i] = a.y;
+    ex[i] = b.x - a.x;
+    ey[i] = b.y - a.y;
+    band[i] = 0x1p-20f * largest * ((ex[i] < 0 ? -ex[i] : ex[i]) + (ey[i] < 0 ? -ey[i] : ey[i])) + 0x1p-100f;
+  }
+  std::int32_t kept = 0;
+  for (const Vec2T<S>& p : points) {
+    if (p.x > box_x_lo && p.x < box_x_hi && p.y > box_y_lo && p.y < box_y_hi) {
+      continue;
+    }
+    float det[8];
+    for (std::int32_t i = 0; i < 8; ++i) {
+      det[i] = ex[i] * (p.y - ay[i]) - ey[i] * (p.x - ax[i]);
+    }
+    std::int32_t certainly_inside = 0;
+    std::int32_t certainly_outside = 0;
+    for (std::int32_t i = 0; i < 8; ++i) {
+      certainly_inside += det[i] > band[i] ? 1 : 0;
+      certainly_outside += det[i] < -band[i] ? 1 : 0;
+    }
+    if (certainly_inside == 8) {
+      continue;
+    }
+    bool inside = certainly_outside == 0;
+    for (std::int32_t i = 0; inside && i < corners; ++i) {
+      inside = det[i] > band[i] || orientation_sign(polygon[i], polygon[i + 1 < corners ? i + 1 : 0], p) > 0;
+    }
+    if (!inside) {
+      out[kept] = p;
+      ++kept;
+    }
+  }
+  return kept;
+}
+
 /// Copies into `out`, in input order, the points not strictly inside the octagon of the extreme
 /// points in the eight directions of the axes and diagonals: those cannot be hull vertices, and
 /// most of a zone's points are interior. The octagon's vertices are input points, so it lies
@@ -272,6 +334,11 @@ std::int32_t akl_toussaint_filter(std::span<const Vec2T<S>> points, Vec2T<S>* ou
   const S box_x_hi = min_of(min_of(corner(4).x, corner(5).x), corner(7).x);
   const S box_y_lo = max_of(max_of(corner(1).y, corner(2).y), corner(7).y);
   const S box_y_hi = min_of(min_of(corner(5).y, corner(6).y), corner(3).y);
+  if constexpr (std::is_same_v<S, float> && kFloatVectors) {
+    if (const S largest = max_of(max_of(-lo_x, hi_x), max_of(-lo_y, hi_y)); largest <= 0x1p60f) {
+      return octagon_filter_in_float(points, polygon, corners, largest, box_x_lo, box_x_hi, box_y_lo, box_y_hi, out);
+    }
+  }
   std::int32_t kept = 0;
   if constexpr (std::is_same_v<S, float> && kSoftDouble) {
     // For float points each edge is decided by the exact sign, through the float filter on

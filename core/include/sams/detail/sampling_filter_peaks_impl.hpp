@@ -113,7 +113,7 @@ FloatPeak float_peak(const SamplingVertexT<W>& p, float first_f) {
 /// there, in Wide, from its Wide peak. Raising a sector is idempotent, so redoing a vertex after
 /// some of its float-settled repeats changes nothing.
 template <class S>
-Status raise_sectors_filtered(const PreparedScannerT<S>& scanner, std::span<SamplingVertexT<WideOf<S>>> v,
+Status raise_sectors_filtered(const PreparedScannerT<S>& scanner, std::span<const SamplingVertexT<WideOf<S>>> v,
                               const S& q_in, const WideOf<S>& scale, const WideOf<S>& offset,
                               std::span<std::int32_t> out, Diagnostic* d, ScanFilterProbe* probe) {
   using W = WideOf<S>;
@@ -127,7 +127,7 @@ Status raise_sectors_filtered(const PreparedScannerT<S>& scanner, std::span<Samp
   const W last_ray = scanner.rays[static_cast<std::size_t>(scanner.config.sectors)].pseudo + offset;
   const auto first_f = static_cast<float>(first_ray);
   const auto last_f = static_cast<float>(last_ray);
-  for (SamplingVertexT<W>& p : v) {
+  for (const SamplingVertexT<W>& p : v) {
     if (!(p.norm > W(0))) {
       continue;  // as raise_sectors_to_vertex_peaks
     }
@@ -160,10 +160,10 @@ Status raise_sectors_filtered(const PreparedScannerT<S>& scanner, std::span<Samp
       continue;
     }
     // Wide (and, for the probe, after every vertex: its sectors must be the float ones).
-    p.peak = pseudo_angle(p.x, p.y);  // as fill_vertex_peaks
+    const W peak = vertex_peak(p);
     std::size_t wide_found = 0;
     // NOLINTNEXTLINE(cert-flp30-c,clang-analyzer-security.FloatLoopCounter): as raise_sectors_to_vertex_peaks
-    for (W at = p.peak + W(4) * ceil((first_ray - p.peak) / W(4)); at <= last_ray; at += W(4)) {
+    for (W at = peak + W(4) * ceil((first_ray - peak) / W(4)); at <= last_ray; at += W(4)) {
       const std::int32_t lo =
           sector_holding_filtered(scanner, offset, offset_f, static_cast<float>(at), 0.0f, &at, probe);
       if (const Status st = raise_sector(p, q_in, q, scale_f, scale, lo, out, d, probe); st != Status::safe) {

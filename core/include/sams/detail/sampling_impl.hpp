@@ -186,8 +186,9 @@ Status raise_sectors_to_vertex_peaks(const PreparedScannerT<S>& scanner,
     }
     // The peak's repeats (pseudo-angles have period 4) inside the field of view, whose span is at
     // most 4: at most two passes, and each step adds 4, so the loop ends whatever the rounding.
+    const W peak = vertex_peak(p);
     // NOLINTNEXTLINE(cert-flp30-c,clang-analyzer-security.FloatLoopCounter): bounded as said above
-    for (W at = p.peak + W(4) * ceil((first_ray - p.peak) / W(4)); at <= last_ray; at += W(4)) {
+    for (W at = peak + W(4) * ceil((first_ray - peak) / W(4)); at <= last_ray; at += W(4)) {
       const std::int32_t lo = sector_holding(scanner, offset, at);
       std::int32_t units = 0;
       if (const Status st = store_sector(p.norm + q, scale, lo, &units, d); st != Status::safe) {
@@ -241,7 +242,7 @@ template <ScanPath path, class S>
   const std::span<const SamplingVertexT<W>> cv(v.data(), v.size());
   // The filter finds the peaks without the Wide ones (raise_sectors_filtered).
   constexpr bool filtered = kFilteredScan<path, S>;
-  const W farthest = place_in_scanner_frame<!filtered>(scanner, hull, v);
+  const W farthest = place_in_scanner_frame(scanner, hull, v);
   const W q = static_cast<W>(q_in);
   const W scale = (W(1) + W(1) / W(1048576)) / static_cast<W>(c.unit);
   // The sweep's rounding bound (a grazing ray loses up to farthest / q * 2^-52 relative, below the
@@ -257,7 +258,7 @@ template <ScanPath path, class S>
     // bounds every sector, and is its exact extent up to the rounding of |P|.
     return store_every_sector(v[0].norm + q, scale, c.sectors, out, d);
   }
-  compute_edge_normals(scanner, v, q);
+  compute_edge_normals(scanner, hull, v, q);
   inherit_normals_of_zero_length_edges(v, q);
   if constexpr (filtered) {
     if (scan_filter_applies(q, farthest)) {
@@ -266,9 +267,8 @@ template <ScanPath path, class S>
           st != Status::safe) {
         return st;
       }
-      return raise_sectors_filtered(scanner, v, q_in, scale, offset, out, d, probe);
+      return raise_sectors_filtered(scanner, cv, q_in, scale, offset, out, d, probe);
     }
-    fill_vertex_peaks(v);
   }
   compute_feature_starts(v, q);
   FeatureWalk<W> walk = begin_feature_walk(cv);

@@ -14,17 +14,16 @@
 
 namespace sams {
 
-/// One hull vertex in the scanner frame with what the sweep needs of it.
+/// One hull vertex in the scanner frame with what the sweep reads of it more than once. What it
+/// reads once is derived where it is read: the vertex in C0 from the hull itself (the edge
+/// vectors), the vertex's own direction from (x, y) (the peak pass).
 template <class W>
 struct SamplingVertexT {
   W x{};
   W y{};
-  W cx{};          ///< the vertex in C0, from which the edge vectors are taken
-  W cy{};
   W nx{};          ///< outward unit normal of the edge from this vertex to the next
   W ny{};
   W norm{};        ///< distance from the scanner
-  W peak{};        ///< pseudo-angle of the vertex direction (where its arc is farthest)
   W arc_start{};   ///< pseudo-angle of P_i + q n_{i-1}, where the arc around P_i begins
   W edge_start{};  ///< pseudo-angle of P_i + q n_i, where the offset edge begins
   W support{};     ///< n_i . P_i + q: the offset edge line is n_i . x = support
@@ -129,10 +128,9 @@ W edge_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p
   return t;
 }
 
-/// Fills each vertex's C0 position (cx, cy), its scanner-frame position (x, y), distance `norm`
-/// and, `with_peak`, direction `peak` from the hull (else fill_vertex_peaks or the float filter);
-/// returns the largest distance, `farthest`.
-template <bool with_peak, class S>
+/// Fills each vertex's scanner-frame position (x, y) and distance `norm` from the hull; returns
+/// the largest distance, `farthest`.
+template <class S>
 WideOf<S> place_in_scanner_frame(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hull,
                                  std::span<SamplingVertexT<WideOf<S>>> v) {
   using W = WideOf<S>;
@@ -141,46 +139,40 @@ WideOf<S> place_in_scanner_frame(const PreparedScannerT<S>& scanner, std::span<c
   W farthest(0);
   for (std::size_t i = 0; i < v.size(); ++i) {
     SamplingVertexT<W>& p = v[i];
-    p.cx = static_cast<W>(hull[i].x);
-    p.cy = static_cast<W>(hull[i].y);
-    const W dx = p.cx - sx;
-    const W dy = p.cy - sy;
+    const W dx = static_cast<W>(hull[i].x) - sx;
+    const W dy = static_cast<W>(hull[i].y) - sy;
     p.x = scanner.cos_theta * dx + scanner.sin_theta * dy;
     p.y = scanner.cos_theta * dy - scanner.sin_theta * dx;
     p.norm = wide_sqrt(p.x * p.x + p.y * p.y);
-    if constexpr (with_peak) {
-      p.peak = pseudo_angle(p.x, p.y);
-    }
     farthest = max_of(farthest, p.norm);
   }
   return farthest;
 }
 
-/// Each vertex's direction `peak` (where its arc is farthest), from (x, y), as
-/// place_in_scanner_frame<true> computes it.
+/// The pseudo-angle of vertex p's own direction from the scanner, where its arc is farthest.
 template <class W>
-void fill_vertex_peaks(std::span<SamplingVertexT<W>> v) {
-  for (SamplingVertexT<W>& p : v) {
-    p.peak = pseudo_angle(p.x, p.y);
-  }
+W vertex_peak(const SamplingVertexT<W>& p) {
+  return pseudo_angle(p.x, p.y);
 }
 
 /// Fills each vertex's outward unit normal (nx, ny) of the edge to the next vertex and its offset
-/// line `support` = n . P + q; a zero-length edge gets the zero normal (no division).
+/// line `support` = n . P + q; a zero-length edge gets the zero normal (no division). `hull` is
+/// the one v was placed from.
 template <class S>
-void compute_edge_normals(const PreparedScannerT<S>& scanner, std::span<SamplingVertexT<WideOf<S>>> v,
-                          const WideOf<S>& q) {
+void compute_edge_normals(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hull,
+                          std::span<SamplingVertexT<WideOf<S>>> v, const WideOf<S>& q) {
   using W = WideOf<S>;
   const auto ng = static_cast<std::int32_t>(v.size());
   for (std::int32_t i = 0; i < ng; ++i) {
     SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
-    const SamplingVertexT<W>& next = v[next_vertex(i, ng)];
+    const Vec2T<S>& c = hull[static_cast<std::size_t>(i)];
+    const Vec2T<S>& c_next = hull[next_vertex(i, ng)];
     // The edge vector rotated from the difference of the C0 vertices (exact in Wide for most
     // floats), not the difference of the rotated ones: that loses the rotation's rounding of
     // the coordinates (2^-53 of |P|) against the edge's length, and a normal wrong by more than
     // the vertex's turn puts the features out of order.
-    const W ecx = next.cx - p.cx;
-    const W ecy = next.cy - p.cy;
+    const W ecx = static_cast<W>(c_next.x) - static_cast<W>(c.x);
+    const W ecy = static_cast<W>(c_next.y) - static_cast<W>(c.y);
     const W ex = scanner.cos_theta * ecx + scanner.sin_theta * ecy;
     const W ey = scanner.cos_theta * ecy - scanner.sin_theta * ecx;
     const W length = wide_sqrt(ex * ex + ey * ey);
