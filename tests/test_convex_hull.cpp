@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "reference/oracle_geometry.hpp"
@@ -551,6 +552,34 @@ std::vector<Vec2> expected_prefilter(const std::vector<Vec2>& p) {
   return kept;
 }
 
+/// hull_prefilter on `points` as given and scaled by 2^64 (exact for these sets), which puts
+/// them past the 2^60 up to which float points take the float path (octagon_filter_in_float on a
+/// host with float vectors); beyond it they take the Wide path, the one of a target with a double
+/// FPU. Each result is checked against expected_prefilter, with nothing written past `kept`
+/// points; returns the expectation for the unscaled points.
+std::vector<Vec2> check_prefilter_on_both_paths(const std::vector<Vec2>& points, const std::string& where) {
+  std::vector<Vec2> unscaled;
+  for (const int scale : {0, 64}) {
+    std::vector<Vec2> p = points;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      p[i] = {std::ldexp(points[i].x, scale), std::ldexp(points[i].y, scale)};
+      EXPECT_TRUE(std::ldexp(p[i].x, -scale) == points[i].x && std::ldexp(p[i].y, -scale) == points[i].y)
+          << where << ": point " << i << " does not scale exactly";
+    }
+    std::vector<Vec2> out(p.size() + 4, kSentinel);
+    std::int32_t kept = -1;
+    EXPECT_EQ(hull_prefilter<float>(p, std::span<Vec2>(out.data(), p.size()), &kept), Status::safe) << where;
+    for (std::size_t i = p.size(); i < out.size(); ++i) EXPECT_TRUE(is_sentinel(out[i])) << where << " out[" << i << "]";
+    const std::vector<Vec2> expected = expected_prefilter(p);
+    EXPECT_EQ(static_cast<std::size_t>(kept), expected.size()) << where << " scaled by 2^" << scale;
+    for (std::size_t i = 0; i < expected.size() && i < static_cast<std::size_t>(kept); ++i) {
+      EXPECT_TRUE(out[i].x == expected[i].x && out[i].y == expected[i].y) << where << " scaled by 2^" << scale << " point " << i;
+    }
+    if (scale == 0) unscaled = expected;
+  }
+  return unscaled;
+}
+
 // REQ: SZ-2
 TEST(HullPrefilter, KeepsExactlyThePointsNotStrictlyInsideTheOctagon) {
   // Clouds in a disk, a square, a diamond and a triangle (integer points up to 2^20, so many
@@ -589,15 +618,8 @@ TEST(HullPrefilter, KeepsExactlyThePointsNotStrictlyInsideTheOctagon) {
         points.push_back(v);
       }
     }
-    std::vector<Vec2> out(points.size() + 4, kSentinel);
-    std::int32_t kept = -1;
-    ASSERT_EQ(hull_prefilter<float>(points, std::span<Vec2>(out.data(), points.size()), &kept), Status::safe);
-    for (std::size_t i = points.size(); i < out.size(); ++i) EXPECT_TRUE(is_sentinel(out[i])) << "out[" << i << "]";
-    const std::vector<Vec2> expected = expected_prefilter(points);
-    ASSERT_EQ(static_cast<std::size_t>(kept), expected.size()) << "round " << round << " kind " << kind << " n " << n;
-    for (std::size_t i = 0; i < expected.size(); ++i) {
-      ASSERT_TRUE(out[i].x == expected[i].x && out[i].y == expected[i].y) << "round " << round << " point " << i;
-    }
+    check_prefilter_on_both_paths(points, "round " + std::to_string(round) + " kind " + std::to_string(kind));
+    if (HasFailure()) return;
     if (diagonal) {
       for (const Vec2& v : points) {
         if (std::fabs(v.x) <= 2.0f && v.x != v.y && std::fabs(v.x - v.y) < 0x1p-30f) ++near_edge_inside;
@@ -640,15 +662,7 @@ TEST(HullPrefilter, NeedleWithATiedDiagonalKeepsThePointsBesideItsTopEdge) {
       if (symmetry & 2) v.y = -v.y;
       if (symmetry & 4) std::swap(v.x, v.y);
     }
-    std::vector<Vec2> out(points.size() + 4, kSentinel);
-    std::int32_t kept = -1;
-    ASSERT_EQ(hull_prefilter<float>(points, std::span<Vec2>(out.data(), points.size()), &kept), Status::safe);
-    for (std::size_t i = points.size(); i < out.size(); ++i) EXPECT_TRUE(is_sentinel(out[i])) << "out[" << i << "]";
-    const std::vector<Vec2> expected = expected_prefilter(points);
-    ASSERT_EQ(static_cast<std::size_t>(kept), expected.size()) << "symmetry " << symmetry;
-    for (std::size_t i = 0; i < expected.size(); ++i) {
-      EXPECT_TRUE(out[i].x == expected[i].x && out[i].y == expected[i].y) << "symmetry " << symmetry << " point " << i;
-    }
+    const std::vector<Vec2> expected = check_prefilter_on_both_paths(points, "symmetry " + std::to_string(symmetry));
     for (std::size_t i = needle.size() - beside.size(); i < points.size(); ++i) {
       for (const Vec2& e : expected) kept_beside += (e.x == points[i].x && e.y == points[i].y) ? 1 : 0;
     }
@@ -663,16 +677,18 @@ double prefilter_band(double largest, double ex, double ey) {
 }
 
 // REQ: SZ-2
-TEST(HullPrefilter, PointsOnAnEdgeKeepTheirPlaceWhereTheDoubleTestRoundsInward) {
+TEST(HullPrefilter, PointsOnAnEdgeKeepTheirPlaceWhereTheFloatOrDoubleTestRoundsInward) {
   // The edge L -> R = -L passes through the origin; p = t L with t = m 2^-k (k from 40 to 90) lies
   // exactly on it, so it is not strictly inside the octagon and must be kept. Its differences
-  // p - L span more than 53 bits, so the Wide determinant is rounded and comes out nonzero, of
-  // either sign, up to about 2^-52 M^2: the error band (16 eps M (|ex| + |ey|)) must cover it and
-  // hand the sign to the exact test. A band scaled wrongly (by 1 / M^2, or by 1 / (|ex| + |ey|)^2
-  // instead of (|ex| + |ey|)) is far narrower for a zone of metres to kilometres, and would drop
-  // the points whose rounded determinant came out positive.
+  // p - L span more than 53 bits, so the float and the Wide determinants are rounded and come
+  // out nonzero, of either sign, up to about 2^-23 M^2 and 2^-52 M^2: each path's error band
+  // (16 eps M (|ex| + |ey|)) must cover it and hand the sign to the exact test. A band scaled
+  // wrongly (by 1 / M^2, or by 1 / (|ex| + |ey|)^2 instead of (|ex| + |ey|)) is far narrower for
+  // a zone of metres to kilometres, and would drop the points whose rounded determinant came out
+  // positive. The points as given take the float path, scaled by 2^64 the Wide one.
   Rng rng{4242};
   int rounded_inward = 0;
+  int rounded_inward_float = 0;
   for (int round = 0; round < 200; ++round) {
     // Integer corners of at most 10 bits, so that t L is exact in float for m of 13 bits.
     const float lx = -static_cast<float>(rng.in(500, 1000));
@@ -683,8 +699,10 @@ TEST(HullPrefilter, PointsOnAnEdgeKeepTheirPlaceWhereTheDoubleTestRoundsInward) 
     const double ex = -2.0 * lx;
     const double ey = -2.0 * ly;
     const double band = prefilter_band(largest, ex, ey);
-    for (int i = 0; i < 30; ++i) {
-      const float t = std::ldexp(static_cast<float>(2 * rng.in(0, 4095) + 1), -static_cast<int>(rng.in(40, 90)));
+    for (int i = 0; i < 45; ++i) {
+      // k from 40 to 90 rounds the double differences p - L; from 15 to 30 only the float ones.
+      const std::int64_t k = i < 30 ? rng.in(40, 90) : rng.in(15, 30);
+      const float t = std::ldexp(static_cast<float>(2 * rng.in(0, 4095) + 1), -static_cast<int>(k));
       const Vec2 v{t * lx, t * ly};
       ASSERT_EQ(static_cast<double>(v.x), static_cast<double>(t) * lx);  // exact: on the line
       ASSERT_EQ(static_cast<double>(v.y), static_cast<double>(t) * ly);
@@ -693,18 +711,16 @@ TEST(HullPrefilter, PointsOnAnEdgeKeepTheirPlaceWhereTheDoubleTestRoundsInward) 
       ASSERT_LE(std::abs(det), band) << "the band covers the rounding";
       // Inward by more than 2^-20 of the band: what a band narrowed by 1 / M^2 would drop.
       rounded_inward += det > 0x1p-20 * band ? 1 : 0;
+      // The float path's determinant, as octagon_filter_in_float rounds it.
+      const float det_f = (-lx - lx) * (v.y - ly) - (-ly - ly) * (v.x - lx);
+      rounded_inward_float += static_cast<double>(det_f) > 0x1p8 * band ? 1 : 0;
     }
-    std::vector<Vec2> out(points.size(), kSentinel);
-    std::int32_t kept = -1;
-    ASSERT_EQ(hull_prefilter<float>(points, std::span<Vec2>(out), &kept), Status::safe);
-    const std::vector<Vec2> expected = expected_prefilter(points);
+    const std::vector<Vec2> expected = check_prefilter_on_both_paths(points, "round " + std::to_string(round));
     ASSERT_EQ(expected.size(), points.size()) << "every point is a corner or on the edge L -> R";
-    ASSERT_EQ(static_cast<std::size_t>(kept), expected.size()) << "round " << round;
-    for (std::size_t i = 0; i < expected.size(); ++i) {
-      EXPECT_TRUE(out[i].x == expected[i].x && out[i].y == expected[i].y) << "round " << round << " point " << i;
-    }
   }
   EXPECT_GT(rounded_inward, 200) << "points whose Wide determinant rounded to the inside";
+  // Inward by more than 2^-20 of the float band (2^-20 M (|ex| + |ey|), 2^28 times the double one).
+  EXPECT_GT(rounded_inward_float, 200) << "points whose float determinant rounded to the inside";
 }
 
 // REQ: SZ-2
@@ -773,16 +789,9 @@ TEST(HullPrefilter, PointsOnEveryEdgeOfAnOffCentreOctagonAreKept) {
       }
       beside_inside += static_cast<int>(inside_beside);
     }
-    std::vector<Vec2> out(points.size(), kSentinel);
-    std::int32_t kept = -1;
-    ASSERT_EQ(hull_prefilter<float>(points, std::span<Vec2>(out), &kept), Status::safe);
-    const std::vector<Vec2> expected = expected_prefilter(points);
+    const std::vector<Vec2> expected = check_prefilter_on_both_paths(points, "round " + std::to_string(round));
     ASSERT_EQ(expected.size(), through_origin ? 35u : 32u)
         << "round " << round << ": the corners, the points on the edges, those just outside";
-    ASSERT_EQ(static_cast<std::size_t>(kept), expected.size()) << "round " << round;
-    for (std::size_t i = 0; i < expected.size(); ++i) {
-      EXPECT_TRUE(out[i].x == expected[i].x && out[i].y == expected[i].y) << "round " << round << " point " << i;
-    }
   }
   EXPECT_EQ(beside_inside, 150 * 3);
 }
