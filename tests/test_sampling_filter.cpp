@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
-// Step 3*'s float filter (core/include/sams/detail/sampling_filter_impl.hpp): on many random
-// zones, (a) every d_j, status and diagnostic of the filtered sweep equals the Wide sweep's, and
-// (b) every certified float extent lies within its stated bound of the Wide extent. The filter's
-// fallback rate is printed and recorded (RecordProperty), and kept low on the demo's zones.
+// Step 3*'s other paths against the Wide one. The float filter
+// (core/include/sams/detail/sampling_filter_impl.hpp): on many random zones, (a) every d_j,
+// status and diagnostic of the filtered sweep equals the Wide sweep's, and (b) every certified
+// float extent lies within its stated bound of the Wide extent. The filter's fallback rate is
+// printed and recorded (RecordProperty), and kept low on the demo's zones. The streamed vertices
+// (sampling_stream_impl.hpp, SAMS_SCAN_STREAMED): the same d_j, status and diagnostic on every
+// one of those zones, and every vertex field equal to the work buffer's.
 // REQ-FILE: NUM-1
 #include <gtest/gtest.h>
 
@@ -15,6 +18,7 @@
 
 #include "sams/convex_hull.hpp"
 #include "sams/detail/sampling_impl.hpp"
+#include "sams/detail/sampling_stream_impl.hpp"
 #include "sams/pipeline.hpp"
 #include "scenes/demo_vehicle.hpp"
 #include "test_util.hpp"
@@ -43,8 +47,43 @@ void add(ScanFilterProbe* total, const ScanFilterProbe& p) {
   total->first_violations += p.first_violations;
 }
 
-/// Runs both paths on one zone and expects the same scan, status and diagnostic; the probe of
-/// the filtered run goes into `total`. Returns the Wide run's status.
+/// Expects the streamed vertices of `hull` to be the work buffer's after a successful Wide run,
+/// field by field (== on each double: the same arithmetic gives the same bits, up to the sign of a
+/// zero): all eight where that run swept, the placed ones (x, y, norm) where it stored the
+/// farthest vertex's bound in every sector instead (q below 2^-12 of farthest + q, or one vertex).
+void expect_streamed_vertices_equal(const PreparedScannerT<float>& scanner, std::span<const Vec2> hull, float q,
+                                    const std::vector<SamplingVertexOf<float>>& work, const std::string& what) {
+  const detail::StreamedVerticesT<float> streamed(scanner, hull, static_cast<double>(q));
+  ASSERT_EQ(streamed.size(), hull.size()) << what;
+  double farthest = 0;
+  for (std::size_t i = 0; i < hull.size(); ++i) farthest = std::max(farthest, streamed.placed(i).norm);
+  const auto qw = static_cast<double>(q);
+  const bool swept = hull.size() > 1 && qw >= (farthest + qw) / 4096;
+  // In the walk's order and backwards, so that the cache is both hit and missed.
+  for (const bool backwards : {false, true}) {
+    for (std::size_t k = 0; k < hull.size(); ++k) {
+      const std::size_t i = backwards ? hull.size() - 1 - k : k;
+      const SamplingVertexOf<float>& b = work[i];
+      const detail::PlacedVertex<double> p = streamed.placed(i);
+      EXPECT_TRUE(p.x == b.x && p.y == b.y && p.norm == b.norm) << what << ": vertex " << i;
+      if (!swept) continue;
+      const SamplingVertexOf<float> a = streamed[i];
+      const double fa[8] = {a.x, a.y, a.nx, a.ny, a.norm, a.arc_start, a.edge_start, a.support};
+      const double fb[8] = {b.x, b.y, b.nx, b.ny, b.norm, b.arc_start, b.edge_start, b.support};
+      for (int f = 0; f < 8; ++f) {
+        if (!(fa[f] == fb[f])) {
+          ADD_FAILURE() << what << ": vertex " << i << " field " << f << " streamed " << fa[f] << " buffered " << fb[f];
+          return;
+        }
+      }
+    }
+  }
+}
+
+/// Runs the Wide path, the streamed one (with no work buffer) and the filtered one on one zone and
+/// expects the same scan, status and diagnostic, and the streamed vertices equal to the Wide run's
+/// work buffer when it succeeded; the probe of the filtered run goes into `total`. Returns the
+/// Wide run's status.
 Status expect_same_scan(const PreparedScannerT<float>& scanner, std::span<const Vec2> hull, float q, ScanFilterProbe* total,
                         const std::string& what, std::vector<std::int32_t>* filtered_out = nullptr) {
   const auto n = static_cast<std::size_t>(scanner.config.sectors);
@@ -55,6 +94,14 @@ Status expect_same_scan(const PreparedScannerT<float>& scanner, std::span<const 
   Diagnostic dw;
   Diagnostic df;
   const Status sw = detail::sampling_by<ScanPath::wide, float>(scanner, hull, q, work_w, wide, &dw, nullptr);
+  std::vector<std::int32_t> streamed(n, -7);
+  Diagnostic ds;
+  const Status ss = detail::sampling_by<ScanPath::wide_streamed, float>(scanner, hull, q, std::span<SamplingVertexOf<float>>(),
+                                                                        streamed, &ds, nullptr);
+  EXPECT_EQ(sw, ss) << what << ": streamed";
+  EXPECT_EQ(describe_string(dw), describe_string(ds)) << what << ": streamed";
+  EXPECT_EQ(wide, streamed) << what << ": streamed";
+  if (sw == Status::safe) expect_streamed_vertices_equal(scanner, hull, q, work_w, what);
   ScanFilterProbe probe;
   const Status sf = detail::sampling_by<ScanPath::float_filter, float>(scanner, hull, q, work_f, filtered, &df, &probe);
   EXPECT_EQ(sw, sf) << what;
@@ -169,6 +216,60 @@ TEST(SamplingFilter, RandomHullsScannersAndBuffers) {
   expect_within_bounds("random hulls", total);
   EXPECT_GT(cases, 2000);
   EXPECT_GT(total.rays_certified, 0);
+}
+
+// REQ: NUM-1
+TEST(SamplingStreamed, RepeatedVerticesTinyQAndOneVertexGiveTheBufferedScan) {
+  // What only a direct caller gives step 3*: a hull with vertices repeated (zero-length edges,
+  // whose normal is handed on from the edge before; runs of up to three copies, and the copy
+  // across the wrap from the last vertex to the first), q too small for the sweep (q = 0 and
+  // q = 2^-16 of the zone: every sector gets the farthest vertex's bound), and a one-vertex
+  // hull. The streamed path must give the buffered path's status, diagnostic and every d_j, and,
+  // where the Wide run prepared its vertices, each of them field for field.
+  Rng rng{0x57a3ed5u};
+  const auto u = [&] { return rng.unit(); };
+  ScanFilterProbe total;
+  int repeated = 0;
+  int cases = 0;
+  for (int c = 0; c < 1500; ++c) {
+    std::vector<Vec2> pts;
+    const auto k = static_cast<int>(rng.in(1, 16));
+    for (int i = 0; i < k; ++i) {
+      const double a = u() * 6.283185307179586;
+      const double r = 1.0 + u();
+      pts.push_back({static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a))});
+    }
+    std::vector<Vec2> hull = hull_of(pts);
+    if (HasFailure()) return;
+    const RandomScan scan = random_scan(hull, 0.2, 0.4, 11, false, u);
+    if (!(scan.largest > 0) || !scan.vehicle) continue;
+    // Repeat some vertices in place (the hull stays counter-clockwise, with zero-length edges).
+    std::vector<Vec2> with_repeats;
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+      with_repeats.push_back(hull[i]);
+      const std::int64_t copies = c % 2 == 0 && u() < 0.3 ? rng.in(1, 3) : 0;
+      for (std::int64_t j = 0; j < copies; ++j) with_repeats.push_back(hull[i]);
+      repeated += copies > 0 ? 1 : 0;
+    }
+    if (c % 7 == 0) with_repeats.push_back(hull[0]);  // the copy across the wrap
+    const int q_kind = c % 5;
+    const float q = q_kind == 0 ? 0.0f : q_kind == 1 ? static_cast<float>(std::ldexp(scan.largest, -16)) : scan.q;
+    const std::string what = "case " + std::to_string(c) + " q kind " + std::to_string(q_kind);
+    (void)expect_same_scan(scan.vehicle->scanner, with_repeats, q, &total, what);
+    if (HasFailure()) return;
+    ++cases;
+  }
+  // One vertex: the scanner on it.
+  {
+    const std::vector<Vec2> one{{0.5f, -0.25f}};
+    const RandomScan scan = random_scan(std::vector<Vec2>{{0.5f, -0.25f}, {1.5f, -0.25f}, {0.5f, 0.75f}}, 0.2, 0.4, 11,
+                                        false, u);
+    if (scan.vehicle) {
+      (void)expect_same_scan(scan.vehicle->scanner, one, 0.125f, &total, "one vertex");
+    }
+  }
+  EXPECT_GT(cases, 1000);
+  EXPECT_GT(repeated, 500);
 }
 
 }  // namespace

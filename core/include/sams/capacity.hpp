@@ -23,6 +23,15 @@
 #define SAMS_MAX_SECTORS 4096
 #endif
 
+/// Step 3* without its work buffer (1): each hull vertex is derived from the hull where the sweep
+/// reads it (ScanPath::wide_streamed), which saves ZoneStorage's K vertices of 64 B (18,944 B for
+/// the demo vehicle) and costs instructions (target/README.md gives both). Only with a double FPU:
+/// the float filter of a Cortex-M4F reads the buffer. The d_j are the same bit for bit either way.
+#ifndef SAMS_SCAN_STREAMED
+#define SAMS_SCAN_STREAMED 0
+#endif
+
+static_assert(SAMS_SCAN_STREAMED == 0 || SAMS_SCAN_STREAMED == 1, "SAMS_SCAN_STREAMED: 0 or 1");
 static_assert(SAMS_MAX_SHAPE_POINTS >= 1 && SAMS_MAX_SHAPE_POINTS <= 64, "SAMS_MAX_SHAPE_POINTS: 1 ... 64");
 static_assert(SAMS_MAX_MEASUREMENTS >= 1 && SAMS_MAX_MEASUREMENTS <= 16, "SAMS_MAX_MEASUREMENTS: 1 ... 16");
 // At least the default L = 8 (kDefaultArcSegments), which a configuration gets without asking.

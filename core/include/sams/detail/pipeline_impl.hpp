@@ -43,7 +43,7 @@ struct ZoneStorageT {
   std::array<Vec2T<S>, MaxPoints> points{};
   std::array<Vec2T<S>, MaxPoints> scratch{};
   std::array<Vec2T<S>, hull_capacity(MaxPoints)> hull{};
-  std::array<SamplingVertexOf<S>, MaxPoints> sampling{};
+  std::array<SamplingVertexOf<S>, detail::kScanNeedsWork ? MaxPoints : 0> sampling{};
   std::array<std::int32_t, MaxSectors> scan{};
 
   ZoneBuffersT<S> buffers() { return {points, scratch, hull, sampling, scan}; }
@@ -70,7 +70,7 @@ Status compute_zone(const VehicleT<S>& vehicle, const VelocityBoxT<S>& velocity,
     return reject(d, Status::capacity_exceeded, "hull", -1, nullptr,
                   static_cast<double>(buffers.hull.size()), hull_capacity(k));
   }
-  if (vehicle.has_scanner && static_cast<std::int32_t>(buffers.sampling.size()) < k) {
+  if (detail::kScanNeedsWork && vehicle.has_scanner && static_cast<std::int32_t>(buffers.sampling.size()) < k) {
     return reject(d, Status::capacity_exceeded, "sampling", -1, nullptr,
                   static_cast<double>(buffers.sampling.size()), k);
   }

@@ -54,14 +54,25 @@ Status store_sector(const W& extent, const W& scale, std::int32_t sector, std::i
   return Status::safe;
 }
 
-/// Which arithmetic step 3*'s sweep uses; every d_j is the same on both (the filter certifies
-/// or defers to Wide). `wide`: every extent in WideOf<S>. `float_filter`: float extents with a
-/// certified error bound, Wide only where the bound does not fix d_j.
-enum class ScanPath : std::uint8_t { wide, float_filter };
+/// Which arithmetic step 3*'s sweep uses; every d_j is the same on all three (the filter
+/// certifies or defers to Wide; the streamed vertices are the buffered ones). `wide`: every
+/// extent in WideOf<S>, the vertices prepared once in the work buffer. `float_filter`: float
+/// extents with a certified error bound, Wide only where the bound does not fix d_j.
+/// `wide_streamed`: as `wide`, each vertex derived from the hull where it is read
+/// (StreamedVerticesT), so no work buffer.
+enum class ScanPath : std::uint8_t { wide, float_filter, wide_streamed };
 
 /// The filter pays where Wide (double) arithmetic is software and float is not
-/// (kWideInSoftware). Elsewhere double costs what float does and the filter's bounds are extra work.
-inline constexpr ScanPath kScanPath = kWideInSoftware ? ScanPath::float_filter : ScanPath::wide;
+/// (kWideInSoftware). Elsewhere double costs what float does and the filter's bounds are extra
+/// work; there the build chooses between the buffer and its memory (SAMS_SCAN_STREAMED).
+inline constexpr ScanPath kScanPath = kWideInSoftware ? ScanPath::float_filter
+                                      : SAMS_SCAN_STREAMED ? ScanPath::wide_streamed
+                                                           : ScanPath::wide;
+static_assert(!(kWideInSoftware && SAMS_SCAN_STREAMED),
+              "SAMS_SCAN_STREAMED: the float filter of a target without a double FPU reads the work buffer");
+
+/// Whether step 3* on the platform's path reads the work buffer (ZoneBuffersT::sampling).
+inline constexpr bool kScanNeedsWork = kScanPath != ScanPath::wide_streamed;
 
 /// The analysis below is for float extents beside double ones.
 template <class S>

@@ -166,7 +166,7 @@ FilteredWalk<W> begin_filtered_walk(std::span<SamplingVertexT<W>> v, float q, Sc
   }
   if (!settled || probe != nullptr) {
     compute_feature_starts(v, static_cast<W>(q));
-    const FeatureWalk<W> wide = begin_feature_walk(cv);
+    const FeatureWalk<W> wide = begin_feature_walk<W>(cv);
     if (probe != nullptr) {
       probe->first_wide += settled ? 0 : 1;
       probe->first_violations += settled && wide.first != first ? 1 : 0;

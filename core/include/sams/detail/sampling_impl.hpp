@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <utility>
 
 #include "sams/detail/common.hpp"
 #include "sams/detail/sampling_filter_impl.hpp"
 #include "sams/detail/sampling_filter_peaks_impl.hpp"
+#include "sams/detail/sampling_stream_impl.hpp"
 #include "sams/detail/sampling_walk_impl.hpp"
 #include "sams/types.hpp"
 
@@ -67,10 +69,11 @@ Status store_every_sector(const W& bound, const W& scale, std::int32_t sectors, 
 }
 
 /// Rejects what step 3* cannot take (IN-1), before any arithmetic: out shorter than N sectors, an
-/// empty hull, work shorter than the hull, a non-finite or negative q, a non-finite hull point.
+/// empty hull, work shorter than the hull (where the path reads a work buffer), a non-finite or
+/// negative q, a non-finite hull point.
 template <class S>
 Status check_sampling_inputs(std::int32_t sectors, std::span<const Vec2T<S>> hull, const S& q_in,
-                             std::size_t work_size, std::size_t out_size, Diagnostic* d) {
+                             std::size_t work_size, bool needs_work, std::size_t out_size, Diagnostic* d) {
   const auto ng = static_cast<std::int32_t>(hull.size());
   if (static_cast<std::int32_t>(out_size) < sectors) {
     return reject(d, Status::capacity_exceeded, "scan", -1, nullptr, static_cast<double>(out_size), sectors);
@@ -78,7 +81,7 @@ Status check_sampling_inputs(std::int32_t sectors, std::span<const Vec2T<S>> hul
   if (ng == 0) {
     return reject(d, Status::shape_empty, "hull", -1, nullptr, 0.0, 1.0);
   }
-  if (static_cast<std::int32_t>(work_size) < ng) {
+  if (needs_work && static_cast<std::int32_t>(work_size) < ng) {
     return reject(d, Status::capacity_exceeded, "sampling_work", -1, nullptr, static_cast<double>(work_size),
                   ng);
   }
@@ -121,11 +124,10 @@ Status check_scan_coordinates(std::span<const Vec2T<S>> hull, const S& unit, Dia
 
 /// d_j for every sector from its two boundary rays: the larger of their extents (the walk's
 /// features at the rays; `offset` shifts ray pseudo-angles into the walk's first turn).
-template <class S>
-Status sweep_sector_rays(const PreparedScannerT<S>& scanner, std::span<const SamplingVertexT<WideOf<S>>> v,
-                         const WideOf<S>& q, const WideOf<S>& farthest, const WideOf<S>& scale,
-                         const WideOf<S>& offset, FeatureWalk<WideOf<S>>* walk, std::span<std::int32_t> out,
-                         Diagnostic* d) {
+template <class S, class V>
+Status sweep_sector_rays(const PreparedScannerT<S>& scanner, const V& v, const WideOf<S>& q, const WideOf<S>& farthest,
+                         const WideOf<S>& scale, const WideOf<S>& offset, FeatureWalk<WideOf<S>>* walk,
+                         std::span<std::int32_t> out, Diagnostic* d) {
   using W = WideOf<S>;
   const auto& rays = scanner.rays;
   advance_feature_to(v, rays[0].pseudo + offset, walk);
@@ -171,16 +173,16 @@ std::int32_t sector_holding(const PreparedScannerT<S>& scanner, const WideOf<S>&
 /// Inside a sector the distance peaks only there (along an offset edge it has no interior
 /// maximum). That point belongs to the zone, so it may count in its sector whatever feature the
 /// walk met there: each vertex is placed by its own direction, independent of the walk's order.
-template <class S>
-Status raise_sectors_to_vertex_peaks(const PreparedScannerT<S>& scanner,
-                                     std::span<const SamplingVertexT<WideOf<S>>> v, const WideOf<S>& q,
-                                     const WideOf<S>& scale, const WideOf<S>& offset,
-                                     std::span<std::int32_t> out, Diagnostic* d) {
+template <class S, class V>
+Status raise_sectors_to_vertex_peaks(const PreparedScannerT<S>& scanner, const V& v, const WideOf<S>& q,
+                                     const WideOf<S>& scale, const WideOf<S>& offset, std::span<std::int32_t> out,
+                                     Diagnostic* d) {
   using W = WideOf<S>;
   using std::ceil;
   const W first_ray = scanner.rays[0].pseudo + offset;
   const W last_ray = scanner.rays[static_cast<std::size_t>(scanner.config.sectors)].pseudo + offset;
-  for (const SamplingVertexT<W>& p : v) {
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const PlacedVertex<W> p = placed_vertex(v, i);
     if (!(p.norm > W(0))) {
       continue;  // the vertex at the scanner: |P| + q = q, within every sector's extent
     }
@@ -204,14 +206,48 @@ Status raise_sectors_to_vertex_peaks(const PreparedScannerT<S>& scanner,
 }
 
 /// After the sweep (either path): the vertex peaks, then success.
-template <class S>
-Status finish_sampling(const PreparedScannerT<S>& scanner, std::span<const SamplingVertexT<WideOf<S>>> v,
-                       const WideOf<S>& q, const WideOf<S>& scale, const WideOf<S>& offset,
-                       std::span<std::int32_t> out, Diagnostic* d) {
+template <class S, class V>
+Status finish_sampling(const PreparedScannerT<S>& scanner, const V& v, const WideOf<S>& q, const WideOf<S>& scale,
+                       const WideOf<S>& offset, std::span<std::int32_t> out, Diagnostic* d) {
   if (const Status st = raise_sectors_to_vertex_peaks(scanner, v, q, scale, offset, out, d); st != Status::safe) {
     return st;
   }
   return accept(d);
+}
+
+/// The two cases that need no sweep, `done` when one applies. The sweep's rounding bound (a
+/// grazing ray loses up to farthest / q * 2^-52 relative, below the 2^-20 raise) needs q >= 2^-12
+/// (farthest + q), which every q of compute_zone meets (q >= q_num = 0.1 % of the zone's largest
+/// coordinate M, and farthest <= 2 sqrt(2) M since the scanner lies in conv(W)). A direct call
+/// with a smaller q (or q = 0) gets the bound of the farthest vertex in every sector: covering,
+/// not tight. A one-vertex zone is one disk around the scanner (which lies in conv(W), here one
+/// point): |P| + q bounds every sector, and is its exact extent up to the rounding of |P|.
+template <class V, class W>
+std::pair<bool, Status> store_without_sweep(const V& v, const W& q, const W& farthest, const W& scale,
+                                            std::int32_t sectors, std::span<std::int32_t> out, Diagnostic* d) {
+  if (!(q >= (farthest + q) / W(4096))) {
+    return {true, store_every_sector(farthest + q, scale, sectors, out, d)};
+  }
+  if (v.size() == 1) {
+    return {true, store_every_sector(placed_vertex(v, 0).norm + q, scale, sectors, out, d)};
+  }
+  return {false, Status::safe};
+}
+
+/// The Wide sweep once the vertices have their normals and feature starts: the walk, the shift of
+/// the ray pseudo-angles by whole turns so that ray 0 falls in [start, start + 4), the sector
+/// rays, then the vertex peaks.
+template <class S, class V>
+Status sweep_and_finish(const PreparedScannerT<S>& scanner, const V& v, const WideOf<S>& q, const WideOf<S>& farthest,
+                        const WideOf<S>& scale, std::span<std::int32_t> out, Diagnostic* d) {
+  using W = WideOf<S>;
+  using std::floor;
+  FeatureWalk<W> walk = begin_feature_walk<W>(v);
+  const W offset = W(-4) * floor((scanner.rays[0].pseudo - feature_start<W>(v, walk.first)) / W(4));
+  if (const Status st = sweep_sector_rays(scanner, v, q, farthest, scale, offset, &walk, out, d); st != Status::safe) {
+    return st;
+  }
+  return finish_sampling(scanner, v, q, scale, offset, out, d);
 }
 
 /// Step 3*. `hull` is conv(W) in C0, counter-clockwise (convex_hull's output); q the buffer radius.
@@ -220,7 +256,8 @@ Status finish_sampling(const PreparedScannerT<S>& scanner, std::span<const Sampl
 /// because along an offset edge the distance has no interior maximum. The sweep walks the zone's
 /// boundary features (arc, edge, arc, ...) in angular order together with the rays: O(N + hull).
 /// The scanner lies in conv(R), inside conv(W), so it is at depth >= q inside the zone and every
-/// ray leaves the zone exactly once. `path` picks the sweep's arithmetic (same d_j either way);
+/// ray leaves the zone exactly once. `path` picks the sweep's arithmetic and whether it keeps its
+/// vertices in `work` (the same d_j every way; `work` is not read on ScanPath::wide_streamed);
 /// `probe`, for the harness only, records what the float filter did (nullptr: nothing). Kept out
 /// of line: inlined into compute_zone (its one caller there) it crowds the inlining of the
 /// sweep's own helpers, which costs more than the call (callgrind, `sams bench --n 8`).
@@ -229,56 +266,49 @@ template <ScanPath path, class S>
                    const S& q_in, std::span<SamplingVertexT<WideOf<S>>> work, std::span<std::int32_t> out,
                    Diagnostic* d, [[maybe_unused]] ScanFilterProbe* probe) {
   using W = WideOf<S>;
-  using std::floor;
   const ScannerConfigT<S>& c = scanner.config;
-  if (const Status st = check_sampling_inputs(c.sectors, hull, q_in, work.size(), out.size(), d);
+  constexpr bool streamed = path == ScanPath::wide_streamed;
+  if (const Status st = check_sampling_inputs(c.sectors, hull, q_in, work.size(), !streamed, out.size(), d);
       st != Status::safe) {
     return st;
   }
   if (const Status st = check_scan_coordinates(hull, c.unit, d); st != Status::safe) {
     return st;
   }
-  const std::span<SamplingVertexT<W>> v = work.first(hull.size());
-  const std::span<const SamplingVertexT<W>> cv(v.data(), v.size());
-  // The filter finds the peaks without the Wide ones (raise_sectors_filtered).
-  constexpr bool filtered = kFilteredScan<path, S>;
-  const W farthest = place_in_scanner_frame(scanner, hull, v);
   const W q = static_cast<W>(q_in);
   const W scale = (W(1) + W(1) / W(1048576)) / static_cast<W>(c.unit);
-  // The sweep's rounding bound (a grazing ray loses up to farthest / q * 2^-52 relative, below the
-  // 2^-20 raise) needs q >= 2^-12 (farthest + q), which every q of compute_zone meets (q >= q_num
-  // = 0.1 % of the zone's largest coordinate M, and farthest <= 2 sqrt(2) M since the scanner lies
-  // in conv(W)). A direct call with a smaller q (or q = 0) gets the bound of the farthest vertex
-  // in every sector: covering, not tight.
-  if (!(q >= (farthest + q) / W(4096))) {
-    return store_every_sector(farthest + q, scale, c.sectors, out, d);
-  }
-  if (v.size() == 1) {
-    // The zone is one disk, around the scanner (which lies in conv(W), here one point): |P| + q
-    // bounds every sector, and is its exact extent up to the rounding of |P|.
-    return store_every_sector(v[0].norm + q, scale, c.sectors, out, d);
-  }
-  compute_edge_normals(scanner, hull, v, q);
-  inherit_normals_of_zero_length_edges(v, q);
-  if constexpr (filtered) {
-    if (scan_filter_applies(q, farthest)) {
-      W offset{};
-      if (const Status st = sweep_filtered(scanner, v, q_in, farthest, scale, &offset, out, d, probe);
-          st != Status::safe) {
-        return st;
-      }
-      return raise_sectors_filtered(scanner, cv, q_in, scale, offset, out, d, probe);
+  if constexpr (streamed) {
+    const StreamedVerticesT<S> v(scanner, hull, q);
+    W farthest(0);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      farthest = max_of(farthest, v.placed(i).norm);
     }
+    if (const auto [done, st] = store_without_sweep(v, q, farthest, scale, c.sectors, out, d); done) {
+      return st;
+    }
+    return sweep_and_finish(scanner, v, q, farthest, scale, out, d);
+  } else {
+    const std::span<SamplingVertexT<W>> v = work.first(hull.size());
+    const std::span<const SamplingVertexT<W>> cv(v.data(), v.size());
+    const W farthest = place_in_scanner_frame(scanner, hull, v);
+    if (const auto [done, st] = store_without_sweep(cv, q, farthest, scale, c.sectors, out, d); done) {
+      return st;
+    }
+    compute_edge_normals(scanner, hull, v, q);
+    inherit_normals_of_zero_length_edges(v, q);
+    if constexpr (kFilteredScan<path, S>) {
+      if (scan_filter_applies(q, farthest)) {
+        W offset{};
+        if (const Status st = sweep_filtered(scanner, v, q_in, farthest, scale, &offset, out, d, probe);
+            st != Status::safe) {
+          return st;
+        }
+        return raise_sectors_filtered(scanner, cv, q_in, scale, offset, out, d, probe);
+      }
+    }
+    compute_feature_starts(v, q);
+    return sweep_and_finish(scanner, cv, q, farthest, scale, out, d);
   }
-  compute_feature_starts(v, q);
-  FeatureWalk<W> walk = begin_feature_walk(cv);
-  // Ray pseudo-angles are shifted by whole turns so that ray 0 falls in [start, start + 4).
-  const W offset = W(-4) * floor((scanner.rays[0].pseudo - feature_start(cv, walk.first)) / W(4));
-  if (const Status st = sweep_sector_rays(scanner, cv, q, farthest, scale, offset, &walk, out, d);
-      st != Status::safe) {
-    return st;
-  }
-  return finish_sampling(scanner, cv, q, scale, offset, out, d);
 }
 
 /// Step 3* on the platform's path (kScanPath): every d_j is the same on either path.

@@ -47,6 +47,28 @@ W pseudo_angle(const W& x, const W& y) {
   return x < zero ? W(2) - wide_div(y, -x - y) : W(3) + wide_div(x, x - y);
 }
 
+/// A vertex's place in the scanner frame: what the sweep reads of every vertex in turn (the
+/// support bound, the peaks), without the normals.
+template <class W>
+struct PlacedVertex {
+  W x{};
+  W y{};
+  W norm{};
+};
+
+/// The vertices the sweep reads are a sequence V of SamplingVertexT: the work buffer (a span), or
+/// a view that derives each vertex from the hull where it is read (StreamedVerticesT, no buffer).
+/// Either gives v.size() and v[i]; a view also gives v.placed(i) without deriving the normals.
+template <class V>
+auto placed_vertex(const V& v, std::size_t i) {
+  if constexpr (requires { v.placed(i); }) {
+    return v.placed(i);
+  } else {
+    const auto& p = v[i];
+    return PlacedVertex<decltype(p.x)>{p.x, p.y, p.norm};
+  }
+}
+
 /// The neighbours of vertex i around a hull of ng vertices.
 inline std::size_t next_vertex(std::int32_t i, std::int32_t ng) {
   return static_cast<std::size_t>(i + 1 < ng ? i + 1 : 0);
@@ -57,10 +79,12 @@ inline std::size_t previous_vertex(std::int32_t i, std::int32_t ng) {
 
 /// max_i P_i . u + q: the support line of A(hull; q) in direction u, an upper bound of the
 /// zone's extent along the ray t u that needs no feature order.
-template <class W>
-W support_bound(std::span<const SamplingVertexT<W>> v, const W& ux, const W& uy, const W& q) {
-  W best = v[0].x * ux + v[0].y * uy;
-  for (const SamplingVertexT<W>& p : v) {
+template <class W, class V = std::span<const SamplingVertexT<W>>>
+W support_bound(const V& v, const W& ux, const W& uy, const W& q) {
+  const PlacedVertex<W> p0 = placed_vertex(v, 0);
+  W best = p0.x * ux + p0.y * uy;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const PlacedVertex<W> p = placed_vertex(v, i);
     best = max_of(best, p.x * ux + p.y * uy);
   }
   return best + q;
@@ -69,9 +93,8 @@ W support_bound(std::span<const SamplingVertexT<W>> v, const W& ux, const W& uy,
 /// Far intersection of the ray t u, t >= 0, with the disk of radius q around p; a disk inside the
 /// zone, so this never exceeds the zone's extent. Falls back to the support bound when the ray
 /// misses (rounding at a feature change).
-template <class W>
-W disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p, const W& ux,
-              const W& uy, const W& q) {
+template <class W, class V = std::span<const SamplingVertexT<W>>>
+W disk_extent(const V& v, const SamplingVertexT<W>& p, const W& ux, const W& uy, const W& q) {
   const W along = p.x * ux + p.y * uy;
   const W across = ux * p.y - uy * p.x;
   const W disc = q * q - across * across;
@@ -87,9 +110,9 @@ W disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p
 /// feature order is not reliable), and t is only a point inside the zone, no bound: the bound is
 /// then the smallest of the support bound and the two adjacent offset edge lines that face the
 /// ray, each a line supporting the zone.
-template <class W>
-W checked_disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& before,
-                      const SamplingVertexT<W>& p, const W& ux, const W& uy, const W& q, const W& t) {
+template <class W, class V = std::span<const SamplingVertexT<W>>>
+W checked_disk_extent(const V& v, const SamplingVertexT<W>& before, const SamplingVertexT<W>& p, const W& ux,
+                      const W& uy, const W& q, const W& t) {
   const W dx = t * ux - p.x;
   const W dy = t * uy - p.y;
   if (before.nx * dy - before.ny * dx >= W(0) && dx * p.ny - dy * p.nx >= W(0)) {
@@ -113,9 +136,9 @@ W checked_disk_extent(std::span<const SamplingVertexT<W>> v, const SamplingVerte
 /// means the ray really leaves through an arc: the walk's feature order is unreliable at edges
 /// far shorter than q, where a grazing line hit can lie far beyond the zone, so the value is
 /// capped by the support bound, also an upper bound and there the tight one.
-template <class W>
-W edge_extent(std::span<const SamplingVertexT<W>> v, const SamplingVertexT<W>& p,
-              const SamplingVertexT<W>& next, const W& ux, const W& uy, const W& q) {
+template <class W, class V = std::span<const SamplingVertexT<W>>>
+W edge_extent(const V& v, const SamplingVertexT<W>& p, const SamplingVertexT<W>& next, const W& ux, const W& uy,
+              const W& q) {
   // p.support = n . P + q, precomputed per vertex.
   const W facing = p.nx * ux + p.ny * uy;
   if (!(facing > W(0))) {
@@ -149,9 +172,10 @@ WideOf<S> place_in_scanner_frame(const PreparedScannerT<S>& scanner, std::span<c
   return farthest;
 }
 
-/// The pseudo-angle of vertex p's own direction from the scanner, where its arc is farthest.
-template <class W>
-W vertex_peak(const SamplingVertexT<W>& p) {
+/// The pseudo-angle of vertex p's own direction from the scanner, where its arc is farthest (p a
+/// SamplingVertexT or a PlacedVertex).
+template <class P>
+auto vertex_peak(const P& p) {
   return pseudo_angle(p.x, p.y);
 }
 
@@ -222,12 +246,12 @@ template <class W>
 W start_at(const SamplingVertexT<W>& p, const SamplingVertexT<W>& n, const W& q) {
   return pseudo_angle(p.x + q * n.nx, p.y + q * n.ny);  // P_i + q n, n the normal of `n`'s edge
 }
-template <class W>
-W start_of_feature(std::span<const SamplingVertexT<W>> v, std::int32_t f, const W& q) {
+template <class W, class V = std::span<const SamplingVertexT<W>>>
+W start_of_feature(const V& v, std::int32_t f, const W& q) {
   const auto ng = static_cast<std::int32_t>(v.size());
   const std::int32_t i = f >> 1;
   const SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
-  return start_at(p, (f & 1) == 0 ? v[previous_vertex(i, ng)] : p, q);
+  return (f & 1) == 0 ? start_at(p, v[previous_vertex(i, ng)], q) : start_at(p, p, q);
 }
 
 /// Fills the pseudo-angles where each vertex's arc (P_i + q n_{i-1}) and each offset edge
@@ -243,8 +267,8 @@ void compute_feature_starts(std::span<SamplingVertexT<W>> v, const W& q) {
 }
 
 /// Where feature f begins: f = 2i is the arc around P_i, f = 2i + 1 the offset edge P_i P_{i+1}.
-template <class W>
-const W& feature_start(std::span<const SamplingVertexT<W>> v, std::int32_t f) {
+template <class W, class V = std::span<const SamplingVertexT<W>>>
+W feature_start(const V& v, std::int32_t f) {
   const SamplingVertexT<W>& p = v[static_cast<std::size_t>(f >> 1)];
   return (f & 1) == 0 ? p.arc_start : p.edge_start;
 }
@@ -289,20 +313,20 @@ W next_start_extra(const FeatureWalk<W>& walk) {
 /// the scanner frame) can start exactly where, or a rounding behind where, the feature after it
 /// does, and taken first it would hold the rays of the whole last arc, judged by its line
 /// (covering, but loose: SC-1 tightness).
-template <class W>
-FeatureWalk<W> begin_feature_walk(std::span<const SamplingVertexT<W>> v) {
+template <class W, class V = std::span<const SamplingVertexT<W>>>
+FeatureWalk<W> begin_feature_walk(const V& v) {
   const auto nf = 2 * static_cast<std::int32_t>(v.size());
   std::int32_t first = 0;
-  W wrap = feature_start(v, 0) - feature_start(v, nf - 1);
+  W wrap = feature_start<W>(v, 0) - feature_start<W>(v, nf - 1);
   for (std::int32_t f = 1; f < nf; ++f) {
-    const W back = feature_start(v, f) - feature_start(v, f - 1);
+    const W back = feature_start<W>(v, f) - feature_start<W>(v, f - 1);
     if (back < wrap) {
       wrap = back;
       first = f;
     }
   }
   FeatureWalk<W> walk = feature_walk_from<W>(nf, first);
-  walk.next_start = feature_start(v, walk.next) + next_start_extra(walk);
+  walk.next_start = feature_start<W>(v, walk.next) + next_start_extra(walk);
   return walk;
 }
 
@@ -318,16 +342,16 @@ void step_feature(FeatureWalk<W>* walk) {
 }
 
 /// Moves the walk onto its next feature.
-template <class W>
-void advance_feature(std::span<const SamplingVertexT<W>> v, FeatureWalk<W>* walk) {
+template <class W, class V = std::span<const SamplingVertexT<W>>>
+void advance_feature(const V& v, FeatureWalk<W>* walk) {
   step_feature(walk);
-  walk->next_start = feature_start(v, walk->next) + walk->turn + next_start_extra(*walk);
+  walk->next_start = feature_start<W>(v, walk->next) + walk->turn + next_start_extra(*walk);
   --walk->steps_left;
 }
 
 /// Advances the walk onto the feature that holds pseudo-angle `at` (or until its step bound).
-template <class W>
-void advance_feature_to(std::span<const SamplingVertexT<W>> v, const W& at, FeatureWalk<W>* walk) {
+template <class W, class V = std::span<const SamplingVertexT<W>>>
+void advance_feature_to(const V& v, const W& at, FeatureWalk<W>* walk) {
   while (walk->steps_left > 0 && walk->next_start <= at) {
     advance_feature(v, walk);
   }
@@ -335,9 +359,8 @@ void advance_feature_to(std::span<const SamplingVertexT<W>> v, const W& at, Feat
 
 /// The extent along ray r of the walk's current feature: the checked disk of its vertex, or the
 /// line of its offset edge; an upper bound of the zone's extent along r either way.
-template <class W>
-W feature_extent(std::span<const SamplingVertexT<W>> v, const FeatureWalk<W>& walk, const ScanRayT<W>& r,
-                 const W& q) {
+template <class W, class V = std::span<const SamplingVertexT<W>>>
+W feature_extent(const V& v, const FeatureWalk<W>& walk, const ScanRayT<W>& r, const W& q) {
   const auto ng = static_cast<std::int32_t>(v.size());
   const std::int32_t i = walk.f >> 1;
   const SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
