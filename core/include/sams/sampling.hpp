@@ -18,7 +18,8 @@ using SamplingVertexOf = SamplingVertexT<WideOf<S>>;
 /// extent is below 2^-20 relative + 1 unit while q >= 2^-12 (farthest vertex + q), as every q of
 /// compute_zone is (q >= q_num = 0.1 % of the zone). For a smaller q (and q = 0) every d_j is the
 /// farthest vertex's bound |P|max + q: covering, not tight. `hull` is conv(W) in C0,
-/// counter-clockwise, with the scanner inside it. Fails with capacity_exceeded (out < N or work < hull), shape_empty,
+/// counter-clockwise, with the scanner inside it. Fails with capacity_exceeded (out < N, or work < hull
+/// where the build keeps the work buffer: not with SAMS_SCAN_STREAMED), shape_empty,
 /// value_not_finite (q or a hull coordinate), buffer_radius_negative (q < 0) or scan_overflow
 /// (a d_j beyond kMaxScanUnits units).
 template <class S>

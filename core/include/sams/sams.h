@@ -243,7 +243,9 @@ typedef struct sams_sampling_vertex {
 
 /* Caller memory of one cycle, sizes in elements. For a vehicle with n points, L arc segments and
    N sectors (K = SAMS_ZONE_POINT_COUNT(n, L)): points K, scratch K, hull SAMS_HULL_CAPACITY(K),
-   sampling K, scan N. Without a scanner, sampling and scan may be NULL with capacity 0. */
+   sampling K, scan N. Without a scanner, sampling and scan may be NULL with capacity 0; sampling
+   always in a core built with SAMS_SCAN_STREAMED=1, whose step 3* derives its vertices where it
+   reads them. */
 typedef struct sams_zone_buffers {
   sams_vec2* points;
   int32_t points_capacity;

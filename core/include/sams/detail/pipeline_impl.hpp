@@ -17,7 +17,8 @@ namespace sams {
 
 /// Caller-provided memory of one cycle. Required sizes for a vehicle with n points, L arc
 /// segments and N sectors (K = zone_point_count(n, L)): points K, scratch K, hull
-/// hull_capacity(K), sampling K, scan N (scan and sampling may be empty without a scanner).
+/// hull_capacity(K), sampling K, scan N (scan and sampling may be empty without a scanner;
+/// sampling always where the build streams step 3*'s vertices, SAMS_SCAN_STREAMED).
 template <class S>
 struct ZoneBuffersT {
   std::span<Vec2T<S>> points;
