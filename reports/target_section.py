@@ -46,6 +46,7 @@ def target_html(report: dict | None, x86_instructions_per_cycle: float | None = 
                f"(<code>{html.escape(report.get('file', ''))}</code>, {_cell(report.get('generated'))}).</p>")
     rows = [
         ("machine", "machine"), ("bit-identical with the host", "bit_identical"),
+        ("step 3*'s path (wide_streamed: no work buffer)", "scan_path"),
         ("instructions per demo cycle", "instructions_per_cycle"),
         ("instructions per 8-gon cycle", "instructions_per_cycle_ngon8"),
         ("code bytes (.text)", "code_bytes"), ("RAM bytes (.data + .bss)", "ram_bytes"),

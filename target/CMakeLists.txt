@@ -34,6 +34,11 @@ elseif(SAMS_ARM_CXX)
   include(ExternalProject)
   # No compiler launcher (ccache): a cached object comes without the -fstack-usage and
   # -fcallgraph-info files beside it, and stack_bound.py would find no call graph.
+  # The M7 streams step 3*'s vertices (SAMS_SCAN_STREAMED, no work buffer); the M4F keeps the
+  # buffer for its float filter unless this asks it to stream too (the Wide sweep in software).
+  option(SAMS_TARGET_M4F_STREAMED "build the Cortex-M4F image with SAMS_SCAN_STREAMED=1" OFF)
+  set(streamed_m4f ${SAMS_TARGET_M4F_STREAMED})
+  set(streamed_m7 ON)
   foreach(cpu m4f m7)
     ExternalProject_Add(sams_target_${cpu}
       SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/firmware
@@ -43,6 +48,7 @@ elseif(SAMS_ARM_CXX)
                  -DSAMS_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DSAMS_TARGET_GEN_DIR=${gen_dir}
                  -DSAMS_TARGET_CPU=${cpu}
+                 -DSAMS_TARGET_STREAMED=${streamed_${cpu}}
       INSTALL_COMMAND ""
       # The sub-build tracks the core's sources itself; run it on every build so that it does.
       BUILD_ALWAYS ON

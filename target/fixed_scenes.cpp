@@ -147,6 +147,11 @@ int run_fixed_scenes() {
   out.put_int(static_cast<std::int64_t>(sizeof(Vehicle)));
   out.put(" ZoneStorage ");
   out.put_int(static_cast<std::int64_t>(sizeof g_storage));
+  // Step 3*'s path on this build (sampling_filter_impl.hpp): what the instructions and bytes buy.
+  out.put("\n# scan_path ");
+  out.put(detail::kScanPath == detail::ScanPath::float_filter ? "float_filter"
+          : detail::kScanPath == detail::ScanPath::wide_streamed ? "wide_streamed"
+                                                                 : "wide");
   out.put('\n');
   // Where those bytes are: the arrays sized by the capacities (capacity.hpp), the rest together.
   const std::int64_t rays = static_cast<std::int64_t>(sizeof g_vehicle.scanner.rays);

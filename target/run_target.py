@@ -143,6 +143,7 @@ def main() -> int:
         sizes = section_sizes(elf)
         bounds = stack_bound.bounds(build, elf)
         sizeof = re.search(r"^# sizeof Vehicle (\d+) ZoneStorage (\d+)$", text, re.M)
+        scan_path = re.search(r"^# scan_path (\w+)$", text, re.M)
         painted = {f: max(v for k, v in fig.items() if k.endswith(f"painted_stack_{f}"))
                    for f in ("prepare_vehicle", "compute_zone")} if fig else {}
         undefined = undefined_symbols(build / "libsams_core.a")
@@ -165,6 +166,8 @@ def main() -> int:
             # ZoneStorage together, and where the bytes are
             "vehicle_and_zone_storage_bytes": int(sizeof.group(1)) + int(sizeof.group(2)) if sizeof else None,
             "bytes_by_array": bytes_by_array(text),
+            # step 3*'s path (float_filter, wide or wide_streamed: SAMS_SCAN_STREAMED, no work buffer)
+            "scan_path": scan_path.group(1) if scan_path else None,
             # The calls as the program makes them (the thunks: the core function and the 8-byte
             # frame of the call), the figure the painted measurement is comparable with.
             "stack_bound_bytes": max(bounds["sams_target_run_prepare"], bounds["sams_target_run_zone"]),

@@ -13,11 +13,15 @@ if(SAMS_TARGET_CPU STREQUAL "m4f")
   set(cpu_flags -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard)
 elseif(SAMS_TARGET_CPU STREQUAL "m7")
   set(cpu_flags -mcpu=cortex-m7 -mthumb -mfpu=fpv5-d16 -mfloat-abi=hard)
-  # With a double FPU step 3* derives its vertices where it reads them: no work buffer (18,944 B
-  # for these capacities). The M4F's float filter reads the buffer, so it keeps it.
-  add_compile_definitions(SAMS_TARGET_M7 SAMS_SCAN_STREAMED=1)
+  add_compile_definitions(SAMS_TARGET_M7)
 else()
   message(FATAL_ERROR "SAMS_TARGET_CPU=${SAMS_TARGET_CPU}: m4f or m7")
+endif()
+# Step 3* derives its vertices where it reads them (no work buffer: 18,944 B for these
+# capacities); target/CMakeLists.txt sets it for the M7, and for the M4F on request.
+option(SAMS_TARGET_STREAMED "build with SAMS_SCAN_STREAMED=1" OFF)
+if(SAMS_TARGET_STREAMED)
+  add_compile_definitions(SAMS_SCAN_STREAMED=1)
 endif()
 
 set(CMAKE_CXX_STANDARD 20)

@@ -25,8 +25,9 @@
 
 /// Step 3* without its work buffer (1): each hull vertex is derived from the hull where the sweep
 /// reads it (ScanPath::wide_streamed), which saves ZoneStorage's K vertices of 64 B (18,944 B for
-/// the demo vehicle) and costs instructions (target/README.md gives both). Only with a double FPU:
-/// the float filter of a Cortex-M4F reads the buffer. The d_j are the same bit for bit either way.
+/// the demo vehicle) and costs instructions (target/README.md gives both). Without a double FPU
+/// it also gives up the float filter, which reads the buffer (and its float rays), for the Wide
+/// sweep in software. The d_j are the same bit for bit every way.
 #ifndef SAMS_SCAN_STREAMED
 #define SAMS_SCAN_STREAMED 0
 #endif

@@ -128,9 +128,10 @@ struct ScanRayT {
 /// What a prepared scanner holds in place of rays_f where it keeps no float copy: nothing.
 struct NoFloatRays {};
 
-/// Whether a prepared scanner of scalar S keeps its rays rounded to float (rays_f).
+/// Whether a prepared scanner of scalar S keeps its rays rounded to float (rays_f): for step 3*'s
+/// float filter, which a streamed build (SAMS_SCAN_STREAMED) does not run.
 template <class S>
-inline constexpr bool kScanRaysInFloat = kWideInSoftware && std::is_same_v<S, float>;
+inline constexpr bool kScanRaysInFloat = kWideInSoftware && !SAMS_SCAN_STREAMED && std::is_same_v<S, float>;
 
 template <class S>
 struct PreparedScannerT {

@@ -62,14 +62,14 @@ Status store_sector(const W& extent, const W& scale, std::int32_t sector, std::i
 /// (StreamedVerticesT), so no work buffer.
 enum class ScanPath : std::uint8_t { wide, float_filter, wide_streamed };
 
-/// The filter pays where Wide (double) arithmetic is software and float is not
-/// (kWideInSoftware). Elsewhere double costs what float does and the filter's bounds are extra
-/// work; there the build chooses between the buffer and its memory (SAMS_SCAN_STREAMED).
-inline constexpr ScanPath kScanPath = kWideInSoftware ? ScanPath::float_filter
-                                      : SAMS_SCAN_STREAMED ? ScanPath::wide_streamed
-                                                           : ScanPath::wide;
-static_assert(!(kWideInSoftware && SAMS_SCAN_STREAMED),
-              "SAMS_SCAN_STREAMED: the float filter of a target without a double FPU reads the work buffer");
+/// A build that gives up the work buffer (SAMS_SCAN_STREAMED) streams. Otherwise the filter pays
+/// where Wide (double) arithmetic is software and float is not (kWideInSoftware); elsewhere
+/// double costs what float does and the filter's bounds are extra work. The filter reads the
+/// buffer, so a streamed build without a double FPU does the Wide sweep in software
+/// (target/README.md gives what that costs).
+inline constexpr ScanPath kScanPath = SAMS_SCAN_STREAMED ? ScanPath::wide_streamed
+                                      : kWideInSoftware  ? ScanPath::float_filter
+                                                         : ScanPath::wide;
 
 /// Whether step 3* on the platform's path reads the work buffer (ZoneBuffersT::sampling).
 inline constexpr bool kScanNeedsWork = kScanPath != ScanPath::wide_streamed;
