@@ -53,7 +53,8 @@ void add(ScanFilterProbe* total, const ScanFilterProbe& p) {
 /// farthest vertex's bound in every sector instead (q below 2^-12 of farthest + q, or one vertex).
 void expect_streamed_vertices_equal(const PreparedScannerT<float>& scanner, std::span<const Vec2> hull, float q,
                                     const std::vector<SamplingVertexOf<float>>& work, const std::string& what) {
-  const detail::StreamedVerticesT<float> streamed(scanner, hull, static_cast<double>(q));
+  detail::StreamedVertexState<float> cache(scanner, hull, static_cast<double>(q));
+  const detail::StreamedVerticesT<float> streamed(&cache);
   ASSERT_EQ(streamed.size(), hull.size()) << what;
   double farthest = 0;
   for (std::size_t i = 0; i < hull.size(); ++i) farthest = std::max(farthest, streamed.placed(i).norm);

@@ -125,7 +125,7 @@ Status check_scan_coordinates(std::span<const Vec2T<S>> hull, const S& unit, Dia
 /// d_j for every sector from its two boundary rays: the larger of their extents (the walk's
 /// features at the rays; `offset` shifts ray pseudo-angles into the walk's first turn).
 template <class S, class V>
-Status sweep_sector_rays(const PreparedScannerT<S>& scanner, const V& v, const WideOf<S>& q, const WideOf<S>& farthest,
+Status sweep_sector_rays(const PreparedScannerT<S>& scanner, V v, const WideOf<S>& q, const WideOf<S>& farthest,
                          const WideOf<S>& scale, const WideOf<S>& offset, FeatureWalk<WideOf<S>>* walk,
                          std::span<std::int32_t> out, Diagnostic* d) {
   using W = WideOf<S>;
@@ -174,7 +174,7 @@ std::int32_t sector_holding(const PreparedScannerT<S>& scanner, const WideOf<S>&
 /// maximum). That point belongs to the zone, so it may count in its sector whatever feature the
 /// walk met there: each vertex is placed by its own direction, independent of the walk's order.
 template <class S, class V>
-Status raise_sectors_to_vertex_peaks(const PreparedScannerT<S>& scanner, const V& v, const WideOf<S>& q,
+Status raise_sectors_to_vertex_peaks(const PreparedScannerT<S>& scanner, V v, const WideOf<S>& q,
                                      const WideOf<S>& scale, const WideOf<S>& offset, std::span<std::int32_t> out,
                                      Diagnostic* d) {
   using W = WideOf<S>;
@@ -207,7 +207,7 @@ Status raise_sectors_to_vertex_peaks(const PreparedScannerT<S>& scanner, const V
 
 /// After the sweep (either path): the vertex peaks, then success.
 template <class S, class V>
-Status finish_sampling(const PreparedScannerT<S>& scanner, const V& v, const WideOf<S>& q, const WideOf<S>& scale,
+Status finish_sampling(const PreparedScannerT<S>& scanner, V v, const WideOf<S>& q, const WideOf<S>& scale,
                        const WideOf<S>& offset, std::span<std::int32_t> out, Diagnostic* d) {
   if (const Status st = raise_sectors_to_vertex_peaks(scanner, v, q, scale, offset, out, d); st != Status::safe) {
     return st;
@@ -223,7 +223,7 @@ Status finish_sampling(const PreparedScannerT<S>& scanner, const V& v, const Wid
 /// not tight. A one-vertex zone is one disk around the scanner (which lies in conv(W), here one
 /// point): |P| + q bounds every sector, and is its exact extent up to the rounding of |P|.
 template <class V, class W>
-std::pair<bool, Status> store_without_sweep(const V& v, const W& q, const W& farthest, const W& scale,
+std::pair<bool, Status> store_without_sweep(V v, const W& q, const W& farthest, const W& scale,
                                             std::int32_t sectors, std::span<std::int32_t> out, Diagnostic* d) {
   if (!(q >= (farthest + q) / W(4096))) {
     return {true, store_every_sector(farthest + q, scale, sectors, out, d)};
@@ -238,7 +238,7 @@ std::pair<bool, Status> store_without_sweep(const V& v, const W& q, const W& far
 /// the ray pseudo-angles by whole turns so that ray 0 falls in [start, start + 4), the sector
 /// rays, then the vertex peaks.
 template <class S, class V>
-Status sweep_and_finish(const PreparedScannerT<S>& scanner, const V& v, const WideOf<S>& q, const WideOf<S>& farthest,
+Status sweep_and_finish(const PreparedScannerT<S>& scanner, V v, const WideOf<S>& q, const WideOf<S>& farthest,
                         const WideOf<S>& scale, std::span<std::int32_t> out, Diagnostic* d) {
   using W = WideOf<S>;
   using std::floor;
@@ -278,7 +278,8 @@ template <ScanPath path, class S>
   const W q = static_cast<W>(q_in);
   const W scale = (W(1) + W(1) / W(1048576)) / static_cast<W>(c.unit);
   if constexpr (streamed) {
-    const StreamedVerticesT<S> v(scanner, hull, q);
+    StreamedVertexState<S> cache(scanner, hull, q);
+    const StreamedVerticesT<S> v(&cache);
     W farthest(0);
     for (std::size_t i = 0; i < v.size(); ++i) {
       farthest = max_of(farthest, v.placed(i).norm);

@@ -12,33 +12,48 @@
 
 namespace sams::detail {
 
+/// What a StreamedVerticesT reads (the scanner, the hull, q) and the last four vertices it
+/// derived, by index.
+template <class S>
+struct StreamedVertexState {
+  StreamedVertexState(const PreparedScannerT<S>& s, std::span<const Vec2T<S>> h, const WideOf<S>& radius)
+      : scanner(&s), hull(h), q(radius) {}
+  const PreparedScannerT<S>* scanner;
+  std::span<const Vec2T<S>> hull;
+  WideOf<S> q;
+  std::array<SamplingVertexT<WideOf<S>>, 4> vertices{};
+  std::array<std::int32_t, 4> tags{-1, -1, -1, -1};
+};
+
 /// The hull's vertices as the Wide sweep reads them (a sequence V of sampling_walk_impl.hpp),
 /// each derived from the hull on demand instead of read from the work buffer: the same
 /// expressions as place_in_scanner_frame, compute_edge_normals,
 /// inherit_normals_of_zero_length_edges and compute_feature_starts, in the same order, so every
 /// field and every d_j is the buffered path's bit for bit (tests/test_sampling_filter.cpp). A
-/// vertex costs two square roots, four divisions and a rotation; the last four derived are kept,
-/// since the walk reads a vertex and its neighbours ray after ray. An edge of zero length takes
-/// the normal of the nearest edge before it that has one, as the buffered pass hands it on; that
-/// search is O(ng) and only a direct caller's repeated vertices need it.
+/// vertex costs two square roots, four divisions and a rotation; the last four derived are kept
+/// (StreamedVertexState, in the caller's frame with what the view reads), since the walk
+/// reads a vertex and its neighbours ray after ray. The view itself is one pointer, passed by
+/// value like the span (in a register on the M7, where a five-word view cost 8 % of the cycle).
+/// An edge of zero length takes the normal of the nearest edge before it that has one, as the
+/// buffered pass hands it on; that search is O(ng) and only a direct caller's repeated vertices
+/// need it.
 template <class S>
 class StreamedVerticesT {
  public:
   using W = WideOf<S>;
   using value_type = SamplingVertexT<W>;
 
-  StreamedVerticesT(const PreparedScannerT<S>& scanner, std::span<const Vec2T<S>> hull, const W& q)
-      : scanner_(scanner), hull_(hull), q_(q) {}
+  explicit StreamedVerticesT(StreamedVertexState<S>* state) : cache_(state) {}
 
-  [[nodiscard]] std::size_t size() const { return hull_.size(); }
+  [[nodiscard]] std::size_t size() const { return cache_->hull.size(); }
 
   /// Vertex i in the scanner frame and its distance, as place_in_scanner_frame computes them.
   [[nodiscard]] PlacedVertex<W> placed(std::size_t i) const {
-    const W dx = static_cast<W>(hull_[i].x) - static_cast<W>(scanner_.config.x);
-    const W dy = static_cast<W>(hull_[i].y) - static_cast<W>(scanner_.config.y);
+    const W dx = static_cast<W>(cache_->hull[i].x) - static_cast<W>(cache_->scanner->config.x);
+    const W dy = static_cast<W>(cache_->hull[i].y) - static_cast<W>(cache_->scanner->config.y);
     PlacedVertex<W> p;
-    p.x = scanner_.cos_theta * dx + scanner_.sin_theta * dy;
-    p.y = scanner_.cos_theta * dy - scanner_.sin_theta * dx;
+    p.x = cache_->scanner->cos_theta * dx + cache_->scanner->sin_theta * dy;
+    p.y = cache_->scanner->cos_theta * dy - cache_->scanner->sin_theta * dx;
     p.norm = wide_sqrt(p.x * p.x + p.y * p.y);
     return p;
   }
@@ -46,11 +61,11 @@ class StreamedVerticesT {
   /// Vertex i with every field the buffered path stores.
   [[nodiscard]] value_type operator[](std::size_t i) const {
     const std::size_t slot = i & 3U;
-    if (tags_[slot] != static_cast<std::int32_t>(i)) {
-      cache_[slot] = derive(i);
-      tags_[slot] = static_cast<std::int32_t>(i);
+    if (cache_->tags[slot] != static_cast<std::int32_t>(i)) {
+      cache_->vertices[slot] = derive(i);
+      cache_->tags[slot] = static_cast<std::int32_t>(i);
     }
-    return cache_[slot];
+    return cache_->vertices[slot];
   }
 
  private:
@@ -59,17 +74,17 @@ class StreamedVerticesT {
     W ny{};
   };
 
-  [[nodiscard]] std::int32_t count() const { return static_cast<std::int32_t>(hull_.size()); }
+  [[nodiscard]] std::int32_t count() const { return static_cast<std::int32_t>(cache_->hull.size()); }
 
   /// The outward unit normal of edge i (to vertex i + 1), zero for a zero-length edge, as
   /// compute_edge_normals computes it.
   [[nodiscard]] Normal own_normal(std::int32_t i) const {
-    const Vec2T<S>& c = hull_[static_cast<std::size_t>(i)];
-    const Vec2T<S>& c_next = hull_[next_vertex(i, count())];
+    const Vec2T<S>& c = cache_->hull[static_cast<std::size_t>(i)];
+    const Vec2T<S>& c_next = cache_->hull[next_vertex(i, count())];
     const W ecx = static_cast<W>(c_next.x) - static_cast<W>(c.x);
     const W ecy = static_cast<W>(c_next.y) - static_cast<W>(c.y);
-    const W ex = scanner_.cos_theta * ecx + scanner_.sin_theta * ecy;
-    const W ey = scanner_.cos_theta * ecy - scanner_.sin_theta * ecx;
+    const W ex = cache_->scanner->cos_theta * ecx + cache_->scanner->sin_theta * ecy;
+    const W ey = cache_->scanner->cos_theta * ecy - cache_->scanner->sin_theta * ecx;
     const W length = wide_sqrt(ex * ex + ey * ey);
     Normal n;
     n.nx = length > W(0) ? wide_div(ey, length) : W(0);
@@ -101,18 +116,14 @@ class StreamedVerticesT {
     const Normal n = normal(at);
     p.nx = n.nx;
     p.ny = n.ny;
-    p.support = p.nx * p.x + p.ny * p.y + q_;
+    p.support = p.nx * p.x + p.ny * p.y + cache_->q;
     const Normal before = normal(static_cast<std::int32_t>(previous_vertex(at, count())));
-    p.arc_start = pseudo_angle(p.x + q_ * before.nx, p.y + q_ * before.ny);
-    p.edge_start = pseudo_angle(p.x + q_ * p.nx, p.y + q_ * p.ny);
+    p.arc_start = pseudo_angle(p.x + cache_->q * before.nx, p.y + cache_->q * before.ny);
+    p.edge_start = pseudo_angle(p.x + cache_->q * p.nx, p.y + cache_->q * p.ny);
     return p;
   }
 
-  const PreparedScannerT<S>& scanner_;
-  std::span<const Vec2T<S>> hull_;
-  W q_;
-  mutable std::array<value_type, 4> cache_{};
-  mutable std::array<std::int32_t, 4> tags_{-1, -1, -1, -1};
+  StreamedVertexState<S>* cache_;
 };
 
 }  // namespace sams::detail

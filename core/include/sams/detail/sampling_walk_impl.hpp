@@ -60,7 +60,7 @@ struct PlacedVertex {
 /// a view that derives each vertex from the hull where it is read (StreamedVerticesT, no buffer).
 /// Either gives v.size() and v[i]; a view also gives v.placed(i) without deriving the normals.
 template <class V>
-auto placed_vertex(const V& v, std::size_t i) {
+auto placed_vertex(V v, std::size_t i) {
   if constexpr (requires { v.placed(i); }) {
     return v.placed(i);
   } else {
@@ -80,7 +80,7 @@ inline std::size_t previous_vertex(std::int32_t i, std::int32_t ng) {
 /// max_i P_i . u + q: the support line of A(hull; q) in direction u, an upper bound of the
 /// zone's extent along the ray t u that needs no feature order.
 template <class W, class V = std::span<const SamplingVertexT<W>>>
-W support_bound(const V& v, const W& ux, const W& uy, const W& q) {
+W support_bound(V v, const W& ux, const W& uy, const W& q) {
   const PlacedVertex<W> p0 = placed_vertex(v, 0);
   W best = p0.x * ux + p0.y * uy;
   for (std::size_t i = 0; i < v.size(); ++i) {
@@ -94,7 +94,7 @@ W support_bound(const V& v, const W& ux, const W& uy, const W& q) {
 /// zone, so this never exceeds the zone's extent. Falls back to the support bound when the ray
 /// misses (rounding at a feature change).
 template <class W, class V = std::span<const SamplingVertexT<W>>>
-W disk_extent(const V& v, const SamplingVertexT<W>& p, const W& ux, const W& uy, const W& q) {
+W disk_extent(V v, const SamplingVertexT<W>& p, const W& ux, const W& uy, const W& q) {
   const W along = p.x * ux + p.y * uy;
   const W across = ux * p.y - uy * p.x;
   const W disc = q * q - across * across;
@@ -111,7 +111,7 @@ W disk_extent(const V& v, const SamplingVertexT<W>& p, const W& ux, const W& uy,
 /// then the smallest of the support bound and the two adjacent offset edge lines that face the
 /// ray, each a line supporting the zone.
 template <class W, class V = std::span<const SamplingVertexT<W>>>
-W checked_disk_extent(const V& v, const SamplingVertexT<W>& before, const SamplingVertexT<W>& p, const W& ux,
+W checked_disk_extent(V v, const SamplingVertexT<W>& before, const SamplingVertexT<W>& p, const W& ux,
                       const W& uy, const W& q, const W& t) {
   const W dx = t * ux - p.x;
   const W dy = t * uy - p.y;
@@ -137,7 +137,7 @@ W checked_disk_extent(const V& v, const SamplingVertexT<W>& before, const Sampli
 /// far shorter than q, where a grazing line hit can lie far beyond the zone, so the value is
 /// capped by the support bound, also an upper bound and there the tight one.
 template <class W, class V = std::span<const SamplingVertexT<W>>>
-W edge_extent(const V& v, const SamplingVertexT<W>& p, const SamplingVertexT<W>& next, const W& ux, const W& uy,
+W edge_extent(V v, const SamplingVertexT<W>& p, const SamplingVertexT<W>& next, const W& ux, const W& uy,
               const W& q) {
   // p.support = n . P + q, precomputed per vertex.
   const W facing = p.nx * ux + p.ny * uy;
@@ -247,7 +247,7 @@ W start_at(const SamplingVertexT<W>& p, const SamplingVertexT<W>& n, const W& q)
   return pseudo_angle(p.x + q * n.nx, p.y + q * n.ny);  // P_i + q n, n the normal of `n`'s edge
 }
 template <class W, class V = std::span<const SamplingVertexT<W>>>
-W start_of_feature(const V& v, std::int32_t f, const W& q) {
+W start_of_feature(V v, std::int32_t f, const W& q) {
   const auto ng = static_cast<std::int32_t>(v.size());
   const std::int32_t i = f >> 1;
   const SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
@@ -268,7 +268,7 @@ void compute_feature_starts(std::span<SamplingVertexT<W>> v, const W& q) {
 
 /// Where feature f begins: f = 2i is the arc around P_i, f = 2i + 1 the offset edge P_i P_{i+1}.
 template <class W, class V = std::span<const SamplingVertexT<W>>>
-W feature_start(const V& v, std::int32_t f) {
+W feature_start(V v, std::int32_t f) {
   const SamplingVertexT<W>& p = v[static_cast<std::size_t>(f >> 1)];
   return (f & 1) == 0 ? p.arc_start : p.edge_start;
 }
@@ -314,7 +314,7 @@ W next_start_extra(const FeatureWalk<W>& walk) {
 /// does, and taken first it would hold the rays of the whole last arc, judged by its line
 /// (covering, but loose: SC-1 tightness).
 template <class W, class V = std::span<const SamplingVertexT<W>>>
-FeatureWalk<W> begin_feature_walk(const V& v) {
+FeatureWalk<W> begin_feature_walk(V v) {
   const auto nf = 2 * static_cast<std::int32_t>(v.size());
   std::int32_t first = 0;
   W wrap = feature_start<W>(v, 0) - feature_start<W>(v, nf - 1);
@@ -343,7 +343,7 @@ void step_feature(FeatureWalk<W>* walk) {
 
 /// Moves the walk onto its next feature.
 template <class W, class V = std::span<const SamplingVertexT<W>>>
-void advance_feature(const V& v, FeatureWalk<W>* walk) {
+void advance_feature(V v, FeatureWalk<W>* walk) {
   step_feature(walk);
   walk->next_start = feature_start<W>(v, walk->next) + walk->turn + next_start_extra(*walk);
   --walk->steps_left;
@@ -351,7 +351,7 @@ void advance_feature(const V& v, FeatureWalk<W>* walk) {
 
 /// Advances the walk onto the feature that holds pseudo-angle `at` (or until its step bound).
 template <class W, class V = std::span<const SamplingVertexT<W>>>
-void advance_feature_to(const V& v, const W& at, FeatureWalk<W>* walk) {
+void advance_feature_to(V v, const W& at, FeatureWalk<W>* walk) {
   while (walk->steps_left > 0 && walk->next_start <= at) {
     advance_feature(v, walk);
   }
@@ -360,7 +360,7 @@ void advance_feature_to(const V& v, const W& at, FeatureWalk<W>* walk) {
 /// The extent along ray r of the walk's current feature: the checked disk of its vertex, or the
 /// line of its offset edge; an upper bound of the zone's extent along r either way.
 template <class W, class V = std::span<const SamplingVertexT<W>>>
-W feature_extent(const V& v, const FeatureWalk<W>& walk, const ScanRayT<W>& r, const W& q) {
+W feature_extent(V v, const FeatureWalk<W>& walk, const ScanRayT<W>& r, const W& q) {
   const auto ng = static_cast<std::int32_t>(v.size());
   const std::int32_t i = walk.f >> 1;
   const SamplingVertexT<W>& p = v[static_cast<std::size_t>(i)];
