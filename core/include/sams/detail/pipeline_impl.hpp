@@ -71,9 +71,11 @@ Status compute_zone(const VehicleT<S>& vehicle, const VelocityBoxT<S>& velocity,
     return reject(d, Status::capacity_exceeded, "hull", -1, nullptr,
                   static_cast<double>(buffers.hull.size()), hull_capacity(k));
   }
-  if (detail::kScanNeedsWork && vehicle.has_scanner && static_cast<std::int32_t>(buffers.sampling.size()) < k) {
-    return reject(d, Status::capacity_exceeded, "sampling", -1, nullptr,
-                  static_cast<double>(buffers.sampling.size()), k);
+  if constexpr (detail::kScanNeedsWork) {  // a streamed build reads no work buffer
+    if (vehicle.has_scanner && static_cast<std::int32_t>(buffers.sampling.size()) < k) {
+      return reject(d, Status::capacity_exceeded, "sampling", -1, nullptr,
+                    static_cast<double>(buffers.sampling.size()), k);
+    }
   }
   if (static_cast<std::int32_t>(buffers.scan.size()) < sectors) {
     return reject(d, Status::capacity_exceeded, "scan", -1, nullptr,

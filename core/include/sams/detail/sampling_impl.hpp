@@ -71,9 +71,9 @@ Status store_every_sector(const W& bound, const W& scale, std::int32_t sectors, 
 /// Rejects what step 3* cannot take (IN-1), before any arithmetic: out shorter than N sectors, an
 /// empty hull, work shorter than the hull (where the path reads a work buffer), a non-finite or
 /// negative q, a non-finite hull point.
-template <class S>
+template <bool needs_work, class S>
 Status check_sampling_inputs(std::int32_t sectors, std::span<const Vec2T<S>> hull, const S& q_in,
-                             std::size_t work_size, bool needs_work, std::size_t out_size, Diagnostic* d) {
+                             [[maybe_unused]] std::size_t work_size, std::size_t out_size, Diagnostic* d) {
   const auto ng = static_cast<std::int32_t>(hull.size());
   if (static_cast<std::int32_t>(out_size) < sectors) {
     return reject(d, Status::capacity_exceeded, "scan", -1, nullptr, static_cast<double>(out_size), sectors);
@@ -81,9 +81,11 @@ Status check_sampling_inputs(std::int32_t sectors, std::span<const Vec2T<S>> hul
   if (ng == 0) {
     return reject(d, Status::shape_empty, "hull", -1, nullptr, 0.0, 1.0);
   }
-  if (needs_work && static_cast<std::int32_t>(work_size) < ng) {
-    return reject(d, Status::capacity_exceeded, "sampling_work", -1, nullptr, static_cast<double>(work_size),
-                  ng);
+  if constexpr (needs_work) {
+    if (static_cast<std::int32_t>(work_size) < ng) {
+      return reject(d, Status::capacity_exceeded, "sampling_work", -1, nullptr, static_cast<double>(work_size),
+                    ng);
+    }
   }
   // A direct caller's q and hull are inputs like any other (IN-1). A NaN would slip past the
   // comparisons below (max_of keeps its first argument when they fail), and a negative q has
@@ -268,7 +270,7 @@ template <ScanPath path, class S>
   using W = WideOf<S>;
   const ScannerConfigT<S>& c = scanner.config;
   constexpr bool streamed = path == ScanPath::wide_streamed;
-  if (const Status st = check_sampling_inputs(c.sectors, hull, q_in, work.size(), !streamed, out.size(), d);
+  if (const Status st = check_sampling_inputs<!streamed>(c.sectors, hull, q_in, work.size(), out.size(), d);
       st != Status::safe) {
     return st;
   }
